@@ -1,0 +1,16 @@
+/* pc_err.c -- messages for the error codes of pc_err.h. */
+#include "pc_err.h"
+
+const char *pc_strerror(int code)
+{
+    switch (code) {
+    case PC_OK: return "success";
+    case PC_EINVAL: return "invalid argument";
+    case PC_ENOMEM: return "out of memory";
+    case PC_EIO: return "input/output error";
+    case PC_EPARSE: return "not a well-formed number";
+    case PC_ENUMERIC: return "numerical failure";
+    case PC_ESHORT: return "too few samples";
+    default: return "unknown error";
+    }
+}
