@@ -1,0 +1,180 @@
+# Top-level build of the pantograph-catenary / NARX reproduction package.
+#   make            library and tools (build/libpc.a, build/bin/pcsim)
+#   make check      build and run every test; prints "N passed, M failed"
+#   make paper      every experiment, every figure, and paper/report.pdf
+#   make bench      benchmarks, one line "bench NAME VALUE UNIT" each
+#   make fig04 ...  one experiment (short names: fig04 .. fig11, table1, ...)
+#   make deps       install the Debian packages (as root) or name them
+#   make clean      remove everything generated
+# Quiet by default; V=1 shows the commands.
+
+.DELETE_ON_ERROR:
+.SUFFIXES:
+.SECONDARY:
+.DEFAULT_GOAL := all
+
+CC      ?= cc
+CFLAGS  ?= -std=c11 -O2 -Wall -Wextra -ffp-contract=off
+CPPFLAGS = -Isrc -MMD -MP
+LDLIBS   = -lopenblas -lm
+
+# One BLAS thread: results bit-identical for a given seed whatever the
+# machine, and make -j runs experiments side by side instead.
+export OPENBLAS_NUM_THREADS := 1
+export PC_COMMIT := $(shell git describe --dirty --always 2>/dev/null || echo unknown)
+
+ifeq ($(V),1)
+Q :=
+msg = @:
+else
+Q := @
+msg = @printf '  %-5s %s\n' '$(1)' '$(2)'
+endif
+
+B := build
+
+# ---- library and tools -------------------------------------------------------
+LIB_SRC  := $(wildcard src/*.c)
+LIB_OBJ  := $(LIB_SRC:src/%.c=$(B)/obj/%.o)
+LIB      := $(B)/libpc.a
+TOOL_SRC := $(wildcard src/tools/*.c)
+TOOLS    := $(TOOL_SRC:src/tools/%.c=$(B)/bin/%)
+PCSIM    := $(B)/bin/pcsim
+
+all: $(LIB) $(TOOLS)
+
+$(B)/deps-build.ok: tools/deps.sh
+	$(call msg,DEPS,build tools)
+	$(Q)sh tools/deps.sh check build
+	$(Q)mkdir -p $(@D) && touch $@
+
+$(B)/obj/%.o: src/%.c | $(B)/deps-build.ok
+	$(call msg,CC,$<)
+	$(Q)mkdir -p $(@D)
+	$(Q)$(CC) $(CPPFLAGS) $(CFLAGS) -c $< -o $@
+
+$(LIB): $(LIB_OBJ)
+	$(call msg,AR,$@)
+	$(Q)rm -f $@.tmp && ar rcs $@.tmp $^ && mv $@.tmp $@
+
+$(B)/bin/%: src/tools/%.c $(LIB)
+	$(call msg,LINK,$@)
+	$(Q)mkdir -p $(@D) $(B)/obj/tools
+	$(Q)$(CC) $(CPPFLAGS) -MF $(B)/obj/tools/$*.d -MT $@ $(CFLAGS) $< $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
+
+# ---- tests ---------------------------------------------------------------------
+TEST_SRC  := $(wildcard tests/test_*.c)
+TEST_BINS := $(TEST_SRC:tests/%.c=$(B)/tests/%)
+
+$(B)/tests/%: tests/%.c tests/pc_test.h $(LIB)
+	$(call msg,LINK,$@)
+	$(Q)mkdir -p $(@D)
+	$(Q)$(CC) $(CPPFLAGS) -Itests -MF $@.d -MT $@ $(CFLAGS) $< $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
+
+# Tests of the results (Table 1 tolerances, report macros) need the results;
+# CHECK_DEPS collects what rules.mk files add.
+CHECK_DEPS :=
+
+# ---- benchmarks ----------------------------------------------------------------
+BENCH_SRC  := $(filter-out bench/bench_fann.c,$(wildcard bench/bench_*.c))
+BENCH_BINS := $(BENCH_SRC:bench/%.c=$(B)/bench/%)
+HAVE_FANN  := $(shell test -f /usr/include/doublefann.h && echo yes)
+ifeq ($(HAVE_FANN),yes)
+ifneq ($(wildcard bench/bench_fann.c),)
+BENCH_BINS += $(B)/bench/bench_fann
+endif
+endif
+
+$(B)/bench/bench_fann: bench/bench_fann.c $(LIB)
+	$(call msg,LINK,$@)
+	$(Q)mkdir -p $(@D)
+	$(Q)$(CC) $(CPPFLAGS) -MF $@.d -MT $@ $(CFLAGS) $< $(LIB) -ldoublefann $(LDLIBS) -o $@.tmp && mv $@.tmp $@
+
+$(B)/bench/%: bench/%.c $(LIB)
+	$(call msg,LINK,$@)
+	$(Q)mkdir -p $(@D)
+	$(Q)$(CC) $(CPPFLAGS) -MF $@.d -MT $@ $(CFLAGS) $< $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
+
+# BENCH_SCRIPTS: shell benchmarks that rules.mk files add (wall-clock of whole
+# pipelines); each prints its own "bench" lines.
+BENCH_SCRIPTS :=
+
+# ---- experiments ---------------------------------------------------------------
+# Every experiments/NAME/ holds NAME.c (writes results/), NAME.gp (draws
+# figures/NAME.{tex,pdf} with cairolatex) when it has a figure, and rules.mk,
+# which names the program's inputs and outputs.  The program itself is built
+# by the generic rule below.
+EXPS := $(notdir $(wildcard experiments/*))
+define exp_prog
+$(B)/exp/$(1): experiments/$(1)/$(1).c $(LIB)
+	$$(call msg,LINK,$$@)
+	$$(Q)mkdir -p $$(@D)
+	$$(Q)$$(CC) $$(CPPFLAGS) -MF $$@.d -MT $$@ $$(CFLAGS) $$< $$(LIB) $$(LDLIBS) -o $$@.tmp && mv $$@.tmp $$@
+endef
+$(foreach e,$(EXPS),$(if $(wildcard experiments/$(e)/$(e).c),$(eval $(call exp_prog,$(e)))))
+
+# Draw figures/NAME.tex + figures/NAME.pdf from experiments/NAME/NAME.gp, in a
+# scratch directory so that the two outputs appear together or not at all and
+# the .tex refers to the pdf by its bare name (the report's graphicspath).
+define exp_fig
+figures/$(1).tex figures/$(1).pdf &: experiments/$(1)/$(1).gp figures/style.gp $$($(1)_DATA) | $(B)/deps-paper.ok
+	$$(call msg,PLOT,$(1))
+	$$(Q)rm -rf $(B)/gp/$(1) && mkdir -p $(B)/gp/$(1) figures
+	$$(Q)cd $(B)/gp/$(1) && TOP=$$(CURDIR) gnuplot -e "top='$$(CURDIR)'" $$(CURDIR)/experiments/$(1)/$(1).gp
+	$$(Q)mv $(B)/gp/$(1)/$(1).pdf figures/$(1).pdf && mv $(B)/gp/$(1)/$(1).tex figures/$(1).tex
+endef
+
+FIGURES :=
+MACROS  :=
+RESULTS :=
+include $(wildcard experiments/*/rules.mk)
+$(foreach e,$(EXPS),$(if $(wildcard experiments/$(e)/$(e).gp),$(eval $(call exp_fig,$(e)))$(eval FIGURES += figures/$(e).tex)))
+
+results:
+	$(Q)mkdir -p results
+
+# ---- report --------------------------------------------------------------------
+$(B)/deps-paper.ok: tools/deps.sh
+	$(call msg,DEPS,report tools)
+	$(Q)sh tools/deps.sh check paper
+	$(Q)mkdir -p $(@D) && touch $@
+
+PAPER_SRC := $(wildcard paper/*.tex paper/*.bib paper/diagrams/*.tex)
+
+# Provenance of the build: commit, compiler, libraries, CPU (regenerated when
+# the commit changes, so the report never shows a stale one).
+$(B)/provenance.commit: FORCE
+	$(Q)mkdir -p $(@D)
+	$(Q)echo '$(PC_COMMIT)' | cmp -s - $@ || echo '$(PC_COMMIT)' > $@
+results/macros/provenance.tex: tools/provenance.sh $(B)/provenance.commit | $(B)/deps-paper.ok
+	$(call msg,GEN,$@)
+	$(Q)mkdir -p $(@D)
+	$(Q)sh tools/provenance.sh > $@.tmp && mv $@.tmp $@
+MACROS += results/macros/provenance.tex
+
+paper/report.pdf: $(PAPER_SRC) $(FIGURES) $(MACROS) | $(B)/deps-paper.ok
+	$(call msg,TEX,$@)
+	$(Q)mkdir -p $(B)/paper
+	$(Q)cd paper && latexmk -pdf -halt-on-error -interaction=nonstopmode -outdir=../$(B)/paper report.tex > ../$(B)/paper/latexmk.log 2>&1 || { tail -n 40 ../$(B)/paper/latexmk.log; grep -A3 '^!' ../$(B)/paper/report.log | head -20; exit 1; }
+	$(Q)cp $(B)/paper/report.pdf $@.tmp && mv $@.tmp $@
+
+paper: paper/report.pdf
+
+# ---- check, bench, clean --------------------------------------------------------
+check: $(TEST_BINS) $(TOOLS) $(CHECK_DEPS)
+	$(Q)sh tests/run.sh $(TEST_BINS)
+
+bench: $(BENCH_BINS) $(TOOLS)
+	$(Q)for b in $(BENCH_BINS); do ./$$b || exit 1; done
+	$(Q)for s in $(BENCH_SCRIPTS); do sh $$s || exit 1; done
+
+deps:
+	$(Q)sh tools/deps.sh install
+
+clean:
+	rm -rf $(B) results/* figures/*.pdf figures/*.tex paper/report.pdf
+
+FORCE:
+.PHONY: all check bench paper deps clean FORCE
+
+-include $(shell find $(B) -name '*.d' 2>/dev/null)

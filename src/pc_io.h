@@ -1,0 +1,66 @@
+/* pc_io.h -- text input and output shared by the tools and experiments: strict
+ * number parsing, atomic output files (written to PATH.tmp, renamed into place
+ * only when complete), whitespace-separated tables with '#' comment headers, and
+ * the provenance header every generated data file starts with. */
+#ifndef PC_IO_H
+#define PC_IO_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+
+/* Parse the whole of `s` as a finite decimal number.  Returns 0, or PC_EPARSE
+ * for an empty string, trailing characters, inf/nan or overflow. */
+int pc_parse_double(const char *s, double *out);
+
+/* Parse the whole of `s` as an unsigned decimal integer (no sign).  Returns 0
+ * or PC_EPARSE. */
+int pc_parse_u64(const char *s, uint64_t *out);
+
+/* An output file being written atomically. */
+typedef struct {
+    FILE *fp;      /* stream to write to (stdout when no path was given) */
+    char *path;    /* final path, or NULL for stdout */
+    char *tmp;     /* temporary path PATH.tmp, or NULL for stdout */
+} pc_out;
+
+/* Open `path` for atomic writing (NULL or "-" means standard output).
+ * Returns 0, PC_ENOMEM or PC_EIO. */
+int pc_out_open(pc_out *o, const char *path);
+
+/* Flush and close; on success rename the temporary file onto the final path.
+ * Returns 0, or PC_EIO (a write error) after removing the temporary file. */
+int pc_out_commit(pc_out *o);
+
+/* Close and delete the temporary file, leaving no partial output.  Safe to
+ * call on a zeroed or already committed pc_out. */
+void pc_out_abort(pc_out *o);
+
+/* A numeric table read from text. */
+typedef struct {
+    size_t nrow;    /* number of data rows */
+    size_t ncol;    /* number of columns (the same in every row) */
+    double *data;   /* nrow * ncol values, row-major */
+    char **names;   /* ncol column names from the last '#' line before the
+                       data, or NULL when that line has another field count */
+} pc_table;
+
+/* Read `path` ('-' = standard input): lines starting with '#' and blank lines
+ * are skipped; every other line holds the same number of whitespace-separated
+ * numbers.  On failure returns PC_EIO, PC_EPARSE, PC_ESHORT (no data rows) or
+ * PC_ENOMEM and writes one line "PATH: line N: ..." to err (errlen bytes). */
+int pc_table_read(const char *path, pc_table *t, char *err, size_t errlen);
+
+/* Index of the column called `name`, or -1 if absent or unnamed. */
+int pc_table_column(const pc_table *t, const char *name);
+
+/* Release the table's memory; a zeroed table is fine. */
+void pc_table_free(pc_table *t);
+
+/* Write the common provenance lines: "# program: NAME", "# commit: C" (from the
+ * environment variable PC_COMMIT, which the Makefile sets from
+ * `git describe --dirty --always`; "unknown" otherwise), and
+ * "# openblas_threads: T" (from OPENBLAS_NUM_THREADS, "unset" otherwise). */
+void pc_io_provenance(FILE *fp, const char *program);
+
+#endif

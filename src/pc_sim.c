@@ -1,0 +1,247 @@
+/* pc_sim.c -- eq. (1) catenary stiffness, eqs. (2)-(4) ternary pantograph, and
+ * the fixed-step RK4 integrator with zero-order-held irregularity.  The paper
+ * used Simulink (ode45); RK4 at 0.1 ms is converged far below the force noise
+ * (see tests/test_sim.c for the order and the tight-tolerance cross-check). */
+#include "pc_sim.h"
+#include "pc_err.h"
+#include <math.h>
+#include <stddef.h>
+#include <string.h>
+
+static const double PI = 3.14159265358979323846;
+
+/* Points per period used by pc_sim_stiffness_range: the dropper harmonic has
+ * 2 L / L1 = 15 periods per span pair, so 20000 points resolve each to
+ * better than 1e-5 relative. */
+#define STIFFNESS_SCAN_POINTS 20000
+
+void pc_sim_params_default(pc_sim_params *p)
+{
+    p->v_kmh = 250.0;
+    p->L = 60.0;
+    p->L1 = 8.0;
+    p->k0 = 1925.0;
+    p->a1 = 0.0755;
+    p->a2 = -0.0735;
+    p->a3 = -0.1459;
+    p->a4 = -0.0575;
+    p->a5 = 0.0699;
+    p->F = 90.0;
+    p->m1 = 6.21;
+    p->m2 = 7.0;
+    p->m3 = 12.0;
+    p->k1 = 2650.0;
+    p->k2 = 10000.0;
+    p->c1 = 100.0;
+    p->c2 = 100.0;
+    p->c3 = 70.0;
+}
+
+double pc_sim_stiffness(const pc_sim_params *p, double t)
+{
+    double v = p->v_kmh / 3.6;
+    double f1 = cos(2.0 * PI * v * t / p->L);
+    double f2 = cos(2.0 * PI * v * t / p->L1);
+    double f3 = cos(PI * v * t / p->L);
+    double f4 = cos(PI * v * t / p->L1);
+    return p->k0 * (1.0 + p->a1 * f1 + p->a2 * f2 + p->a3 * f1 * f1 +
+                    p->a4 * f3 * f3 + p->a5 * f4 * f4);
+}
+
+void pc_sim_stiffness_range(const pc_sim_params *p, double *kmin, double *kmax)
+{
+    double v = p->v_kmh / 3.6;
+    double period = 2.0 * p->L / v;
+    double lo = INFINITY, hi = -INFINITY;
+    for (int i = 0; i <= STIFFNESS_SCAN_POINTS; i++) {
+        double k = pc_sim_stiffness(p, period * i / STIFFNESS_SCAN_POINTS);
+        if (k < lo) lo = k;
+        if (k > hi) hi = k;
+    }
+    *kmin = lo;
+    *kmax = hi;
+}
+
+int pc_sim_params_check(const pc_sim_params *p, const char **why)
+{
+    const char *w = NULL;
+    const double all[] = {p->v_kmh, p->L, p->L1, p->k0, p->a1, p->a2, p->a3,
+                          p->a4, p->a5, p->F, p->m1, p->m2, p->m3, p->k1,
+                          p->k2, p->c1, p->c2, p->c3};
+    for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
+        if (!isfinite(all[i])) w = "a parameter is not finite";
+    if (!w) {
+        if (!(p->v_kmh > 0)) w = "speed v must be positive";
+        else if (!(p->L > 0)) w = "span length L must be positive";
+        else if (!(p->L1 > 0)) w = "dropper spacing L1 must be positive";
+        else if (!(p->k0 > 0)) w = "mean stiffness k0 must be positive";
+        else if (!(p->m1 > 0)) w = "mass m1 must be positive";
+        else if (!(p->m2 > 0)) w = "mass m2 must be positive";
+        else if (!(p->m3 > 0)) w = "mass m3 must be positive";
+        else if (!(p->k1 > 0)) w = "stiffness k1 must be positive";
+        else if (!(p->k2 > 0)) w = "stiffness k2 must be positive";
+        else if (!(p->c1 >= 0)) w = "damping c1 must not be negative";
+        else if (!(p->c2 >= 0)) w = "damping c2 must not be negative";
+        else if (!(p->c3 >= 0)) w = "damping c3 must not be negative";
+    }
+    if (!w) {
+        double kmin, kmax;
+        pc_sim_stiffness_range(p, &kmin, &kmax);
+        if (!(kmin > 0)) w = "coefficients a1..a5 make the stiffness k(t) non-positive";
+    }
+    if (why) *why = w;
+    return w ? PC_EINVAL : PC_OK;
+}
+
+void pc_sim_deriv(const pc_sim_params *p, double k, double u,
+                  const double x[PC_SIM_NSTATE], double dx[PC_SIM_NSTATE])
+{
+    double z1 = x[0], z2 = x[1], z3 = x[2], v1 = x[3], v2 = x[4], v3 = x[5];
+    double s12 = p->k1 * (z1 - z2) + p->c1 * (v1 - v2); /* head suspension */
+    double s23 = p->k2 * (z2 - z3) + p->c2 * (v2 - v3); /* frame coupling */
+    dx[0] = v1;
+    dx[1] = v2;
+    dx[2] = v3;
+    dx[3] = -(s12 + k * (z1 + u)) / p->m1;           /* eq. (2) */
+    dx[4] = (s12 - s23) / p->m2;                     /* eq. (3) */
+    dx[5] = (s23 - p->c3 * v3 + p->F) / p->m3;       /* eq. (4) */
+}
+
+void pc_sim_equilibrium(const pc_sim_params *p, double k, double u,
+                        double x[PC_SIM_NSTATE])
+{
+    x[0] = p->F / k - u;
+    x[1] = x[0] + p->F / p->k1;
+    x[2] = x[1] + p->F / p->k2;
+    x[3] = x[4] = x[5] = 0.0;
+}
+
+double pc_sim_contact_force(double k, double u, const double x[PC_SIM_NSTATE])
+{
+    return k * (x[0] + u);
+}
+
+int pc_sim_run(const pc_sim_params *p, const double *u_m, size_t n,
+               double rate_hz, unsigned substeps, double *fc, double *states)
+{
+    if (n == 0 || substeps == 0 || !(rate_hz > 0) || !isfinite(rate_hz))
+        return PC_EINVAL;
+    if (pc_sim_params_check(p, NULL) != PC_OK) return PC_EINVAL;
+    const double h = 1.0 / (rate_hz * substeps);
+    double x[PC_SIM_NSTATE], k1v[PC_SIM_NSTATE], k2v[PC_SIM_NSTATE],
+        k3v[PC_SIM_NSTATE], k4v[PC_SIM_NSTATE], tmp[PC_SIM_NSTATE];
+    pc_sim_equilibrium(p, pc_sim_stiffness(p, 0.0), u_m[0], x);
+    for (size_t i = 0; i < n; i++) {
+        double ti = (double)i / rate_hz;
+        double u = u_m[i];
+        for (int j = 0; j < PC_SIM_NSTATE; j++)
+            if (!isfinite(x[j])) return PC_ENUMERIC;
+        fc[i] = pc_sim_contact_force(pc_sim_stiffness(p, ti), u, x);
+        if (states)
+            for (int j = 0; j < PC_SIM_NSTATE; j++) states[i * PC_SIM_NSTATE + j] = x[j];
+        if (i + 1 == n) break;
+        for (unsigned s = 0; s < substeps; s++) {
+            /* Step start time from the sample index, not by accumulation, so
+             * rounding does not drift over long runs. */
+            double t = ti + (double)s * h;
+            double ka = pc_sim_stiffness(p, t);
+            double kb = pc_sim_stiffness(p, t + 0.5 * h);
+            double kc = pc_sim_stiffness(p, t + h);
+            pc_sim_deriv(p, ka, u, x, k1v);
+            for (int j = 0; j < PC_SIM_NSTATE; j++) tmp[j] = x[j] + 0.5 * h * k1v[j];
+            pc_sim_deriv(p, kb, u, tmp, k2v);
+            for (int j = 0; j < PC_SIM_NSTATE; j++) tmp[j] = x[j] + 0.5 * h * k2v[j];
+            pc_sim_deriv(p, kb, u, tmp, k3v);
+            for (int j = 0; j < PC_SIM_NSTATE; j++) tmp[j] = x[j] + h * k3v[j];
+            pc_sim_deriv(p, kc, u, tmp, k4v);
+            for (int j = 0; j < PC_SIM_NSTATE; j++)
+                x[j] += h / 6.0 * (k1v[j] + 2.0 * k2v[j] + 2.0 * k3v[j] + k4v[j]);
+        }
+    }
+    return PC_OK;
+}
+
+/* Eigenvalues of a symmetric 3x3 matrix by cyclic Jacobi rotations. */
+static void jacobi3(double a[3][3], double ev[3])
+{
+    for (int sweep = 0; sweep < 50; sweep++) {
+        double off = fabs(a[0][1]) + fabs(a[0][2]) + fabs(a[1][2]);
+        if (off == 0.0) break;
+        for (int p = 0; p < 2; p++)
+            for (int q = p + 1; q < 3; q++) {
+                if (a[p][q] == 0.0) continue;
+                double theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
+                double t = (theta >= 0 ? 1.0 : -1.0) /
+                           (fabs(theta) + sqrt(theta * theta + 1.0));
+                double c = 1.0 / sqrt(t * t + 1.0), s = t * c;
+                for (int r = 0; r < 3; r++) { /* columns p, q */
+                    double arp = a[r][p], arq = a[r][q];
+                    a[r][p] = c * arp - s * arq;
+                    a[r][q] = s * arp + c * arq;
+                }
+                for (int r = 0; r < 3; r++) { /* rows p, q */
+                    double apr = a[p][r], aqr = a[q][r];
+                    a[p][r] = c * apr - s * aqr;
+                    a[q][r] = s * apr + c * aqr;
+                }
+            }
+    }
+    for (int i = 0; i < 3; i++) ev[i] = a[i][i];
+}
+
+void pc_sim_natural_frequencies(const pc_sim_params *p, double k, double f_hz[3])
+{
+    /* Symmetric form M^-1/2 K M^-1/2 of the undamped stiffness matrix. */
+    double K[3][3] = {{k + p->k1, -p->k1, 0.0},
+                      {-p->k1, p->k1 + p->k2, -p->k2},
+                      {0.0, -p->k2, p->k2}};
+    double m[3] = {p->m1, p->m2, p->m3};
+    double A[3][3];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) A[i][j] = K[i][j] / sqrt(m[i] * m[j]);
+    double ev[3];
+    jacobi3(A, ev);
+    for (int i = 0; i < 3; i++) f_hz[i] = sqrt(fmax(ev[i], 0.0)) / (2.0 * PI);
+    for (int i = 0; i < 2; i++) /* sort ascending */
+        for (int j = i + 1; j < 3; j++)
+            if (f_hz[j] < f_hz[i]) { double t = f_hz[i]; f_hz[i] = f_hz[j]; f_hz[j] = t; }
+}
+
+#define ENTRY(f, unit, what) {#f, unit, what, offsetof(pc_sim_params, f)}
+const pc_sim_param_info pc_sim_param_table[] = {
+    {"v", "km/h", "train speed", offsetof(pc_sim_params, v_kmh)},
+    ENTRY(L, "m", "span length"),
+    ENTRY(L1, "m", "dropper spacing"),
+    ENTRY(k0, "N/m", "mean catenary stiffness"),
+    ENTRY(a1, "-", "stiffness coefficient of f1"),
+    ENTRY(a2, "-", "stiffness coefficient of f2"),
+    ENTRY(a3, "-", "stiffness coefficient of f1^2"),
+    ENTRY(a4, "-", "stiffness coefficient of f3^2"),
+    ENTRY(a5, "-", "stiffness coefficient of f4^2"),
+    ENTRY(F, "N", "static uplift force"),
+    ENTRY(m1, "kg", "head equivalent mass"),
+    ENTRY(m2, "kg", "upper-frame equivalent mass"),
+    ENTRY(m3, "kg", "lower-frame equivalent mass"),
+    ENTRY(k1, "N/m", "head stiffness"),
+    ENTRY(k2, "N/m", "upper-lower frame stiffness"),
+    ENTRY(c1, "N s/m", "head damping"),
+    ENTRY(c2, "N s/m", "frame damping"),
+    ENTRY(c3, "N s/m", "damping to the car body"),
+};
+#undef ENTRY
+const size_t pc_sim_param_count = sizeof pc_sim_param_table / sizeof pc_sim_param_table[0];
+
+int pc_sim_param_set(pc_sim_params *p, const char *name, double value)
+{
+    for (size_t i = 0; i < pc_sim_param_count; i++)
+        if (strcmp(pc_sim_param_table[i].name, name) == 0) {
+            *(double *)((char *)p + pc_sim_param_table[i].offset) = value;
+            return PC_OK;
+        }
+    return PC_EINVAL;
+}
+
+double pc_sim_param_get(const pc_sim_params *p, size_t i)
+{
+    return *(const double *)((const char *)p + pc_sim_param_table[i].offset);
+}
