@@ -1,0 +1,82 @@
+/* pc_lm.h -- Levenberg-Marquardt with the semantics of MATLAB's trainlm (SPEC
+ * 2.4), used for the BP and Elman-LM baselines of the paper's section 4.2 and for
+ * any model that can give residuals and a Jacobian.  Each epoch solves
+ *   (J'J + mu I) dx = -J'r        (Cholesky, LAPACK dpotrf/dpotrs; J'J by dsyrk)
+ * and accepts the step if the MSE falls (mu *= mu_dec), else mu *= mu_inc and
+ * retries while mu <= mu_max.  Residuals are r = y - d (model minus target), J is
+ * dr/dw = dy/dw.  Optional validation-set early stopping as trainlm: stop after
+ * max_fail consecutive epochs whose validation MSE rose, and return the weights
+ * of the best validation epoch. */
+#ifndef PC_LM_H
+#define PC_LM_H
+
+#include <stddef.h>
+
+/* Model callback: for parameters w[P] fill residuals r[N] = y - d and, when J is
+ * not NULL, the Jacobian J[N*P] (row-major, J[k*P+p] = d r_k / d w_p).  Returns
+ * 0 or a negative pc_err code, which pc_lm_train passes back. */
+typedef int (*pc_lm_fn)(void *ctx, const double *w, double *r, double *J);
+
+/* Why training stopped. */
+enum {
+    PC_LM_STOP_EPOCHS = 1,   /* the epoch limit was reached */
+    PC_LM_STOP_GOAL = 2,     /* the MSE fell to the goal */
+    PC_LM_STOP_MIN_GRAD = 3, /* the gradient norm ||J'r|| fell below min_grad */
+    PC_LM_STOP_MU_MAX = 4,   /* mu exceeded mu_max without an accepted step */
+    PC_LM_STOP_VAL_FAIL = 5  /* validation MSE rose max_fail epochs in a row */
+};
+
+/* Training parameters (defaults are trainlm's). */
+typedef struct {
+    size_t epochs;   /* epoch limit (trainlm: 1000; the paper's Elman: 300) */
+    double goal;     /* stop when the MSE <= goal (trainlm: 0) */
+    double mu0;      /* initial damping (trainlm: 0.001) */
+    double mu_dec;   /* damping factor after an accepted step (0.1) */
+    double mu_inc;   /* damping factor after a rejected step (10) */
+    double mu_max;   /* give up when mu exceeds this (1e10) */
+    double mu_min;   /* floor applied after mu_dec, as trainlm's 1e-20 */
+    double min_grad; /* stop when ||J'r|| < min_grad (1e-7; 1e-5 in the paper's
+                        era).  J'r is the gradient of SSE/2, the je of trainlm's
+                        calcjejj. */
+    size_t max_fail; /* validation failures allowed (trainlm: 6); ignored without
+                        a validation callback */
+} pc_lm_param;
+
+/* Fill `p` with the trainlm defaults listed above. */
+void pc_lm_param_default(pc_lm_param *p);
+
+/* Per-epoch record; every array pointer may be NULL, otherwise it must hold
+ * epochs+1 entries: entry 0 is the initial state, entry e the state after epoch e. */
+typedef struct {
+    double *mse;      /* training MSE = SSE/N */
+    double *mu;       /* damping after the epoch (entry 0: mu0) */
+    double *grad;     /* ||J'r|| at the start of the next epoch (entry e: at the
+                         weights after epoch e; the last entry is at the final w) */
+    double *val_mse;  /* validation MSE (only with a validation callback) */
+    size_t *n_reject; /* rejected trial steps within the epoch (entry 0: 0) */
+    size_t n_epochs;  /* output: epochs completed */
+    size_t best_epoch;/* output: epoch whose weights were returned */
+    int stop;         /* output: a PC_LM_STOP_* reason */
+} pc_lm_record;
+
+/* Scratch for problems of N residuals, P parameters and N_val validation
+ * residuals (0 for none). */
+typedef struct pc_lm_workspace pc_lm_workspace;
+
+/* Allocate a workspace; NULL if out of memory or n or p is 0. */
+pc_lm_workspace *pc_lm_workspace_alloc(size_t n, size_t p, size_t n_val);
+
+/* Release a workspace; NULL is a no-op. */
+void pc_lm_workspace_free(pc_lm_workspace *ws);
+
+/* Train w[p] in place on the n residuals of `fn`.  `val_fn` (may be NULL) gives
+ * the n_val validation residuals (it is called with J = NULL).  `rec` may be NULL.
+ * PC_EINVAL on NULL required pointers, zero sizes, a workspace too small or
+ * parameters out of range (mu0 <= 0, mu_dec not in (0,1), mu_inc <= 1,
+ * mu_max < mu0); PC_ENUMERIC if the initial residuals are not finite; any error
+ * of the callbacks. */
+int pc_lm_train(pc_lm_fn fn, void *ctx, size_t n, size_t p, double *w,
+                const pc_lm_param *par, pc_lm_fn val_fn, void *val_ctx, size_t n_val,
+                pc_lm_workspace *ws, pc_lm_record *rec);
+
+#endif

@@ -1,0 +1,136 @@
+/* pc_sgdreg.c -- per-sample regularised gradient descent, eqs. (6)-(12) of the
+ * paper.  The update is written as w <- decay*w + step, with
+ * decay = 1 - eta*2*gamma/N_w and step = eta*(1-gamma)*(data gradient), which is
+ * eqs. (11)-(12) rearranged, so the hot loop is one multiply-add per weight. */
+#include "pc_sgdreg.h"
+#include "pc_err.h"
+#include <math.h>
+#include <stdlib.h>
+
+struct pc_sgdreg_workspace {
+    size_t n_hid_max; /* capacity of hid */
+    size_t n_max;     /* capacity of order */
+    double *hid;      /* hidden outputs x_H of the current sample */
+    size_t *order;    /* sample order of the current epoch */
+};
+
+void pc_sgdreg_param_default(pc_sgdreg_param *p)
+{
+    p->gamma = 0.1;
+    p->eta = 0.01;
+    p->epochs = 500;
+    p->shuffle = 0;
+}
+
+pc_sgdreg_workspace *pc_sgdreg_workspace_alloc(size_t n_hid, size_t n)
+{
+    if (n_hid == 0 || n == 0) return NULL;
+    pc_sgdreg_workspace *ws = calloc(1, sizeof *ws);
+    if (!ws) return NULL;
+    ws->hid = malloc(n_hid * sizeof *ws->hid);
+    ws->order = malloc(n * sizeof *ws->order);
+    if (!ws->hid || !ws->order) {
+        pc_sgdreg_workspace_free(ws);
+        return NULL;
+    }
+    ws->n_hid_max = n_hid;
+    ws->n_max = n;
+    return ws;
+}
+
+void pc_sgdreg_workspace_free(pc_sgdreg_workspace *ws)
+{
+    if (!ws) return;
+    free(ws->hid);
+    free(ws->order);
+    free(ws);
+}
+
+/* Same four-accumulator dot product as pc_nn.c (fixed order: reproducible). */
+static inline double dot4(const double *restrict a, const double *restrict b, size_t n)
+{
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    size_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+        s0 += a[i] * b[i];
+        s1 += a[i + 1] * b[i + 1];
+        s2 += a[i + 2] * b[i + 2];
+        s3 += a[i + 3] * b[i + 3];
+    }
+    for (; i < n; i++) s0 += a[i] * b[i];
+    return (s0 + s1) + (s2 + s3);
+}
+
+/* One sample of eqs. (9)-(12). */
+static inline void update(size_t ni, size_t nh, double half_l, double *restrict w,
+                          const double *restrict x, double d, double c_data,
+                          double decay, double *restrict hid)
+{
+    double *restrict b1 = w + nh * ni, *restrict w2 = b1 + nh;
+    double y = w2[nh];
+    for (size_t j = 0; j < nh; j++) {
+        double h = tanh(half_l * (dot4(w + j * ni, x, ni) + b1[j]));
+        hid[j] = h;
+        y += w2[j] * h;
+    }
+    const double c = c_data * (d - y); /* eta (1-gamma) (d - y) */
+    for (size_t j = 0; j < nh; j++) {
+        const double h = hid[j];
+        const double g = c * half_l * w2[j] * (1.0 - h * h); /* uses the old w_jk */
+        double *restrict row = w + j * ni;
+        size_t i = 0;
+        for (; i + 2 <= ni; i += 2) {
+            row[i] = decay * row[i] + g * x[i];
+            row[i + 1] = decay * row[i + 1] + g * x[i + 1];
+        }
+        for (; i < ni; i++) row[i] = decay * row[i] + g * x[i];
+        b1[j] += g;
+        w2[j] = decay * w2[j] + c * h;
+    }
+    w2[nh] += c;
+}
+
+int pc_sgdreg_train(const pc_nn *net, double *w, const double *X, const double *d,
+                    size_t n, const pc_sgdreg_param *p, pc_rng *rng,
+                    pc_sgdreg_workspace *ws, double *rmse_epoch)
+{
+    if (!net || !w || !X || !d || !p || !ws || n == 0) return PC_EINVAL;
+    if (!(p->gamma >= 0.0 && p->gamma <= 1.0)) return PC_EINVAL;
+    if (!isfinite(p->eta) || !(p->eta > 0.0)) return PC_EINVAL;
+    if (p->shuffle && !rng) return PC_EINVAL;
+    if (ws->n_hid_max < net->n_hid || ws->n_max < n) return PC_EINVAL;
+    const size_t ni = net->n_in, nh = net->n_hid;
+    const double half_l = 0.5 * net->lambda;
+    const double n_w = (double)pc_nn_nweight(net);
+    const double decay = 1.0 - p->eta * 2.0 * p->gamma / n_w;
+    const double c_data = p->eta * (1.0 - p->gamma);
+    size_t *order = ws->order;
+    for (size_t k = 0; k < n; k++) order[k] = k;
+    for (size_t ep = 0; ep < p->epochs; ep++) {
+        if (p->shuffle) { /* Fisher-Yates from the caller's stream */
+            for (size_t k = n - 1; k > 0; k--) {
+                size_t m = (size_t)(pc_rng_uniform(rng) * (double)(k + 1));
+                size_t tmp = order[k];
+                order[k] = order[m];
+                order[m] = tmp;
+            }
+        }
+        for (size_t k = 0; k < n; k++) {
+            size_t s = order[k];
+            update(ni, nh, half_l, w, X + s * ni, d[s], c_data, decay, ws->hid);
+        }
+        if (rmse_epoch) {
+            double s2 = 0.0;
+            for (size_t k = 0; k < n; k++) {
+                double e = d[k] - pc_nn_forward(net, w, X + k * ni, NULL);
+                s2 += e * e;
+            }
+            rmse_epoch[ep] = sqrt(s2 / (double)n);
+            if (!isfinite(rmse_epoch[ep])) return PC_ENUMERIC;
+        }
+    }
+    const size_t P = pc_nn_nparam(net);
+    for (size_t q = 0; q < P; q++)
+        if (!isfinite(w[q])) return PC_ENUMERIC;
+    return PC_OK;
+}

@@ -1,0 +1,52 @@
+/* pc_sgdreg.h -- the paper's "regularization algorithm" (section 3, eqs. 6-12):
+ * per-sample gradient descent on F = (1-gamma) E_D + gamma E_W for a pc_nn network
+ * (NARX-R trains it on series-parallel pc_tdl rows).  Per sample, with e = d - y:
+ *   dw_jk = -(1-gamma) e x_Hj                               + (2 gamma/N_w) w_jk  (9)
+ *   dw_ij = -(1-gamma) (lambda/2) e w_jk (1-x_Hj^2) x_Ii    + (2 gamma/N_w) w_ij  (10)
+ *   w <- w - eta dw                                                            (11-12)
+ * Both deltas use the weights from before the sample's update (plain back-prop).
+ * Biases (thresholds) get the data term only: E_W of eq. (8) sums weights, not
+ * thresholds.  N_w counts weights only, N_w = n_hid*n_in + n_hid
+ * (pc_nn_nweight), consistent with E_W. */
+#ifndef PC_SGDREG_H
+#define PC_SGDREG_H
+
+#include <stddef.h>
+#include "pc_nn.h"
+#include "pc_rng.h"
+
+/* Training parameters. */
+typedef struct {
+    double gamma;  /* regularisation ratio of eq. (6), 0 <= gamma <= 1 (0 = no decay) */
+    double eta;    /* learning rate of eq. (11-12), > 0 */
+    size_t epochs; /* passes over the training rows (paper: 500) */
+    int shuffle;   /* 0: samples in time order each epoch; 1: a fresh random order
+                      per epoch drawn from the rng passed to pc_sgdreg_train */
+} pc_sgdreg_param;
+
+/* Defaults: gamma 0.1 (MATLAB msereg's default ratio 0.9 read as 1 - gamma),
+ * eta 0.01, 500 epochs, time order.  eta is not given by the paper: choose it on
+ * the training block. */
+void pc_sgdreg_param_default(pc_sgdreg_param *p);
+
+/* Scratch for training: hidden outputs and the sample order. */
+typedef struct pc_sgdreg_workspace pc_sgdreg_workspace;
+
+/* Workspace for networks of up to n_hid hidden nodes and up to n rows;
+ * NULL if out of memory or a size is 0. */
+pc_sgdreg_workspace *pc_sgdreg_workspace_alloc(size_t n_hid, size_t n);
+
+/* Release a workspace; NULL is a no-op. */
+void pc_sgdreg_workspace_free(pc_sgdreg_workspace *ws);
+
+/* Train w (pc_nn layout, updated in place) on rows X (n x n_in) with targets d.
+ * If rmse_epoch is not NULL, rmse_epoch[e] (e < epochs) receives the training
+ * RMSE (eq. 14, one-step-ahead over all n rows) after epoch e.  rng is needed
+ * only when p->shuffle is set.  PC_EINVAL on NULL pointers, n = 0, gamma outside
+ * [0,1], eta <= 0 or non-finite, a workspace too small, or shuffle without rng;
+ * PC_ENUMERIC if the weights become non-finite (the epoch's RMSE shows it). */
+int pc_sgdreg_train(const pc_nn *net, double *w, const double *X, const double *d,
+                    size_t n, const pc_sgdreg_param *p, pc_rng *rng,
+                    pc_sgdreg_workspace *ws, double *rmse_epoch);
+
+#endif
