@@ -33,6 +33,12 @@ endif
 
 B := build
 
+# The canonical seed: the single run of Table 1 and the data set of Figure 4.
+# SEEDS: the independent seeds of the spread (irregularity draw, force noise and
+# weight initialisation all change with the seed); CANONICAL_SEED is among them.
+CANONICAL_SEED := 1
+SEEDS := $(shell seq 1 20)
+
 # ---- library and tools -------------------------------------------------------
 LIB_SRC  := $(wildcard src/*.c)
 LIB_OBJ  := $(LIB_SRC:src/%.c=$(B)/obj/%.o)
@@ -152,7 +158,13 @@ results/macros/provenance.tex: tools/provenance.sh $(B)/provenance.commit | $(B)
 	$(Q)sh tools/provenance.sh > $@.tmp && mv $@.tmp $@
 MACROS += results/macros/provenance.tex
 
-paper/report.pdf: $(PAPER_SRC) $(FIGURES) $(MACROS) | $(B)/deps-paper.ok
+# all.tex inputs every experiment's macro file, so the report needs one line.
+results/macros/all.tex: $(MACROS)
+	$(call msg,GEN,$@)
+	$(Q)mkdir -p $(@D)
+	$(Q)for f in $(sort $(notdir $(MACROS))); do echo "\\input{../results/macros/$$f}"; done > $@.tmp && mv $@.tmp $@
+
+paper/report.pdf: $(PAPER_SRC) $(FIGURES) $(MACROS) results/macros/all.tex | $(B)/deps-paper.ok
 	$(call msg,TEX,$@)
 	$(Q)mkdir -p $(B)/paper
 	$(Q)cd paper && latexmk -pdf -halt-on-error -interaction=nonstopmode -outdir=../$(B)/paper report.tex > ../$(B)/paper/latexmk.log 2>&1 || { tail -n 40 ../$(B)/paper/latexmk.log; grep -A3 '^!' ../$(B)/paper/report.log | head -20; exit 1; }

@@ -244,3 +244,22 @@ void pc_io_provenance(FILE *fp, const char *program)
     fprintf(fp, "# commit: %s\n", c && *c ? c : "unknown");
     fprintf(fp, "# openblas_threads: %s\n", th && *th ? th : "unset");
 }
+
+int pc_io_macro(FILE *fp, const char *name, const char *value)
+{
+    if (!name || !*name) return PC_EINVAL;
+    for (const char *s = name; *s; s++)
+        if (!isalpha((unsigned char)*s)) return PC_EINVAL;
+    fprintf(fp, "\\newcommand{\\%s}{%s}\n", name, value);
+    return PC_OK;
+}
+
+int pc_io_macrof(FILE *fp, const char *name, const char *fmt, ...)
+{
+    char buf[256];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    return pc_io_macro(fp, name, buf);
+}

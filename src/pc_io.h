@@ -63,4 +63,13 @@ void pc_table_free(pc_table *t);
  * "# openblas_threads: T" (from OPENBLAS_NUM_THREADS, "unset" otherwise). */
 void pc_io_provenance(FILE *fp, const char *program);
 
+/* Write one LaTeX macro "\newcommand{\NAME}{VALUE}" for the report.  NAME
+ * must be letters only (TeX control-word rule); returns PC_EINVAL otherwise
+ * and writes nothing. */
+int pc_io_macro(FILE *fp, const char *name, const char *value);
+
+/* pc_io_macro with a printf-formatted value. */
+int pc_io_macrof(FILE *fp, const char *name, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
 #endif

@@ -1,0 +1,18 @@
+# Figure 4: the canonical simulated record (20 s at 100 Hz, seed
+# CANONICAL_SEED) that every later experiment reads, its summary, its plot.
+FIG04 := fig04-simulated-data
+FIG04_REC := results/$(FIG04).tsv
+
+$(FIG04_REC): $(PCSIM) experiments/$(FIG04)/rules.mk | results
+	$(call msg,RUN,pcsim --seed $(CANONICAL_SEED) -> $@)
+	$(Q)$(PCSIM) --seed $(CANONICAL_SEED) -o $@
+
+results/$(FIG04)-summary.tsv results/macros/$(FIG04).tex &: $(B)/exp/$(FIG04) $(FIG04_REC)
+	$(call msg,RUN,$(FIG04))
+	$(Q)mkdir -p results/macros
+	$(Q)$(B)/exp/$(FIG04) $(FIG04_REC) results/$(FIG04)-summary.tsv results/macros/$(FIG04).tex
+
+$(FIG04)_DATA := $(FIG04_REC)
+MACROS += results/macros/$(FIG04).tex
+fig04: figures/$(FIG04).pdf results/macros/$(FIG04).tex
+.PHONY: fig04
