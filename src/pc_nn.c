@@ -132,6 +132,68 @@ int pc_nn_init_uniform(const pc_nn *net, double *w, double a, pc_rng *rng)
     return PC_OK;
 }
 
+int pc_nn_init_nw_layer(size_t n_hid, size_t n_in, double lambda, const double *in_lo,
+                        const double *in_hi, size_t stride, double *W, size_t ldw,
+                        double *b, pc_rng *rng)
+{
+    if (!in_lo || !in_hi || !W || !b || !rng || n_hid == 0 || n_in == 0 || ldw < n_in ||
+        !isfinite(lambda) || !(lambda > 0.0))
+        return PC_EINVAL;
+    size_t n_act = 0; /* inputs with a non-empty range */
+    for (size_t i = 0; i < n_in; i++) {
+        double lo = in_lo[i * stride], hi = in_hi[i * stride];
+        if (!isfinite(lo) || !isfinite(hi) || lo > hi) return PC_EINVAL;
+        if (lo < hi) n_act++;
+    }
+    if (n_act == 0) { /* nothing informative: zero weights and biases */
+        for (size_t j = 0; j < n_hid; j++) {
+            for (size_t i = 0; i < n_in; i++) W[j * ldw + i] = 0.0;
+            b[j] = 0.0;
+        }
+        return PC_OK;
+    }
+    const double mag = 0.7 * pow((double)n_hid, 1.0 / (double)n_act);
+    /* Active net-input range of f: tanh(lambda a/2) is active for |a| <= 4/lambda
+     * (MATLAB's tansig active range [-2, 2] at lambda = 2). */
+    const double act_half = 4.0 / lambda;
+    for (size_t j = 0; j < n_hid; j++) {
+        double *row = W + j * ldw, nrm = 0.0;
+        for (size_t i = 0; i < n_in; i++) {
+            if (in_lo[i * stride] < in_hi[i * stride]) {
+                row[i] = pc_rng_uniform_range(rng, -1.0, 1.0);
+                nrm += row[i] * row[i];
+            } else {
+                row[i] = 0.0;
+            }
+        }
+        nrm = sqrt(nrm);
+        if (nrm == 0.0) nrm = 1.0; /* probability ~0: keep the zero row */
+        double first = 0.0;        /* sign source: the first active weight */
+        for (size_t i = 0; i < n_in; i++) {
+            row[i] *= mag / nrm;
+            if (first == 0.0) first = row[i];
+        }
+        double bj = 0.0;
+        if (n_hid > 1) {
+            double lin = -1.0 + 2.0 * (double)j / (double)(n_hid - 1);
+            bj = mag * lin * (first > 0.0 ? 1.0 : (first < 0.0 ? -1.0 : 0.0));
+        }
+        /* [-1,1] net input to the active range, then inputs [lo,hi] -> [-1,1]:
+         * x' = sx x + sy, so b' = W sy + b and W' = W sx, as initnw composes them. */
+        double s = 0.0;
+        for (size_t i = 0; i < n_in; i++) {
+            double lo = in_lo[i * stride], hi = in_hi[i * stride];
+            if (!(lo < hi)) continue;
+            double sx = 2.0 / (hi - lo), sy = 1.0 - hi * sx;
+            row[i] *= act_half;
+            s += row[i] * sy;
+            row[i] *= sx;
+        }
+        b[j] = act_half * bj + s;
+    }
+    return PC_OK;
+}
+
 int pc_nn_init_nw(const pc_nn *net, double *w, double in_lo, double in_hi,
                   pc_rng *rng)
 {
@@ -139,36 +201,15 @@ int pc_nn_init_nw(const pc_nn *net, double *w, double in_lo, double in_hi,
         return PC_EINVAL;
     const size_t ni = net->n_in, nh = net->n_hid;
     double *W1 = w, *b1 = w + nh * ni, *w2 = b1 + nh;
-    const double mag = 0.7 * pow((double)nh, 1.0 / (double)ni);
-    /* Active net-input range of f: tanh(lambda a/2) is active for |a| <= 4/lambda
-     * (MATLAB's tansig active range [-2, 2] at lambda = 2). */
-    const double act_half = 4.0 / net->lambda;
-    /* Map of inputs [in_lo, in_hi] onto [-1, 1]: x' = sx*x + sy. */
-    const double sx = 2.0 / (in_hi - in_lo), sy = 1.0 - in_hi * sx;
-    for (size_t j = 0; j < nh; j++) {
-        double *row = W1 + j * ni, nrm = 0.0;
-        for (size_t i = 0; i < ni; i++) {
-            row[i] = pc_rng_uniform_range(rng, -1.0, 1.0);
-            nrm += row[i] * row[i];
-        }
-        nrm = sqrt(nrm);
-        if (nrm == 0.0) { row[0] = 1.0; nrm = 1.0; } /* probability ~0; keep a direction */
-        for (size_t i = 0; i < ni; i++) row[i] *= mag / nrm;
-        double bj = 0.0;
-        if (nh > 1) {
-            double lin = -1.0 + 2.0 * (double)j / (double)(nh - 1);
-            bj = mag * lin * (row[0] > 0.0 ? 1.0 : (row[0] < 0.0 ? -1.0 : 0.0));
-        }
-        /* [-1,1] net-input to the active range (centre 0), then input rescaling:
-         * b' = W*sy + b, W' = W*sx, as initnw composes them. */
-        double s = 0.0;
-        for (size_t i = 0; i < ni; i++) {
-            row[i] *= act_half;
-            s += row[i] * sy;
-        }
-        b1[j] = act_half * bj + s;
-        for (size_t i = 0; i < ni; i++) row[i] *= sx;
-    }
+    int rc = pc_nn_init_nw_layer(nh, ni, net->lambda, &in_lo, &in_hi, 0, W1, ni, b1, rng);
+    if (rc) return rc;
     for (size_t j = 0; j <= nh; j++) w2[j] = pc_rng_uniform_range(rng, -1.0, 1.0);
     return PC_OK;
+}
+
+int pc_nn_lm_fn(void *ctx, const double *w, double *r, double *J)
+{
+    const pc_nn_lm_ctx *c = ctx;
+    if (!c) return PC_EINVAL;
+    return pc_nn_residual_jacobian(c->net, w, c->X, c->d, c->n, c->hid, r, J);
 }

@@ -82,8 +82,34 @@ int pc_nn_init_uniform(const pc_nn *net, double *w, double a, pc_rng *rng);
  * row's first weight, both mapped from net-input range [-1,1] to the activation's
  * active range [-4/lambda, 4/lambda] (MATLAB tansig: [-2,2]) and from input range
  * [in_lo,in_hi] to [-1,1].  Output layer (linear, no finite active range): uniform
- * in [-1,1) as initnw does for purelin.  PC_EINVAL unless in_lo < in_hi. */
+ * in [-1,1) as initnw does for purelin.  PC_EINVAL unless in_lo < in_hi.
+ * Draw order: W1 row by row, then w2 and b2. */
 int pc_nn_init_nw(const pc_nn *net, double *w, double in_lo, double in_hi,
                   pc_rng *rng);
+
+/* Nguyen-Widrow for one tansig-like layer of n_hid nodes fed by n_in inputs, the
+ * routine behind pc_nn_init_nw (and the Elman hidden layer): input i ranges over
+ * [in_lo[i*stride], in_hi[i*stride]] (stride 0: one range for all inputs); an
+ * input with an empty range (lo == hi) gets zero weights and is not counted in
+ * the n_in of the magnitude 0.7*n_hid^(1/n_in), as initnw drops constant inputs.
+ * W is row-major n_hid x n_in with row stride ldw (>= n_in), b has n_hid entries.
+ * PC_EINVAL on NULL pointers, lambda <= 0, a range with lo > hi or non-finite. */
+int pc_nn_init_nw_layer(size_t n_hid, size_t n_in, double lambda, const double *in_lo,
+                        const double *in_hi, size_t stride, double *W, size_t ldw,
+                        double *b, pc_rng *rng);
+
+/* Context for pc_nn_lm_fn: a feed-forward net trained on fixed rows (BP, or NARX
+ * in series-parallel form). */
+typedef struct {
+    const pc_nn *net; /* the network shape */
+    const double *X;  /* n x n_in regressor rows */
+    const double *d;  /* n targets */
+    size_t n;         /* number of rows */
+    double *hid;      /* scratch of n_hid doubles */
+} pc_nn_lm_ctx;
+
+/* pc_lm_fn-compatible callback (ctx is a pc_nn_lm_ctx *): residuals r = y - d and,
+ * if J is not NULL, the n x P Jacobian. */
+int pc_nn_lm_fn(void *ctx, const double *w, double *r, double *J);
 
 #endif
