@@ -121,15 +121,51 @@ double pc_sim_contact_force(double k, double u, const double x[PC_SIM_NSTATE])
     return k * (x[0] + u);
 }
 
+/* k(t) from f1 = cos(2 pi v t / L) and f2 = cos(2 pi v t / L1) alone: the
+ * half-angle identities f3^2 = (1 + f1)/2 and f4^2 = (1 + f2)/2 are exact, so
+ * this is eq. (1) with two cosines instead of four. */
+static double stiffness_f1f2(const pc_sim_params *p, double f1, double f2)
+{
+    return p->k0 * (1.0 + p->a1 * f1 + p->a2 * f2 + p->a3 * f1 * f1 +
+                    p->a4 * 0.5 * (1.0 + f1) + p->a5 * 0.5 * (1.0 + f2));
+}
+
+/* Coefficients of eqs. (2)-(4) with the masses inverted once, for the inner
+ * loop of pc_sim_run (divisions there cost more than the rest of a step). */
+typedef struct {
+    double k1, k2, c1, c2, c3, F, im1, im2, im3;
+} coeffs;
+
+/* Accelerations of eqs. (2)-(4) at displacements (Z1,Z2,Z3), velocities
+ * (V1,V2,V3) and stiffness K, into (A1,A2,A3); q and u from the caller. */
+#define ACC(K, Z1, Z2, Z3, V1, V2, V3, A1, A2, A3)                        \
+    do {                                                                \
+        double s12_ = q.k1 * ((Z1) - (Z2)) + q.c1 * ((V1) - (V2));      \
+        double s23_ = q.k2 * ((Z2) - (Z3)) + q.c2 * ((V2) - (V3));      \
+        (A1) = -(s12_ + (K) * ((Z1) + u)) * q.im1;                      \
+        (A2) = (s12_ - s23_) * q.im2;                                   \
+        (A3) = (s23_ - q.c3 * (V3) + q.F) * q.im3;                      \
+    } while (0)
+
 int pc_sim_run(const pc_sim_params *p, const double *u_m, size_t n,
                double rate_hz, unsigned substeps, double *fc, double *states)
 {
     if (n == 0 || substeps == 0 || !(rate_hz > 0) || !isfinite(rate_hz))
         return PC_EINVAL;
     if (pc_sim_params_check(p, NULL) != PC_OK) return PC_EINVAL;
-    const double h = 1.0 / (rate_hz * substeps);
-    double x[PC_SIM_NSTATE], k1v[PC_SIM_NSTATE], k2v[PC_SIM_NSTATE],
-        k3v[PC_SIM_NSTATE], k4v[PC_SIM_NSTATE], tmp[PC_SIM_NSTATE];
+    const double h = 1.0 / (rate_hz * substeps), h6 = h / 6.0, hh = 0.5 * h;
+    const double v = p->v_kmh / 3.6;
+    const double wA = 2.0 * PI * v / p->L, wB = 2.0 * PI * v / p->L1;
+    /* The stiffness is needed every half step.  Its two cosines advance by a
+     * fixed rotation per half step, re-seeded from cos/sin at every sample so
+     * the rounding of the recurrence (~1e-16 per step) never accumulates past
+     * 2 * substeps steps; this removes the cosine calls that otherwise
+     * dominate the run time. */
+    const double cdA = cos(0.5 * h * wA), sdA = sin(0.5 * h * wA);
+    const double cdB = cos(0.5 * h * wB), sdB = sin(0.5 * h * wB);
+    const coeffs q = {p->k1, p->k2, p->c1, p->c2, p->c3, p->F,
+                      1.0 / p->m1, 1.0 / p->m2, 1.0 / p->m3};
+    double x[PC_SIM_NSTATE];
     pc_sim_equilibrium(p, pc_sim_stiffness(p, 0.0), u_m[0], x);
     for (size_t i = 0; i < n; i++) {
         double ti = (double)i / rate_hz;
@@ -140,22 +176,37 @@ int pc_sim_run(const pc_sim_params *p, const double *u_m, size_t n,
         if (states)
             for (int j = 0; j < PC_SIM_NSTATE; j++) states[i * PC_SIM_NSTATE + j] = x[j];
         if (i + 1 == n) break;
+        double cA = cos(wA * ti), sA = sin(wA * ti), cB = cos(wB * ti), sB = sin(wB * ti);
+        double ka = stiffness_f1f2(p, cA, cB);
         for (unsigned s = 0; s < substeps; s++) {
-            /* Step start time from the sample index, not by accumulation, so
-             * rounding does not drift over long runs. */
-            double t = ti + (double)s * h;
-            double ka = pc_sim_stiffness(p, t);
-            double kb = pc_sim_stiffness(p, t + 0.5 * h);
-            double kc = pc_sim_stiffness(p, t + h);
-            pc_sim_deriv(p, ka, u, x, k1v);
-            for (int j = 0; j < PC_SIM_NSTATE; j++) tmp[j] = x[j] + 0.5 * h * k1v[j];
-            pc_sim_deriv(p, kb, u, tmp, k2v);
-            for (int j = 0; j < PC_SIM_NSTATE; j++) tmp[j] = x[j] + 0.5 * h * k2v[j];
-            pc_sim_deriv(p, kb, u, tmp, k3v);
-            for (int j = 0; j < PC_SIM_NSTATE; j++) tmp[j] = x[j] + h * k3v[j];
-            pc_sim_deriv(p, kc, u, tmp, k4v);
-            for (int j = 0; j < PC_SIM_NSTATE; j++)
-                x[j] += h / 6.0 * (k1v[j] + 2.0 * k2v[j] + 2.0 * k3v[j] + k4v[j]);
+            double t;
+            t = cA * cdA - sA * sdA, sA = sA * cdA + cA * sdA, cA = t;
+            t = cB * cdB - sB * sdB, sB = sB * cdB + cB * sdB, cB = t;
+            double kb = stiffness_f1f2(p, cA, cB);
+            t = cA * cdA - sA * sdA, sA = sA * cdA + cA * sdA, cA = t;
+            t = cB * cdB - sB * sdB, sB = sB * cdB + cB * sdB, cB = t;
+            double kc = stiffness_f1f2(p, cA, cB);
+            /* One RK4 step written out on scalars so that the state stays in
+             * registers; stage j evaluates eqs. (2)-(4) at (z_j, v_j). */
+            double z1 = x[0], z2 = x[1], z3 = x[2], v1 = x[3], v2 = x[4], v3 = x[5];
+            double a1, a2, a3, b1, b2, b3, c1, c2, c3, d1, d2, d3;
+            ACC(ka, z1, z2, z3, v1, v2, v3, a1, a2, a3);
+            double y1 = z1 + hh * v1, y2 = z2 + hh * v2, y3 = z3 + hh * v3;
+            double w1 = v1 + hh * a1, w2 = v2 + hh * a2, w3 = v3 + hh * a3;
+            ACC(kb, y1, y2, y3, w1, w2, w3, b1, b2, b3);
+            double p1 = z1 + hh * w1, p2 = z2 + hh * w2, p3 = z3 + hh * w3;
+            double r1 = v1 + hh * b1, r2 = v2 + hh * b2, r3 = v3 + hh * b3;
+            ACC(kb, p1, p2, p3, r1, r2, r3, c1, c2, c3);
+            double g1 = z1 + h * r1, g2 = z2 + h * r2, g3 = z3 + h * r3;
+            double s1 = v1 + h * c1, s2 = v2 + h * c2, s3 = v3 + h * c3;
+            ACC(kc, g1, g2, g3, s1, s2, s3, d1, d2, d3);
+            x[0] = z1 + h6 * (v1 + 2.0 * w1 + 2.0 * r1 + s1);
+            x[1] = z2 + h6 * (v2 + 2.0 * w2 + 2.0 * r2 + s2);
+            x[2] = z3 + h6 * (v3 + 2.0 * w3 + 2.0 * r3 + s3);
+            x[3] = v1 + h6 * (a1 + 2.0 * b1 + 2.0 * c1 + d1);
+            x[4] = v2 + h6 * (a2 + 2.0 * b2 + 2.0 * c2 + d2);
+            x[5] = v3 + h6 * (a3 + 2.0 * b3 + 2.0 * c3 + d3);
+            ka = kc;
         }
     }
     return PC_OK;
