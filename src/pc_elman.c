@@ -59,14 +59,13 @@ double pc_elman_step(const pc_elman *net, const double *w, double u,
                      const double *h_prev, double *h)
 {
     const size_t nh = net->n_hid;
-    const double half_l = 0.5 * net->lambda;
     const double *w_in = w, *Wc = w + nh, *b = Wc + nh * nh, *w_out = b + nh;
     double y = w_out[nh];
     for (size_t j = 0; j < nh; j++) {
         const double *row = Wc + j * nh;
         double a = w_in[j] * u + b[j];
         for (size_t l = 0; l < nh; l++) a += row[l] * h_prev[l];
-        h[j] = tanh(half_l * a); /* = 2/(1+exp(-lambda a)) - 1 */
+        h[j] = 2.0 / (1.0 + exp(-net->lambda * a)) - 1.0; /* eq. (5), as pc_nn_act */
         y += w_out[j] * h[j];
     }
     return y;

@@ -21,7 +21,14 @@ size_t pc_nn_off_b1(const pc_nn *net) { return net->n_hid * net->n_in; }
 size_t pc_nn_off_w2(const pc_nn *net) { return net->n_hid * net->n_in + net->n_hid; }
 size_t pc_nn_off_b2(const pc_nn *net) { return net->n_hid * net->n_in + 2 * net->n_hid; }
 
-double pc_nn_act(double lambda, double x) { return tanh(0.5 * lambda * x); }
+/* Eq. (5) as printed; at lambda = 2 it is tanh up to rounding (one exp is
+ * cheaper than glibc's tanh, which the training loop notices). */
+static inline double act(double lambda, double x)
+{
+    return 2.0 / (1.0 + exp(-lambda * x)) - 1.0;
+}
+
+double pc_nn_act(double lambda, double x) { return act(lambda, x); }
 
 /* Dot product with four independent partial sums: breaks the add-latency chain
  * so the loop runs at throughput without -ffast-math; the summation order is
@@ -43,11 +50,11 @@ static double dot4(const double *a, const double *b, size_t n)
 double pc_nn_forward(const pc_nn *net, const double *w, const double *x, double *hid)
 {
     const size_t ni = net->n_in, nh = net->n_hid;
-    const double half_l = 0.5 * net->lambda;
+    const double lambda = net->lambda;
     const double *b1 = w + nh * ni, *w2 = b1 + nh;
     double y = w2[nh];
     for (size_t j = 0; j < nh; j++) {
-        double h = tanh(half_l * (dot4(w + j * ni, x, ni) + b1[j]));
+        double h = act(lambda, dot4(w + j * ni, x, ni) + b1[j]);
         if (hid) hid[j] = h;
         y += w2[j] * h;
     }

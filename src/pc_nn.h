@@ -40,8 +40,9 @@ size_t pc_nn_off_b1(const pc_nn *net);
 size_t pc_nn_off_w2(const pc_nn *net);
 size_t pc_nn_off_b2(const pc_nn *net);
 
-/* The activation f(x) = 2/(1+exp(-lambda x)) - 1, evaluated as the identical
- * tanh(lambda x / 2), which is exact for lambda = 2 and avoids cancellation near 0. */
+/* The activation f(x) = 2/(1+exp(-lambda x)) - 1 of eq. (5), evaluated as
+ * printed (= tanh(lambda x/2); at lambda = 2 equal to tanh within ~1e-16
+ * absolute, the rounding of the expression).  Every module uses this expression. */
 double pc_nn_act(double lambda, double x);
 
 /* Output for one input row x[n_in]; if `hid` is not NULL it receives the n_hid

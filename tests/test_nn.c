@@ -174,6 +174,51 @@ static void test_sgd_hand(void)
     pc_sgdreg_workspace_free(ws);
 }
 
+/* ---- several samples and epochs against eqs. (9)-(12) written as plain loops
+ * (the library fuses the next sample's forward pass into the update sweep) ---- */
+static void test_sgd_reference(void)
+{
+    enum { NI = 3, NH = 2, N = 5, EP = 3 };
+    pc_nn net;
+    pc_nn_init(&net, NI, NH, 2.0);
+    double w[16], v[16], X[N * NI], d[N];
+    pc_rng rng;
+    pc_rng_seed(&rng, 6021);
+    pc_nn_init_uniform(&net, w, 0.9, &rng);
+    memcpy(v, w, sizeof w);
+    for (int k = 0; k < N * NI; k++) X[k] = pc_rng_uniform(&rng);
+    for (int k = 0; k < N; k++) d[k] = pc_rng_uniform(&rng);
+    const double gamma = 0.2, eta = 0.3, Nw = NH * NI + NH;
+    for (int ep = 0; ep < EP; ep++)
+        for (int k = 0; k < N; k++) {
+            const double *x = X + k * NI;
+            double h[NH], y = v[NH * NI + 2 * NH];
+            for (int j = 0; j < NH; j++) {
+                double a = v[NH * NI + j];
+                for (int i = 0; i < NI; i++) a += v[j * NI + i] * x[i];
+                h[j] = tanh(a);
+                y += v[NH * NI + NH + j] * h[j];
+            }
+            double e = d[k] - y, old[16];
+            memcpy(old, v, sizeof old);
+            for (int j = 0; j < NH; j++) {
+                double wjk = old[NH * NI + NH + j];
+                for (int i = 0; i < NI; i++)
+                    v[j * NI + i] -= eta * (-(1 - gamma) * e * wjk * (1 - h[j] * h[j]) * x[i] +
+                                            2 * gamma / Nw * old[j * NI + i]);
+                v[NH * NI + j] -= eta * (-(1 - gamma) * e * wjk * (1 - h[j] * h[j]));
+                v[NH * NI + NH + j] -= eta * (-(1 - gamma) * e * h[j] + 2 * gamma / Nw * wjk);
+            }
+            v[NH * NI + 2 * NH] -= eta * (-(1 - gamma) * e);
+        }
+    pc_sgdreg_param p = {gamma, eta, EP, 0};
+    pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(NH, N);
+    pc_sgdreg_train(&net, w, X, d, N, &p, NULL, ws, NULL);
+    pc_test_abs(max_absdiff(w, v, pc_nn_nparam(&net)), 0.0, 1e-13,
+                "sgd_5_samples_3_epochs_equal_plain_loops");
+    pc_sgdreg_workspace_free(ws);
+}
+
 /* ---- SGD sanity, determinism and error paths ---- */
 static void test_sgd_misc(void)
 {
@@ -257,9 +302,9 @@ static void test_init(void)
     pc_test_ok(pc_nn_init(&net, 3, 3, -2.0) == PC_EINVAL, "nn_err_negative_lambda");
     volatile double xa = 0.731; /* volatile: compare with libm's tanh, not the
                                    compiler's correctly rounded constant fold */
-    pc_test_abs(pc_nn_act(2.0, xa), tanh(xa), 0.0, "act_lambda2_is_tanh");
-    pc_test_abs(pc_nn_act(1.3, 0.731), 2.0 / (1.0 + exp(-1.3 * 0.731)) - 1.0, 1e-15,
-                "act_matches_eq5");
+    /* eq. (5) at lambda = 2 is tanh; the expression rounds differently by ~ulps */
+    pc_test_abs(pc_nn_act(2.0, xa), tanh(xa), 4e-16, "act_lambda2_is_tanh");
+    pc_test_abs(pc_nn_act(1.3, xa), tanh(0.5 * 1.3 * xa), 4e-16, "act_matches_tanh_half_lambda");
 }
 
 /* ---- LM ---- */
@@ -465,6 +510,7 @@ int main(void)
     test_ff_fd(1.7);
     test_narx_fd();
     test_sgd_hand();
+    test_sgd_reference();
     test_sgd_misc();
     test_init();
     test_lm();
