@@ -263,3 +263,37 @@ int pc_io_macrof(FILE *fp, const char *name, const char *fmt, ...)
     va_end(ap);
     return pc_io_macro(fp, name, buf);
 }
+
+int pc_io_kv_get(const char *path, const char *key, double *val, char *err,
+                 size_t errlen)
+{
+    FILE *fp = fopen(path, "r");
+    if (!fp) {
+        seterr(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        return PC_EIO;
+    }
+    char *line = NULL;
+    size_t cap = 0, lineno = 0, klen = strlen(key);
+    int rc = PC_EINVAL;
+    while (getline(&line, &cap, fp) != -1) {
+        lineno++;
+        char *s = line, *hash = strchr(line, '#');
+        if (hash) *hash = '\0';
+        while (isspace((unsigned char)*s)) s++;
+        if (strncmp(s, key, klen) != 0) continue;
+        char *e = s + klen;
+        while (*e == ' ' || *e == '\t') e++;
+        if (*e != '=') continue;
+        if (pc_parse_double(e + 1, val) != PC_OK) {
+            seterr(err, errlen, "%s: line %zu: value of '%s' is not a number", path, lineno, key);
+            rc = PC_EPARSE;
+        } else {
+            rc = PC_OK;
+        }
+        break;
+    }
+    if (rc == PC_EINVAL) seterr(err, errlen, "%s: no key '%s'", path, key);
+    free(line);
+    fclose(fp);
+    return rc;
+}

@@ -72,4 +72,10 @@ int pc_io_macro(FILE *fp, const char *name, const char *value);
 int pc_io_macrof(FILE *fp, const char *name, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
+/* Look up `key` in a file of "key = number" lines ('#' starts a comment) and
+ * store its value in *val.  Returns 0, PC_EIO (cannot open), PC_EPARSE (the
+ * value is not a number) or PC_EINVAL (key absent), with one line in err. */
+int pc_io_kv_get(const char *path, const char *key, double *val, char *err,
+                 size_t errlen);
+
 #endif

@@ -1,0 +1,102 @@
+/* fig06-elman-training -- the Elman-LM baseline of the paper's section 4.2: an
+ * Elman network (input u(t), 20 tansig hidden nodes whose previous state is the
+ * context, linear output) trained by Levenberg-Marquardt (trainlm semantics) for
+ * 300 epochs on the training block, with the Jacobian either in MATLAB
+ * elmannet's static approximation ("static", the faithful reading) or exact
+ * through time ("exact").  Writes the training curve (Figure 6), the outputs
+ * (Figures 8 and 10) and the Table 1 metrics.
+ * usage: fig06-elman-training SEED RECORD static|exact OUTPREFIX */
+#include "pc_elman.h"
+#include "pc_fit.h"
+#include "pc_lm.h"
+#include "pc_protocol.h"
+#include "pc_rng.h"
+#include "tools/pc_cli.h"
+#include <string.h>
+
+enum { N_HID = 20, EPOCHS = 300 };
+/* Sub-stream of the seed for the weight initialisation: the same for both
+ * Jacobians, so the two variants start from identical weights. */
+enum { STREAM_ELMAN_INIT = 4 };
+
+int main(int argc, char **argv)
+{
+    pc_cli_prog = "fig06-elman-training";
+    if (argc != 5) pc_cli_die("usage: fig06-elman-training SEED RECORD static|exact OUTPREFIX");
+    uint64_t seed = pc_cli_u64("SEED", argv[1]);
+    const char *rec = argv[2], *prefix = argv[4];
+    int mode;
+    if (strcmp(argv[3], "static") == 0) mode = PC_ELMAN_JAC_STATIC;
+    else if (strcmp(argv[3], "exact") == 0) mode = PC_ELMAN_JAC_EXACT;
+    else pc_cli_die("JACOBIAN: '%s' is neither 'static' nor 'exact'", argv[3]);
+
+    char err[512];
+    pc_dataset ds;
+    if (pc_dataset_load(rec, "u_mm", "fc_noisy_N", PC_PROTOCOL_NTRAIN, &ds, err, sizeof err))
+        pc_cli_die("%s", err);
+    pc_elman net;
+    pc_elman_init(&net, N_HID, 2.0);
+    const size_t P = pc_elman_nparam(&net), ntr = ds.n_train, nte = ds.n - ds.n_train;
+    double *w = malloc(P * sizeof *w), *out = malloc(ds.n * sizeof *out);
+    double *mse = malloc((EPOCHS + 1) * sizeof *mse), *mu = malloc((EPOCHS + 1) * sizeof *mu);
+    pc_elman_workspace *ews = pc_elman_workspace_alloc(N_HID, ds.n);
+    if (!w || !out || !mse || !mu || !ews) pc_cli_die("out of memory");
+
+    pc_rng rng;
+    pc_rng_seed_stream(&rng, seed, STREAM_ELMAN_INIT);
+    if (pc_elman_init_nw(&net, w, 0.0, 1.0, &rng)) pc_cli_die("initialisation failed");
+    pc_lm_param lp;
+    pc_lm_param_default(&lp);
+    lp.epochs = EPOCHS;
+    pc_lm_record lr;
+    memset(&lr, 0, sizeof lr);
+    lr.mse = mse;
+    lr.mu = mu;
+    int rc = pc_fit_elman_lm(&net, ds.u, ds.y, ntr, mode, &lp, w, &lr);
+    if (rc) pc_cli_die("training failed: %s", pc_strerror(rc));
+
+    /* Outputs over the whole record from h(0) = 0: the testing block continues
+     * from the state the training block ends in, as the network runs on. */
+    pc_elman_forward(&net, w, ds.u, ds.n, NULL, ews, out, NULL);
+    pc_scores s;
+    if (pc_scores_compute(ds.y, out, ntr, nte, &s)) pc_cli_die("metrics failed (constant output?)");
+
+    static const char *const stop[] = {"", "epoch limit", "goal", "min_grad", "mu_max",
+                                       "validation"};
+    char path[1024];
+    pc_out o;
+    const char *what[] = {"curve", "outputs", "metrics"};
+    for (int f = 0; f < 3; f++) {
+        snprintf(path, sizeof path, "%s-%s.tsv", prefix, what[f]);
+        pc_cli_open(&o, path);
+        pc_io_provenance(o.fp, "fig06-elman-training");
+        fprintf(o.fp, "# model: Elman, input u(t), %d hidden (tansig), context h(t-1), "
+                      "linear output; Levenberg-Marquardt (trainlm), %s Jacobian\n",
+                N_HID, argv[3]);
+        fprintf(o.fp, "# record: %s (normalised over all %zu samples; train 1..%zu)\n", rec,
+                ds.n, ds.n_train);
+        fprintf(o.fp, "# seed: %llu (weight stream %d, Nguyen-Widrow)\n",
+                (unsigned long long)seed, STREAM_ELMAN_INIT);
+        fprintf(o.fp, "# lm: mu0 %g, dec %g, inc %g, max %g, min_grad %g, epochs %d; "
+                      "ran %zu, stop: %s\n",
+                lp.mu0, lp.mu_dec, lp.mu_inc, lp.mu_max, lp.min_grad, EPOCHS, lr.n_epochs,
+                stop[lr.stop >= 0 && lr.stop <= 5 ? lr.stop : 0]);
+        if (f == 0) {
+            fprintf(o.fp, "# epoch\ttrain_mse\tmu\n");
+            for (size_t e = 0; e <= lr.n_epochs; e++)
+                fprintf(o.fp, "%zu\t%.10g\t%.3g\n", e, mse[e], mu[e]);
+        } else if (f == 1) {
+            fprintf(o.fp, "# sample\tblock\ttarget\toutput\n");
+            for (size_t k = 0; k < ds.n; k++)
+                fprintf(o.fp, "%zu\t%d\t%.10g\t%.10g\n", k + 1, k >= ntr, ds.y[k], out[k]);
+        } else {
+            fprintf(o.fp, "# evaluation: network run over the whole record from h(0) = 0\n");
+            pc_scores_write(o.fp, &s);
+        }
+        pc_cli_commit(&o, path);
+    }
+    pc_elman_workspace_free(ews);
+    pc_dataset_free(&ds);
+    free(w), free(out), free(mse), free(mu);
+    return 0;
+}

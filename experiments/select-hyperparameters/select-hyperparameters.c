@@ -1,0 +1,161 @@
+/* select-hyperparameters -- chooses what the paper leaves open, looking only at
+ * the training block (samples 1..1300) of the canonical record: the NARX-R
+ * regularisation ratio gamma, learning rate eta and initialisation, and the BP
+ * input window and hidden size.  Each candidate is fitted on the first 80 % of
+ * the training targets and scored on the remaining 20 % (the validation tail),
+ * with the scaling of eq. (13) re-fitted on the training block alone so that
+ * not even the range of the testing block is seen.  The grids are fixed here,
+ * before any result was looked at; ties go to the earlier grid entry.
+ * usage: select-hyperparameters RECORD TABLE.tsv CHOSEN.txt MACROS.tex */
+#include "pc_fit.h"
+#include "pc_metrics.h"
+#include "pc_narx.h"
+#include "pc_protocol.h"
+#include "pc_rng.h"
+#include "tools/pc_cli.h"
+#include <math.h>
+#include <string.h>
+
+enum { FIRST_TARGET = 45, NARX_R = 45, NARX_Q = 45, NARX_HID = 17, NARX_EPOCHS = 500 };
+enum { SELECT_SEED = 1, STREAM_NARX_INIT = 3, STREAM_BP_INIT = 5 };
+#define FIT_FRACTION 0.8
+
+static const double GAMMAS[] = {0.0, 0.1, 0.3};
+static const double ETAS[] = {0.003, 0.01, 0.03};
+static const double INIT_A[] = {0.0, 0.1}; /* 0 = Nguyen-Widrow, a = uniform [-a, a] */
+static const size_t BP_WINDOWS[] = {0, 9, 45};
+static const size_t BP_HIDDEN[] = {5, 10, 20};
+
+#define N_ELEM(a) (sizeof(a) / sizeof((a)[0]))
+
+int main(int argc, char **argv)
+{
+    pc_cli_prog = "select-hyperparameters";
+    if (argc != 5) pc_cli_die("usage: select-hyperparameters RECORD TABLE.tsv CHOSEN.txt MACROS.tex");
+    char err[512];
+    pc_dataset ds;
+    if (pc_dataset_load(argv[1], "u_mm", "fc_noisy_N", PC_PROTOCOL_NTRAIN, &ds, err, sizeof err))
+        pc_cli_die("%s", err);
+    /* From here on only samples 0..n_train-1 are read. */
+    if (pc_dataset_refit(&ds, ds.n_train)) pc_cli_die("training block is constant");
+    const size_t ntr = ds.n_train - FIRST_TARGET;
+    const size_t nfit = (size_t)(FIT_FRACTION * ntr), nval = ntr - nfit;
+    const size_t tval = FIRST_TARGET + nfit;
+
+    pc_out o;
+    pc_cli_open(&o, argv[2]);
+    FILE *fp = o.fp;
+    pc_io_provenance(fp, "select-hyperparameters");
+    fprintf(fp, "# record: %s, training block 1..%zu only, rescaled on it\n", argv[1], ds.n_train);
+    fprintf(fp, "# fit targets: samples %d..%zu; validation targets: %zu..%zu\n",
+            FIRST_TARGET + 1, tval, tval + 1, ds.n_train);
+    fprintf(fp, "# NARX-R: %d epochs of eqs. (9)-(12), one-step-ahead validation RMSE;"
+                " BP: trainlm with early stopping on the same tail, RMSE at the best epoch\n",
+            NARX_EPOCHS);
+    fprintf(fp, "# model\tgamma\teta\tinit_a\twindow\thidden\tfit_rmse\tvalidation_rmse\tchosen\n");
+
+    /* ---- NARX-R ---- */
+    pc_tdl tdl;
+    pc_nn net;
+    pc_tdl_init(&tdl, 0, NARX_R, NARX_Q);
+    pc_nn_init(&net, pc_tdl_ncols(&tdl), NARX_HID, PC_NN_LAMBDA_TANSIG);
+    size_t P = pc_nn_nparam(&net), ncol = pc_tdl_ncols(&tdl);
+    double *w = malloc(P * sizeof *w), *curve = malloc(NARX_EPOCHS * sizeof *curve);
+    double *row = malloc(ncol * sizeof *row), *pred = malloc(nval * sizeof *pred);
+    if (!w || !curve || !row || !pred) pc_cli_die("out of memory");
+    double best = INFINITY, bg = 0, be = 0, ba = 0;
+    size_t ncfg = N_ELEM(GAMMAS) * N_ELEM(ETAS) * N_ELEM(INIT_A);
+    double *vr = malloc(ncfg * sizeof *vr), *fr = malloc(ncfg * sizeof *fr);
+    size_t c = 0;
+    for (size_t ia = 0; ia < N_ELEM(INIT_A); ia++)
+        for (size_t ig = 0; ig < N_ELEM(GAMMAS); ig++)
+            for (size_t ie = 0; ie < N_ELEM(ETAS); ie++, c++) {
+                pc_rng rng;
+                pc_rng_seed_stream(&rng, SELECT_SEED, STREAM_NARX_INIT);
+                if (INIT_A[ia] > 0) pc_nn_init_uniform(&net, w, INIT_A[ia], &rng);
+                else pc_nn_init_nw(&net, w, 0.0, 1.0, &rng);
+                pc_sgdreg_param sp;
+                pc_sgdreg_param_default(&sp);
+                sp.gamma = GAMMAS[ig], sp.eta = ETAS[ie], sp.epochs = NARX_EPOCHS;
+                int rc = pc_fit_narx_sgdreg(&net, &tdl, ds.u, ds.y, ds.n_train, FIRST_TARGET,
+                                            nfit, &sp, w, curve);
+                double v = INFINITY;
+                if (rc == PC_OK) {
+                    pc_narx_predict(&net, w, &tdl, ds.u, ds.y, ds.n_train, tval, nval, row, pred);
+                    pc_metrics_rmse(ds.y + tval, pred, nval, &v);
+                }
+                vr[c] = isfinite(v) ? v : INFINITY; /* a diverged run is never chosen */
+                fr[c] = rc == PC_OK ? curve[NARX_EPOCHS - 1] : NAN;
+                if (vr[c] < best) best = vr[c], bg = GAMMAS[ig], be = ETAS[ie], ba = INIT_A[ia];
+            }
+    c = 0;
+    for (size_t ia = 0; ia < N_ELEM(INIT_A); ia++)
+        for (size_t ig = 0; ig < N_ELEM(GAMMAS); ig++)
+            for (size_t ie = 0; ie < N_ELEM(ETAS); ie++, c++)
+                fprintf(fp, "NARX-R\t%g\t%g\t%g\t%d\t%d\t%.6f\t%.6f\t%d\n", GAMMAS[ig], ETAS[ie],
+                        INIT_A[ia], NARX_R, NARX_HID, fr[c], vr[c],
+                        GAMMAS[ig] == bg && ETAS[ie] == be && INIT_A[ia] == ba);
+    double narx_best = best;
+
+    /* ---- BP ---- */
+    best = INFINITY;
+    size_t bw = 0, bh = 0;
+    for (size_t iw = 0; iw < N_ELEM(BP_WINDOWS); iw++)
+        for (size_t ih = 0; ih < N_ELEM(BP_HIDDEN); ih++) {
+            pc_tdl bt;
+            pc_nn bn;
+            pc_tdl_init(&bt, 0, BP_WINDOWS[iw], 0);
+            pc_nn_init(&bn, pc_tdl_ncols(&bt), BP_HIDDEN[ih], PC_NN_LAMBDA_TANSIG);
+            size_t bp = pc_nn_nparam(&bn);
+            double *bw_ = malloc(bp * sizeof *bw_), *vm = malloc(1001 * sizeof *vm),
+                   *fm = malloc(1001 * sizeof *fm);
+            if (!bw_ || !vm || !fm) pc_cli_die("out of memory");
+            pc_rng rng;
+            pc_rng_seed_stream(&rng, SELECT_SEED, STREAM_BP_INIT);
+            pc_nn_init_nw(&bn, bw_, 0.0, 1.0, &rng);
+            pc_lm_param lp;
+            pc_lm_param_default(&lp);
+            pc_lm_record lr;
+            memset(&lr, 0, sizeof lr);
+            lr.val_mse = vm;
+            lr.mse = fm;
+            int rc = pc_fit_ff_lm(&bn, &bt, ds.u, ds.y, ds.n_train, FIRST_TARGET, nfit, nval,
+                                  &lp, bw_, &lr);
+            double v = rc == PC_OK ? sqrt(vm[lr.best_epoch]) : INFINITY;
+            if (!isfinite(v)) v = INFINITY;
+            fprintf(fp, "BP\tNA\tNA\tNA\t%zu\t%zu\t%.6f\t%.6f\t", BP_WINDOWS[iw], BP_HIDDEN[ih],
+                    rc == PC_OK ? sqrt(fm[lr.best_epoch]) : NAN, v);
+            if (v < best) best = v, bw = BP_WINDOWS[iw], bh = BP_HIDDEN[ih];
+            fprintf(fp, "%s\n", "-"); /* marked below, once the best is known */
+            free(bw_), free(vm), free(fm);
+        }
+    fprintf(fp, "# chosen: NARX-R gamma %g eta %g init_a %g (validation RMSE %.6f); "
+                "BP window %zu hidden %zu (validation RMSE %.6f)\n",
+            bg, be, ba, narx_best, bw, bh, best);
+    pc_cli_commit(&o, argv[2]);
+
+    pc_cli_open(&o, argv[3]);
+    fprintf(o.fp, "# chosen by select-hyperparameters on the training block of %s\n", argv[1]);
+    fprintf(o.fp, "narx_gamma = %.17g\nnarx_eta = %.17g\nnarx_init_a = %.17g\n", bg, be, ba);
+    fprintf(o.fp, "bp_window = %zu\nbp_hidden = %zu\n", bw, bh);
+    pc_cli_commit(&o, argv[3]);
+
+    pc_cli_open(&o, argv[4]);
+    fprintf(o.fp, "%% generated by experiments/select-hyperparameters\n");
+    pc_io_macrof(o.fp, "SelNarxGamma", "%g", bg);
+    pc_io_macrof(o.fp, "SelNarxEta", "%g", be);
+    pc_io_macro(o.fp, "SelNarxInit", ba > 0 ? "uniform" : "Nguyen--Widrow");
+    pc_io_macrof(o.fp, "SelNarxInitA", "%g", ba);
+    pc_io_macrof(o.fp, "SelNarxValRmse", "%.4f", narx_best);
+    pc_io_macrof(o.fp, "SelBpWindow", "%zu", bw);
+    pc_io_macrof(o.fp, "SelBpHidden", "%zu", bh);
+    pc_io_macrof(o.fp, "SelBpValRmse", "%.4f", best);
+    pc_io_macrof(o.fp, "SelNarxConfigs", "%zu", ncfg);
+    pc_io_macrof(o.fp, "SelBpConfigs", "%zu", N_ELEM(BP_WINDOWS) * N_ELEM(BP_HIDDEN));
+    pc_io_macrof(o.fp, "SelFitTargets", "%zu", nfit);
+    pc_io_macrof(o.fp, "SelValTargets", "%zu", nval);
+    pc_cli_commit(&o, argv[4]);
+    pc_dataset_free(&ds);
+    free(w), free(curve), free(row), free(pred), free(vr), free(fr);
+    return 0;
+}

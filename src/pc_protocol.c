@@ -1,0 +1,144 @@
+/* pc_protocol.c -- record loading, normalisation and split of the paper's
+ * section 4.1 and eq. (13), and the metrics files of section 4.2. */
+#include "pc_protocol.h"
+#include "pc_err.h"
+#include "pc_io.h"
+#include "pc_metrics.h"
+#include <stdlib.h>
+#include <string.h>
+
+int pc_dataset_load(const char *path, const char *ucol, const char *ycol,
+                    size_t n_train, pc_dataset *ds, char *err, size_t errlen)
+{
+    memset(ds, 0, sizeof *ds);
+    pc_table t;
+    int rc = pc_table_read(path, &t, err, errlen);
+    if (rc != PC_OK) return rc;
+    int cu = pc_table_column(&t, ucol), cy = pc_table_column(&t, ycol);
+    if (cu < 0 || cy < 0) {
+        snprintf(err, errlen, "%s: no column named '%s'", path, cu < 0 ? ucol : ycol);
+        pc_table_free(&t);
+        return PC_EINVAL;
+    }
+    if (n_train == 0 || n_train >= t.nrow) {
+        snprintf(err, errlen, "%s: %zu samples cannot be split after sample %zu", path,
+                 t.nrow, n_train);
+        pc_table_free(&t);
+        return PC_ESHORT;
+    }
+    ds->n = t.nrow;
+    ds->n_train = n_train;
+    ds->u = malloc(t.nrow * sizeof *ds->u);
+    ds->y = malloc(t.nrow * sizeof *ds->y);
+    if (!ds->u || !ds->y) {
+        pc_table_free(&t);
+        pc_dataset_free(ds);
+        snprintf(err, errlen, "%s: out of memory", path);
+        return PC_ENOMEM;
+    }
+    for (size_t i = 0; i < t.nrow; i++) {
+        ds->u[i] = t.data[i * t.ncol + cu];
+        ds->y[i] = t.data[i * t.ncol + cy];
+    }
+    pc_table_free(&t);
+    if (pc_minmax_fit(ds->u, ds->n, &ds->su) != PC_OK ||
+        pc_minmax_fit(ds->y, ds->n, &ds->sy) != PC_OK) {
+        snprintf(err, errlen, "%s: column '%s' or '%s' is constant or not finite", path,
+                 ucol, ycol);
+        pc_dataset_free(ds);
+        return PC_ENUMERIC;
+    }
+    pc_minmax_apply(&ds->su, ds->u, ds->n, ds->u);
+    pc_minmax_apply(&ds->sy, ds->y, ds->n, ds->y);
+    return PC_OK;
+}
+
+int pc_dataset_refit(pc_dataset *ds, size_t n_fit)
+{
+    if (n_fit < 2 || n_fit > ds->n) return PC_EINVAL;
+    pc_minmax nu, ny;
+    pc_minmax_invert(&ds->su, ds->u, ds->n, ds->u);
+    pc_minmax_invert(&ds->sy, ds->y, ds->n, ds->y);
+    int rc = pc_minmax_fit(ds->u, n_fit, &nu);
+    if (rc == PC_OK) rc = pc_minmax_fit(ds->y, n_fit, &ny);
+    if (rc != PC_OK) { /* restore the old scaling */
+        nu = ds->su;
+        ny = ds->sy;
+    }
+    ds->su = nu;
+    ds->sy = ny;
+    pc_minmax_apply(&ds->su, ds->u, ds->n, ds->u);
+    pc_minmax_apply(&ds->sy, ds->y, ds->n, ds->y);
+    return rc;
+}
+
+void pc_dataset_free(pc_dataset *ds)
+{
+    free(ds->u);
+    free(ds->y);
+    memset(ds, 0, sizeof *ds);
+}
+
+int pc_scores_compute(const double *t, const double *out, size_t n_tr, size_t n_te,
+                      pc_scores *s)
+{
+    int rc;
+    s->n_train = n_tr;
+    s->n_test = n_te;
+    if ((rc = pc_metrics_rmse(t, out, n_tr, &s->train_rmse)) ||
+        (rc = pc_metrics_r(t, out, n_tr, &s->train_r)) ||
+        (rc = pc_metrics_linfit(t, out, n_tr, &s->train_a, &s->train_b)) ||
+        (rc = pc_metrics_rmse(t + n_tr, out + n_tr, n_te, &s->test_rmse)) ||
+        (rc = pc_metrics_r(t + n_tr, out + n_tr, n_te, &s->test_r)) ||
+        (rc = pc_metrics_linfit(t + n_tr, out + n_tr, n_te, &s->test_a, &s->test_b)))
+        return rc;
+    return PC_OK;
+}
+
+static const char *const NAMES[] = {"train_rmse", "test_rmse", "train_r", "test_r",
+                                    "train_a",    "train_b",   "test_a",  "test_b"};
+
+static double *field(pc_scores *s, int i)
+{
+    double *f[] = {&s->train_rmse, &s->test_rmse, &s->train_r, &s->test_r,
+                   &s->train_a,    &s->train_b,   &s->test_a,  &s->test_b};
+    return f[i];
+}
+
+void pc_scores_write(FILE *fp, const pc_scores *s)
+{
+    pc_scores c = *s;
+    fprintf(fp, "# n_train_targets = %zu\n# n_test_targets = %zu\n# metric\tvalue\n",
+            s->n_train, s->n_test);
+    for (int i = 0; i < 8; i++) fprintf(fp, "%s\t%.10g\n", NAMES[i], *field(&c, i));
+}
+
+int pc_scores_read(const char *path, pc_scores *s, char *err, size_t errlen)
+{
+    /* The file mixes a name column with numbers, so read it by hand. */
+    FILE *fp = fopen(path, "r");
+    if (!fp) {
+        snprintf(err, errlen, "%s: cannot open", path);
+        return PC_EIO;
+    }
+    memset(s, 0, sizeof *s);
+    int seen = 0;
+    char name[64], line[256];
+    double v;
+    while (fgets(line, sizeof line, fp)) {
+        if (line[0] == '#' || line[0] == '\n') continue;
+        if (sscanf(line, "%63s %lf", name, &v) != 2) {
+            snprintf(err, errlen, "%s: malformed line '%.40s'", path, line);
+            fclose(fp);
+            return PC_EPARSE;
+        }
+        for (int i = 0; i < 8; i++)
+            if (strcmp(name, NAMES[i]) == 0) *field(s, i) = v, seen |= 1 << i;
+    }
+    fclose(fp);
+    if (seen != 0xff) {
+        snprintf(err, errlen, "%s: a metric is missing", path);
+        return PC_EINVAL;
+    }
+    return PC_OK;
+}
