@@ -132,7 +132,11 @@ endef
 
 FIGURES :=
 MACROS  :=
-RESULTS :=
+TABLES  :=
+# Files that several experiments share, named here because rule prerequisites
+# are expanded when read and the rules.mk files are read in name order.
+FIG04_REC  := results/fig04-simulated-data.tsv
+SEL_CHOSEN := results/select-hyperparameters-chosen.txt
 include $(wildcard experiments/*/rules.mk)
 $(foreach e,$(EXPS),$(if $(wildcard experiments/$(e)/$(e).gp),$(eval $(call exp_fig,$(e)))$(eval FIGURES += figures/$(e).tex)))
 
@@ -164,7 +168,7 @@ results/macros/all.tex: $(MACROS)
 	$(Q)mkdir -p $(@D)
 	$(Q)for f in $(sort $(notdir $(MACROS))); do echo "\\input{../results/macros/$$f}"; done > $@.tmp && mv $@.tmp $@
 
-paper/report.pdf: $(PAPER_SRC) $(FIGURES) $(MACROS) results/macros/all.tex | $(B)/deps-paper.ok
+paper/report.pdf: $(PAPER_SRC) $(FIGURES) $(MACROS) $(TABLES) results/macros/all.tex | $(B)/deps-paper.ok
 	$(call msg,TEX,$@)
 	$(Q)mkdir -p $(B)/paper
 	$(Q)cd paper && latexmk -pdf -halt-on-error -interaction=nonstopmode -outdir=../$(B)/paper report.tex > ../$(B)/paper/latexmk.log 2>&1 || { tail -n 40 ../$(B)/paper/latexmk.log; grep -A3 '^!' ../$(B)/paper/report.log | head -20; exit 1; }

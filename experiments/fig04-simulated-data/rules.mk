@@ -1,7 +1,6 @@
 # Figure 4: the canonical simulated record (20 s at 100 Hz, seed
 # CANONICAL_SEED) that every later experiment reads, its summary, its plot.
 FIG04 := fig04-simulated-data
-FIG04_REC := results/$(FIG04).tsv
 
 $(FIG04_REC): $(PCSIM) experiments/$(FIG04)/rules.mk | results
 	$(call msg,RUN,pcsim --seed $(CANONICAL_SEED) -> $@)
@@ -16,3 +15,11 @@ $(FIG04)_DATA := $(FIG04_REC)
 MACROS += results/macros/$(FIG04).tex
 fig04: figures/$(FIG04).pdf results/macros/$(FIG04).tex
 .PHONY: fig04
+
+# One record per seed of the spread (seed CANONICAL_SEED gives the same bytes
+# as the canonical record; tests/test_results.sh checks it).
+results/records/seed-%.tsv: $(PCSIM) experiments/$(FIG04)/rules.mk
+	$(call msg,RUN,pcsim --seed $*)
+	$(Q)mkdir -p $(@D)
+	$(Q)$(PCSIM) --seed $* -o $@
+RECORDS := $(SEEDS:%=results/records/seed-%.tsv)

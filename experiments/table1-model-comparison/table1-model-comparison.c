@@ -1,0 +1,243 @@
+/* table1-model-comparison -- Table 1 of the paper: RMSE (eq. 14) and R (eq. 15)
+ * on the training and testing blocks for BP, Elman-LM and NARX-R, as the single
+ * canonical run and as the spread over independent seeds, against the paper's
+ * values and the per-entry tolerances of paper-table1.tsv; plus extra rows
+ * (Elman-LM with the exact Jacobian, NARX-R in free run).  Writes the table,
+ * the report's macros and the report's table rows.
+ * usage: table1-model-comparison PAPER.tsv OUT.tsv MACROS.tex ROWS.tex CANON SEEDS
+ *          MODEL=TEMPLATE...
+ *   SEEDS: comma-separated list; TEMPLATE: metrics path with '@' for the seed. */
+#include "pc_protocol.h"
+#include "tools/pc_cli.h"
+#include <ctype.h>
+#include <math.h>
+#include <string.h>
+
+#define MAX_MODELS 8
+#define MAX_SEEDS 1000
+#define MAX_ENTRIES 64
+
+static const char *const METRICS[] = {"train_rmse", "test_rmse", "train_r", "test_r"};
+static const char *const METRIC_TEX[] = {"Training RMSE", "Testing RMSE", "Training $R$",
+                                         "Testing $R$"};
+
+typedef struct {
+    char model[32], metric[32], expected[8], reason[512];
+    double paper, tol;
+} entry;
+
+static entry E[MAX_ENTRIES];
+static size_t nE;
+
+static void read_paper(const char *path)
+{
+    FILE *fp = fopen(path, "r");
+    if (!fp) pc_cli_die("%s: cannot open", path);
+    char line[1024];
+    size_t lineno = 0;
+    while (fgets(line, sizeof line, fp)) {
+        lineno++;
+        if (line[0] == '#' || line[0] == '\n') continue;
+        if (nE == MAX_ENTRIES) pc_cli_die("%s: more than %d entries", path, MAX_ENTRIES);
+        entry *e = &E[nE];
+        char paper[32], tol[32];
+        line[strcspn(line, "\n")] = '\0';
+        char *f[6];
+        int nf = 0;
+        for (char *s = line; nf < 6;) {
+            f[nf++] = s;
+            char *t = strchr(s, '\t');
+            if (!t) break;
+            *t = '\0';
+            s = t + 1;
+        }
+        if (nf != 6) pc_cli_die("%s: line %zu: expected 6 tab-separated fields", path, lineno);
+        snprintf(e->model, sizeof e->model, "%s", f[0]);
+        snprintf(e->metric, sizeof e->metric, "%s", f[1]);
+        snprintf(paper, sizeof paper, "%s", f[2]);
+        snprintf(tol, sizeof tol, "%s", f[3]);
+        snprintf(e->expected, sizeof e->expected, "%s", f[4]);
+        snprintf(e->reason, sizeof e->reason, "%s", f[5]);
+        e->paper = strcmp(paper, "NA") ? pc_cli_double("paper value", paper) : NAN;
+        e->tol = strcmp(tol, "NA") ? pc_cli_double("tolerance", tol) : NAN;
+        if (strcmp(e->expected, "yes") && strcmp(e->expected, "no"))
+            pc_cli_die("%s: line %zu: expected must be yes or no", path, lineno);
+        nE++;
+    }
+    fclose(fp);
+}
+
+static const entry *find(const char *model, const char *metric)
+{
+    for (size_t i = 0; i < nE; i++)
+        if (!strcmp(E[i].model, model) && !strcmp(E[i].metric, metric)) return &E[i];
+    return NULL;
+}
+
+/* Letters-only macro stem of a model name: "NARX-R-freerun" -> "NarxFreerun". */
+static void stem(const char *model, char *out, size_t n)
+{
+    static const struct { const char *m, *s; } map[] = {
+        {"BP", "Bp"}, {"Elman-LM", "Elman"}, {"NARX-R", "Narx"},
+        {"Elman-LM-exact", "ElmanExact"}, {"NARX-R-freerun", "NarxFreerun"}};
+    for (size_t i = 0; i < sizeof map / sizeof map[0]; i++)
+        if (!strcmp(model, map[i].m)) { snprintf(out, n, "%s", map[i].s); return; }
+    size_t k = 0; /* fallback: letters of the name, first of each word upper-case */
+    int up = 1;
+    for (const char *s = model; *s && k + 1 < n; s++) {
+        if (!isalpha((unsigned char)*s)) { up = 1; continue; }
+        out[k++] = up ? toupper((unsigned char)*s) : tolower((unsigned char)*s);
+        up = 0;
+    }
+    out[k] = '\0';
+}
+
+static const char *const METRIC_STEM[] = {"TrainRmse", "TestRmse", "TrainR", "TestR"};
+
+int main(int argc, char **argv)
+{
+    pc_cli_prog = "table1-model-comparison";
+    if (argc < 8)
+        pc_cli_die("usage: table1-model-comparison PAPER.tsv OUT.tsv MACROS.tex ROWS.tex CANON "
+                   "SEEDS MODEL=TEMPLATE...");
+    read_paper(argv[1]);
+    uint64_t canon = pc_cli_u64("CANON", argv[5]);
+    uint64_t seeds[MAX_SEEDS];
+    size_t ns = 0;
+    char seedbuf[8192];
+    snprintf(seedbuf, sizeof seedbuf, "%s", argv[6]);
+    for (char *t = strtok(seedbuf, ","); t; t = strtok(NULL, ",")) {
+        if (ns == MAX_SEEDS) pc_cli_die("SEEDS: more than %d seeds", MAX_SEEDS);
+        seeds[ns++] = pc_cli_u64("SEEDS", t);
+    }
+    int have_canon = 0;
+    for (size_t i = 0; i < ns; i++) have_canon |= seeds[i] == canon;
+    if (!have_canon) pc_cli_die("SEEDS must contain the canonical seed %llu", (unsigned long long)canon);
+
+    size_t nm = 0;
+    char models[MAX_MODELS][32];
+    double val[MAX_MODELS][4][MAX_SEEDS], single[MAX_MODELS][4];
+    for (int a = 7; a < argc; a++) {
+        char *eq = strchr(argv[a], '=');
+        if (!eq || nm == MAX_MODELS) pc_cli_die("'%s' is not MODEL=TEMPLATE", argv[a]);
+        snprintf(models[nm], sizeof models[nm], "%.*s", (int)(eq - argv[a]), argv[a]);
+        const char *tmpl = eq + 1, *at = strchr(tmpl, '@');
+        if (!at) pc_cli_die("template '%s' has no '@' for the seed", tmpl);
+        for (size_t s = 0; s < ns; s++) {
+            char path[1024], err[512];
+            snprintf(path, sizeof path, "%.*s%llu%s", (int)(at - tmpl), tmpl,
+                     (unsigned long long)seeds[s], at + 1);
+            pc_scores sc;
+            if (pc_scores_read(path, &sc, err, sizeof err)) pc_cli_die("%s", err);
+            double v[4] = {sc.train_rmse, sc.test_rmse, sc.train_r, sc.test_r};
+            for (int k = 0; k < 4; k++) {
+                val[nm][k][s] = v[k];
+                if (seeds[s] == canon) single[nm][k] = v[k];
+            }
+        }
+        nm++;
+    }
+
+    pc_out o, om, orow;
+    pc_cli_open(&o, argv[2]);
+    pc_cli_open(&om, argv[3]);
+    pc_cli_open(&orow, argv[4]);
+    pc_io_provenance(o.fp, "table1-model-comparison");
+    fprintf(o.fp, "# paper values and tolerances: %s (tolerance applied to the seed mean)\n", argv[1]);
+    fprintf(o.fp, "# canonical seed: %llu; seeds: %s\n", (unsigned long long)canon, argv[6]);
+    fprintf(o.fp, "# metrics on the normalised scale; seed_sd is the sample standard deviation\n");
+    fprintf(o.fp, "model\tmetric\tpaper\tsingle_run\tseed_mean\tseed_sd\tseed_min\tseed_max\tn_seeds\tstatus\n");
+    fprintf(om.fp, "%% generated by experiments/table1-model-comparison\n");
+    fprintf(orow.fp, "%% generated by experiments/table1-model-comparison: rows of the report's Table 1\n");
+    double mean[MAX_MODELS][4];
+    int nrepro = 0, nnot = 0;
+    for (size_t m = 0; m < nm; m++) {
+        char st[32];
+        stem(models[m], st, sizeof st);
+        for (int k = 0; k < 4; k++) {
+            double s = 0, q = 0, lo = INFINITY, hi = -INFINITY;
+            for (size_t i = 0; i < ns; i++) {
+                double x = val[m][k][i];
+                s += x;
+                lo = fmin(lo, x), hi = fmax(hi, x);
+            }
+            double mu = s / ns;
+            for (size_t i = 0; i < ns; i++) q += (val[m][k][i] - mu) * (val[m][k][i] - mu);
+            double sd = ns > 1 ? sqrt(q / (ns - 1)) : NAN;
+            mean[m][k] = mu;
+            const entry *e = find(models[m], METRICS[k]);
+            char status[600];
+            int within = 0;
+            if (!e) {
+                snprintf(status, sizeof status, "extra: no paper value");
+            } else {
+                within = fabs(mu - e->paper) <= e->tol;
+                if (within) snprintf(status, sizeof status, "reproduced");
+                else snprintf(status, sizeof status, "not reproduced: %s",
+                              strcmp(e->expected, "yes") ? "seed mean outside the tolerance" : e->reason);
+                within ? nrepro++ : nnot++;
+            }
+            fprintf(o.fp, "%s\t%s\t", models[m], METRICS[k]);
+            if (e) fprintf(o.fp, "%.4f", e->paper); else fprintf(o.fp, "NA");
+            fprintf(o.fp, "\t%.4f\t%.4f\t%.4f\t%.4f\t%.4f\t%zu\t%s\n", single[m][k], mu, sd, lo,
+                    hi, ns, status);
+            char name[96];
+#define MAC(suffix, ...) (snprintf(name, sizeof name, "TabOne%s%s%s", st, METRIC_STEM[k], suffix), \
+                          pc_io_macrof(om.fp, name, __VA_ARGS__))
+            MAC("Single", "%.4f", single[m][k]);
+            MAC("Mean", "%.4f", mu);
+            MAC("Sd", "%.4f", sd);
+            MAC("Min", "%.4f", lo);
+            MAC("Max", "%.4f", hi);
+            MAC("N", "%zu", ns);
+            if (e) {
+                MAC("Paper", "%.4f", e->paper);
+                MAC("Tol", "%.2f", e->tol);
+                MAC("Status", "%s", within ? "reproduced" : "not reproduced");
+            }
+#undef MAC
+            char paper_s[32] = "--", tol_s[32] = "--";
+            if (e) {
+                snprintf(paper_s, sizeof paper_s, "%.4f", e->paper);
+                snprintf(tol_s, sizeof tol_s, "$\\pm$%.2f", e->tol);
+            }
+            fprintf(orow.fp, "%s & %s & %s & %.4f & %.4f $\\pm$ %.4f & %s & %s \\\\\n",
+                    k == 0 ? models[m] : "", METRIC_TEX[k], paper_s, single[m][k], mu, sd, tol_s,
+                    e ? (within ? "reproduced" : "\\textbf{not reproduced}") : "extra");
+        }
+        if (m + 1 < nm) fprintf(orow.fp, "\\midrule\n");
+    }
+    /* The paper's qualitative claims on the testing block, across seed means. */
+    int ib = -1, ie = -1, in = -1;
+    for (size_t m = 0; m < nm; m++) {
+        if (!strcmp(models[m], "BP")) ib = (int)m;
+        if (!strcmp(models[m], "Elman-LM")) ie = (int)m;
+        if (!strcmp(models[m], "NARX-R")) in = (int)m;
+    }
+    if (ib >= 0 && ie >= 0 && in >= 0) {
+        struct { const char *name; int holds; } c[] = {
+            {"test_r_narx_gt_elman", mean[in][3] > mean[ie][3]},
+            {"test_r_elman_gt_bp", mean[ie][3] > mean[ib][3]},
+            {"test_rmse_narx_lt_elman", mean[in][1] < mean[ie][1]},
+            {"test_rmse_elman_lt_bp", mean[ie][1] < mean[ib][1]}};
+        static const char *const cstem[] = {"RNarxElman", "RElmanBp", "RmseNarxElman", "RmseElmanBp"};
+        for (int i = 0; i < 4; i++) {
+            const entry *e = find("claim", c[i].name);
+            fprintf(o.fp, "claim\t%s\tNA\tNA\tNA\tNA\tNA\tNA\t%zu\t%s\n", c[i].name, ns,
+                    c[i].holds ? "reproduced"
+                               : (e && !strcmp(e->expected, "yes") ? "not reproduced: expected deviation"
+                                                                   : "not reproduced: ordering reversed"));
+            char name[64];
+            snprintf(name, sizeof name, "TabOneClaim%s", cstem[i]);
+            pc_io_macro(om.fp, name, c[i].holds ? "holds" : "does not hold");
+        }
+    }
+    pc_io_macrof(om.fp, "TabOneNReproduced", "%d", nrepro);
+    pc_io_macrof(om.fp, "TabOneNNotReproduced", "%d", nnot);
+    pc_io_macrof(om.fp, "TabOneNSeeds", "%zu", ns);
+    pc_io_macrof(om.fp, "TabOneCanonicalSeed", "%llu", (unsigned long long)canon);
+    pc_cli_commit(&o, argv[2]);
+    pc_cli_commit(&om, argv[3]);
+    pc_cli_commit(&orow, argv[4]);
+    return 0;
+}

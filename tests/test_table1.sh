@@ -1,0 +1,59 @@
+#!/bin/sh
+# test_table1.sh -- Table 1 against the paper: every entry's seed mean within
+# its tolerance, or, for an entry marked as an expected deviation, outside it
+# (so the mark cannot go stale); the paper's qualitative orderings; at least 20
+# seeds; the canonical record equal to the seed record it stands for.
+# Needs results/table1-model-comparison.tsv (make check builds it).
+set -u
+PAPER=experiments/table1-model-comparison/paper-table1.tsv
+TAB=results/table1-model-comparison.tsv
+if [ ! -f "$TAB" ]; then echo "FAIL table1_results_exist ($TAB missing)"; exit 1; fi
+awk -F'\t' -v paper="$PAPER" '
+BEGIN {
+    while ((getline line < paper) > 0) {
+        if (line ~ /^#/ || line == "") continue
+        split(line, f, "\t")
+        key = f[1] SUBSEP f[2]
+        P[key] = f[3]; T[key] = f[4]; X[key] = f[5]; order[++n] = key
+    }
+}
+/^#/ || $1 == "model" { next }
+{ key = $1 SUBSEP $2; seen[key] = 1; mean[key] = $5; nseeds[key] = $9; status[key] = $10 }
+END {
+    for (i = 1; i <= n; i++) {
+        key = order[i]; split(key, k, SUBSEP)
+        name = "table1_" k[1] "_" k[2]
+        if (!(key in seen)) { print "FAIL " name " missing from the table"; continue }
+        if (k[1] == "claim") {
+            holds = (status[key] == "reproduced")
+            if (X[key] == "no")
+                print (holds ? "PASS " : "FAIL ") name " claim holds on the seed means"
+            else
+                print (!holds ? "PASS " : "FAIL ") name " expected deviation: claim does not hold (mark stale if FAIL)"
+            continue
+        }
+        d = mean[key] - P[key]; if (d < 0) d = -d
+        within = (d <= T[key] + 0)
+        if (X[key] == "no")
+            printf "%s %s got=%.4f want=%.4f tol=%s\n", (within ? "PASS" : "FAIL"), name, mean[key], P[key], T[key]
+        else
+            printf "%s %s expected_deviation got=%.4f paper=%.4f tol=%s (outside; FAIL means the mark is stale)\n", (!within ? "PASS" : "FAIL"), name, mean[key], P[key], T[key]
+        st_ok = within ? (status[key] == "reproduced") : (status[key] ~ /^not reproduced/)
+        print (st_ok ? "PASS " : "FAIL ") name "_status_column " status[key]
+        if (k[1] != "claim")
+            printf "%s %s_n_seeds got=%d want>=20\n", (nseeds[key] >= 20 ? "PASS" : "FAIL"), name, nseeds[key]
+    }
+}' "$TAB"
+# Extra rows are present for every metric.
+for m in Elman-LM-exact NARX-R-freerun; do
+    c=$(awk -F'\t' -v m=$m '$1 == m' "$TAB" | wc -l)
+    if [ "$c" -eq 4 ]; then echo "PASS table1_extra_row_$m"; else echo "FAIL table1_extra_row_$m got=$c want=4"; fi
+done
+# The canonical record is byte-identical to its seed record (same seed,
+# same program): the single run is one of the seeds of the spread.
+canon=$(sed -n 's/^CANONICAL_SEED := //p' Makefile)
+if cmp -s results/fig04-simulated-data.tsv "results/records/seed-$canon.tsv"; then
+    echo "PASS canonical_record_equals_seed_record seed=$canon"
+else
+    echo "FAIL canonical_record_equals_seed_record seed=$canon"
+fi
