@@ -126,7 +126,7 @@ define exp_fig
 figures/$(1).tex figures/$(1).pdf &: experiments/$(1)/$(1).gp figures/style.gp $$($(1)_DATA) | $(B)/deps-paper.ok
 	$$(call msg,PLOT,$(1))
 	$$(Q)rm -rf $(B)/gp/$(1) && mkdir -p $(B)/gp/$(1) figures
-	$$(Q)cd $(B)/gp/$(1) && TOP=$$(CURDIR) gnuplot -e "top='$$(CURDIR)'" $$(CURDIR)/experiments/$(1)/$(1).gp
+	$$(Q)cd $(B)/gp/$(1) && TOP=$$(CURDIR) gnuplot -e "top='$$(CURDIR)'; canon='$(CANONICAL_SEED)'; seeds='$(strip $(SEEDS))'" $$(CURDIR)/experiments/$(1)/$(1).gp
 	$$(Q)mv $(B)/gp/$(1)/$(1).pdf figures/$(1).pdf && mv $(B)/gp/$(1)/$(1).tex figures/$(1).tex
 endef
 

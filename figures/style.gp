@@ -15,6 +15,6 @@ set style line 9 lc rgb '#d0d0d0' lw 0.5 dt 1          # grid
 set grid ls 9
 set border lw 1.0
 set tics nomirror out scale 0.6
-set key top right samplen 2.5 spacing 1.1
+set key top right reverse Left samplen 2.5 spacing 1.1
 set datafile separator "\t"
 set datafile commentschars "#"

@@ -1,0 +1,10 @@
+# Figure 11: series of NARX-R, canonical seed (no retraining: reads the training
+# experiment's outputs file).
+results/fig11-narx-outputs.tsv results/macros/fig11-narx-outputs.tex &: $(B)/exp/fig11-narx-outputs $(NARX_DIR)/seed-$(CANONICAL_SEED)-outputs.tsv
+	$(call msg,RUN,fig11-narx-outputs)
+	$(Q)mkdir -p results/macros
+	$(Q)$(B)/exp/fig11-narx-outputs $(NARX_DIR)/seed-$(CANONICAL_SEED)-outputs.tsv results/fig11-narx-outputs.tsv results/macros/fig11-narx-outputs.tex
+fig11-narx-outputs_DATA := results/fig11-narx-outputs.tsv $(NARX_DIR)/seed-$(CANONICAL_SEED)-outputs.tsv
+MACROS += results/macros/fig11-narx-outputs.tex
+fig11: figures/fig11-narx-outputs.pdf
+.PHONY: fig11
