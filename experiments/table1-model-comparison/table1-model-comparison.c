@@ -79,7 +79,8 @@ static void stem(const char *model, char *out, size_t n)
 {
     static const struct { const char *m, *s; } map[] = {
         {"BP", "Bp"}, {"Elman-LM", "Elman"}, {"NARX-R", "Narx"},
-        {"Elman-LM-exact", "ElmanExact"}, {"NARX-R-freerun", "NarxFreerun"}};
+        {"Elman-LM-exact", "ElmanExact"}, {"NARX-R-freerun", "NarxFreerun"},
+        {"ARX-linear", "Arx"}, {"NARX-R-independent-u", "NarxIndep"}};
     for (size_t i = 0; i < sizeof map / sizeof map[0]; i++)
         if (!strcmp(model, map[i].m)) { snprintf(out, n, "%s", map[i].s); return; }
     size_t k = 0; /* fallback: letters of the name, first of each word upper-case */

@@ -1,0 +1,10 @@
+# Beyond the paper: the noise floor and the information ceiling of a model of
+# the irregularity alone, per seed (oracles built from the simulator).
+CEIL := noise-ceiling
+results/$(CEIL).tsv results/macros/$(CEIL).tex &: $(B)/exp/$(CEIL) $(RECORDS)
+	$(call msg,RUN,$(CEIL))
+	$(Q)mkdir -p results/macros
+	$(Q)$(B)/exp/$(CEIL) results/$(CEIL).tsv results/macros/$(CEIL).tex $(RECORDS)
+MACROS += results/macros/$(CEIL).tex
+ceiling: results/$(CEIL).tsv
+.PHONY: ceiling

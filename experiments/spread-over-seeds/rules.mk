@@ -1,0 +1,14 @@
+# Beyond the paper: every model's testing metrics for every seed, against the
+# noise floor and the information ceilings.
+SPREAD := spread-over-seeds
+SPREAD_MODELS := BP=$(BP_DIR)/seed-@-metrics.tsv Elman-LM=$(ELMAN_DIR)/static-seed-@-metrics.tsv \
+  Elman-exact=$(ELMAN_DIR)/exact-seed-@-metrics.tsv NARX-R=$(NARX_DIR)/seed-@-metrics.tsv \
+  NARX-free-run=$(NARX_DIR)/seed-@-freerun-metrics.tsv linear-ARX=$(ARX_DIR)/seed-@-metrics.tsv \
+  NARX-indep.-u=$(ABL_DIR)/seed-@-metrics.tsv
+results/$(SPREAD).tsv results/$(SPREAD).gp &: $(B)/exp/$(SPREAD) results/noise-ceiling.tsv $(BP_METRICS) $(ELMAN_METRICS) $(ELMAN_EXACT_METRICS) $(NARX_METRICS) $(ARX_METRICS) $(ABL_METRICS)
+	$(call msg,RUN,$(SPREAD))
+	$(Q)$(B)/exp/$(SPREAD) results/noise-ceiling.tsv results/$(SPREAD).tsv \
+	  $(subst $(space),$(comma),$(strip $(SEEDS))) $(SPREAD_MODELS)
+$(SPREAD)_DATA := results/$(SPREAD).tsv results/$(SPREAD).gp
+spread: figures/$(SPREAD).pdf
+.PHONY: spread
