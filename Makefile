@@ -103,7 +103,7 @@ $(B)/bench/%: bench/%.c $(LIB)
 
 # BENCH_SCRIPTS: shell benchmarks that rules.mk files add (wall-clock of whole
 # pipelines); each prints its own "bench" lines.
-BENCH_SCRIPTS :=
+BENCH_SCRIPTS := bench/bench_pipeline.sh
 
 # ---- experiments ---------------------------------------------------------------
 # Every experiments/NAME/ holds NAME.c (writes results/), NAME.gp (draws
@@ -163,10 +163,12 @@ results/macros/provenance.tex: tools/provenance.sh $(B)/provenance.commit | $(B)
 MACROS += results/macros/provenance.tex
 
 # all.tex inputs every experiment's macro file, so the report needs one line.
-results/macros/all.tex: $(MACROS)
-	$(call msg,GEN,$@)
+# It is rewritten only when the list changes (FORCE + cmp), so it never holds a
+# stale list and never triggers a needless rebuild of the report.
+results/macros/all.tex: FORCE | $(MACROS)
 	$(Q)mkdir -p $(@D)
-	$(Q)for f in $(sort $(notdir $(MACROS))); do echo "\\input{../results/macros/$$f}"; done > $@.tmp && mv $@.tmp $@
+	$(Q)for f in $(sort $(MACROS)); do echo "\\input{../$$f}"; done > $@.tmp && \
+	  { cmp -s $@.tmp $@ && rm -f $@.tmp || mv $@.tmp $@; }
 
 paper/report.pdf: $(PAPER_SRC) $(FIGURES) $(MACROS) $(TABLES) results/macros/all.tex | $(B)/deps-paper.ok
 	$(call msg,TEX,$@)

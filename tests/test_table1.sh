@@ -23,6 +23,7 @@ END {
     for (i = 1; i <= n; i++) {
         key = order[i]; split(key, k, SUBSEP)
         name = "table1_" k[1] "_" k[2]
+        if (T[key] == "NA" && k[1] != "claim") continue   # annotation, not a Table 1 entry
         if (!(key in seen)) { print "FAIL " name " missing from the table"; continue }
         if (k[1] == "claim") {
             holds = (status[key] == "reproduced")

@@ -10,6 +10,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+/* RK4 sub-steps per sample used by pcsim's default (the record is checked
+ * against a re-simulation with it). */
+#define SUBSTEPS 100
+
 static void die(const char *msg, const char *arg) __attribute__((noreturn));
 static void die(const char *msg, const char *arg)
 {
@@ -58,13 +62,13 @@ int main(int argc, char **argv)
     pc_sim_params p;
     pc_sim_params_default(&p);
     for (size_t i = 0; i < n; i++) d[i] = 1e-3 * u[i];
-    if (pc_sim_run(&p, d, n, rate, 100, fr, NULL) != PC_OK) die("simulation failed", NULL);
+    if (pc_sim_run(&p, d, n, rate, SUBSTEPS, fr, NULL) != PC_OK) die("simulation failed", NULL);
     double selfdiff = 0;
     for (size_t i = 0; i < n; i++) selfdiff = fmax(selfdiff, fabs(fr[i] - fc[i]));
     /* u is stored with 9 significant digits: 1e-5 N is far above that. */
     if (selfdiff > 1e-5) die("record was not made with the default parameters: ", argv[1]);
     for (size_t i = 0; i < n; i++) d[i] = 0.0;
-    pc_sim_run(&p, d, n, rate, 100, f0, NULL);
+    pc_sim_run(&p, d, n, rate, SUBSTEPS, f0, NULL);
 
     double um, us, ulo, uhi, fm, fs, flo, fhi, nm, ns, nlo, nhi, pm, ps, plo, phi;
     stats(u, n, &um, &us, &ulo, &uhi);
@@ -108,6 +112,46 @@ int main(int argc, char **argv)
     pc_io_macrof(m, "FigFourPeriodicShare", "%.1f", 100 * ps * ps / total);
     pc_io_macrof(m, "FigFourIrregShare", "%.2f", 100 * is * is / total);
     pc_io_macrof(m, "FigFourNoiseShare", "%.1f", 100 * es * es / total);
+    /* The model's parameters and derived constants, for the report's tables. */
+    static const char *const texname[] = {"V", "L", "LOne", "KZero", "AOne", "ATwo", "AThree",
+                                          "AFour", "AFive", "F", "MOne", "MTwo", "MThree",
+                                          "KOne", "KTwo", "COne", "CTwo", "CThree"};
+    char name[64];
+    for (size_t i = 0; i < pc_sim_param_count && i < sizeof texname / sizeof texname[0]; i++) {
+        snprintf(name, sizeof name, "Param%s", texname[i]);
+        pc_io_macrof(m, name, "%g", pc_sim_param_get(&p, i));
+    }
+    double kmin, kmax, fnat[3];
+    pc_sim_stiffness_range(&p, &kmin, &kmax);
+    pc_sim_natural_frequencies(&p, p.k0, fnat);
+    pc_io_macrof(m, "SimKMin", "%.0f", kmin);
+    pc_io_macrof(m, "SimKMax", "%.0f", kmax);
+    pc_io_macrof(m, "SimFOne", "%.2f", fnat[0]);
+    pc_io_macrof(m, "SimFTwo", "%.2f", fnat[1]);
+    pc_io_macrof(m, "SimFThree", "%.2f", fnat[2]);
+    pc_io_macrof(m, "SimSpanHz", "%.3f", p.v_kmh / 3.6 / p.L);
+    pc_io_macrof(m, "SimDropperHz", "%.2f", p.v_kmh / 3.6 / p.L1);
+    pc_io_macrof(m, "SimRateHz", "%.0f", rate);
+    pc_io_macrof(m, "SimDurationS", "%.0f", n / rate);
+    pc_io_macrof(m, "SimSubsteps", "%d", SUBSTEPS);
+    pc_io_macrof(m, "SimStepMs", "%g", 1e3 / (rate * SUBSTEPS));
+    pc_io_macrof(m, "SimURangeMm", "%.3f", fmax(-ulo, uhi));
+    pc_io_macrof(m, "SimSelfCheckN", "%.1e", selfdiff);
+    /* Protocol settings as pcsim recorded them in the record's header. */
+    double level = NAN, amp = NAN;
+    unsigned long long seed = 0;
+    FILE *hf = fopen(argv[1], "r");
+    char hl[512];
+    while (hf && fgets(hl, sizeof hl, hf) && hl[0] == '#') {
+        sscanf(hl, "# noise = %lf", &level);
+        sscanf(hl, "# irregularity = iid uniform on [-%lf", &amp);
+        sscanf(hl, "# seed = %llu", &seed);
+    }
+    if (hf) fclose(hf);
+    if (!isfinite(level) || !isfinite(amp)) die("record header lacks noise or irregularity lines: ", argv[1]);
+    pc_io_macrof(m, "SimNoisePct", "%g", 100 * level);
+    pc_io_macrof(m, "SimAmpMm", "%g", amp);
+    pc_io_macrof(m, "SimSeed", "%llu", seed);
     if (pc_out_commit(&o) != PC_OK) die("write failed: ", argv[3]);
     pc_table_free(&t);
     free(u), free(fc), free(fn), free(f0), free(fr), free(d);

@@ -206,7 +206,10 @@ int main(int argc, char **argv)
                     k == 0 ? models[m] : "", METRIC_TEX[k], paper_s, single[m][k], mu, sd, tol_s,
                     e ? (within ? "reproduced" : "\\textbf{not reproduced}") : "extra");
         }
-        if (m + 1 < nm) fprintf(orow.fp, "\\midrule\n");
+        /* The closing rule is written here, not after \input in the report:
+         * a rule right after an \input inside a tabular is a misplaced
+         * \noalign. */
+        fprintf(orow.fp, m + 1 < nm ? "\\midrule\n" : "\\bottomrule\n");
     }
     /* The paper's qualitative claims on the testing block, across seed means. */
     int ib = -1, ie = -1, in = -1;
@@ -233,6 +236,19 @@ int main(int argc, char **argv)
             pc_io_macro(om.fp, name, c[i].holds ? "holds" : "does not hold");
         }
     }
+    /* The paper's regression-line annotations (Figures 8 and 9), typeset in
+     * the report from the same file: macros PaperFit<Model><Metric>. */
+    static const struct { const char *m, *s; } fit[] = {
+        {"train_a", "TrainA"}, {"train_b", "TrainB"}, {"train_fit_r", "TrainR"},
+        {"test_a", "TestA"},   {"test_b", "TestB"},   {"test_fit_r", "TestR"}};
+    for (size_t i = 0; i < nE; i++)
+        for (size_t j = 0; j < sizeof fit / sizeof fit[0]; j++)
+            if (!strcmp(E[i].metric, fit[j].m)) {
+                char st[32], name[96];
+                stem(E[i].model, st, sizeof st);
+                snprintf(name, sizeof name, "PaperFit%s%s", st, fit[j].s);
+                pc_io_macrof(om.fp, name, "%g", E[i].paper);
+            }
     pc_io_macrof(om.fp, "TabOneNReproduced", "%d", nrepro);
     pc_io_macrof(om.fp, "TabOneNNotReproduced", "%d", nnot);
     pc_io_macrof(om.fp, "TabOneNSeeds", "%zu", ns);
