@@ -179,6 +179,7 @@ paper/report.pdf: $(PAPER_SRC) $(FIGURES) $(MACROS) $(TABLES) results/macros/all
 paper: paper/report.pdf
 
 # ---- check, bench, clean --------------------------------------------------------
+CHECK_DEPS += paper/report.pdf
 check: $(TEST_BINS) $(TOOLS) $(CHECK_DEPS)
 	$(Q)sh tests/run.sh $(TEST_BINS)
 

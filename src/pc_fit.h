@@ -39,4 +39,16 @@ int pc_fit_ff_lm(const pc_nn *net, const pc_tdl *tdl, const double *u, const dou
 int pc_fit_elman_lm(const pc_elman *net, const double *u, const double *y, size_t n,
                     int mode, const pc_lm_param *lp, double *w, pc_lm_record *rec);
 
+/* Linear ARX on the same regressor rows (tdl, with an intercept as the last
+ * coefficient): least squares on targets t0 .. t0+n_rows-1 through the normal
+ * equations (cblas_dsyrk, LAPACK dposv); beta needs pc_tdl_ncols(tdl) + 1
+ * entries.  Returns 0, PC_ENOMEM, PC_ENUMERIC (normal equations not positive
+ * definite, e.g. a constant column) or an error of pc_tdl_build. */
+int pc_fit_arx_ls(const pc_tdl *tdl, const double *u, const double *y, size_t n_series,
+                  size_t t0, size_t n_rows, double *beta);
+
+/* One-step-ahead outputs of that ARX model for targets t0 .. t0+n-1. */
+int pc_fit_arx_predict(const pc_tdl *tdl, const double *beta, const double *u,
+                       const double *y, size_t n_series, size_t t0, size_t n, double *out);
+
 #endif

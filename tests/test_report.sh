@@ -1,0 +1,50 @@
+#!/bin/sh
+# test_report.sh -- the report: its macro files define a value for every Table 1
+# entry (paper, single run, seed mean, sd, tolerance, status), every macro the
+# report uses is defined, the built report has no undefined references or
+# citations, and the README's status table agrees with the results.
+set -u
+M=results/macros/table1-model-comparison.tex
+LOG=build/paper/report.log
+for f in "$M" "$LOG" paper/report.pdf; do
+    [ -f "$f" ] || { echo "FAIL report_file_exists $f"; exit 1; }
+done
+n=0; bad=0
+for model in Bp Elman Narx; do
+    for metric in TrainRmse TestRmse TrainR TestR; do
+        for field in Paper Single Mean Sd Tol Status; do
+            name="TabOne$model$metric$field"
+            n=$((n + 1))
+            if ! grep -q "^\\\\newcommand{\\\\$name}{[^}]" "$M"; then
+                echo "FAIL report_macro_defined $name"; bad=$((bad + 1))
+            fi
+        done
+    done
+done
+[ $bad -eq 0 ] && echo "PASS report_table1_macros_defined count=$n"
+# Every \Macro used in paper/*.tex that is not a LaTeX command is defined by a
+# generated macro file.
+used=$(cat paper/*.tex | grep -o '\\\(TabOne\|FigFour\|FigEight\|FigNine\|FigTen\|FigEleven\|Ceil\|Sel\|Sim\|Param\|Narx\|Elman\|PaperFit\|prov\)[A-Za-z]*' | sort -u | sed 's/^\\//')
+missing=""
+for u in $used; do
+    cat results/macros/*.tex results/models/*/*-macros.tex 2>/dev/null | grep -q "^\\\\newcommand{\\\\$u}" || missing="$missing $u"
+done
+if [ -z "$missing" ]; then echo "PASS report_every_used_macro_defined count=$(echo $used | wc -w)"; else echo "FAIL report_every_used_macro_defined missing:$missing"; fi
+if grep -qE 'undefined|Reference .* undefined|Citation .* undefined' "$LOG"; then
+    echo "FAIL report_no_undefined_references $(grep -cE 'undefined' "$LOG") warnings"
+else
+    echo "PASS report_no_undefined_references"
+fi
+if grep -q 'Rerun to get' "$LOG"; then echo "FAIL report_converged (rerun needed)"; else echo "PASS report_converged"; fi
+# The README status table: each Table 1 row of the README carries the status
+# the results give (reproduced / not reproduced).
+T=results/table1-model-comparison.tsv
+awk -F'\t' '$1 ~ /^(BP|Elman-LM|NARX-R)$/ { print $1, $2, ($10 == "reproduced" ? "reproduced" : "not reproduced") }' "$T" |
+while read -r model metric status; do
+    line=$(grep -E "^\| Table 1 \| $model \| $metric \|" README.md)
+    if [ -z "$line" ]; then echo "FAIL readme_status_row $model $metric missing"; continue; fi
+    case "$line" in
+        *"| $status"*) echo "PASS readme_status_row $model $metric $status" ;;
+        *) echo "FAIL readme_status_row $model $metric want=$status line=$line" ;;
+    esac
+done
