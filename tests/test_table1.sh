@@ -50,11 +50,15 @@ for m in Elman-LM-exact NARX-R-freerun; do
     c=$(awk -F'\t' -v m=$m '$1 == m' "$TAB" | wc -l)
     if [ "$c" -eq 4 ]; then echo "PASS table1_extra_row_$m"; else echo "FAIL table1_extra_row_$m got=$c want=4"; fi
 done
-# The canonical record is byte-identical to its seed record (same seed,
-# same program): the single run is one of the seeds of the spread.
+# The canonical record is identical to its seed record (same seed, same
+# program) but for the commit line, which records when each was made: the
+# single run is one of the seeds of the spread.
 canon=$(sed -n 's/^CANONICAL_SEED := //p' Makefile)
-if cmp -s results/fig04-simulated-data.tsv "results/records/seed-$canon.tsv"; then
+tmpc=$(mktemp)
+grep -v '^# commit:' results/fig04-simulated-data.tsv > "$tmpc"
+if grep -v '^# commit:' "results/records/seed-$canon.tsv" | cmp -s - "$tmpc"; then
     echo "PASS canonical_record_equals_seed_record seed=$canon"
 else
     echo "FAIL canonical_record_equals_seed_record seed=$canon"
 fi
+rm -f "$tmpc"
