@@ -236,13 +236,15 @@ void pc_table_free(pc_table *t)
     memset(t, 0, sizeof *t);
 }
 
+/* OpenBLAS's own API (not in every cblas.h). */
+int openblas_get_num_threads(void);
+
 void pc_io_provenance(FILE *fp, const char *program)
 {
     const char *c = getenv("PC_COMMIT");
-    const char *th = getenv("OPENBLAS_NUM_THREADS");
     fprintf(fp, "# program: %s\n", program);
     fprintf(fp, "# commit: %s\n", c && *c ? c : "unknown");
-    fprintf(fp, "# openblas_threads: %s\n", th && *th ? th : "unset");
+    fprintf(fp, "# openblas_threads: %d\n", openblas_get_num_threads());
 }
 
 int pc_io_macro(FILE *fp, const char *name, const char *value)

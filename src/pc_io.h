@@ -60,7 +60,8 @@ void pc_table_free(pc_table *t);
 /* Write the common provenance lines: "# program: NAME", "# commit: C" (from the
  * environment variable PC_COMMIT, which the Makefile sets from
  * `git describe --dirty --always`; "unknown" otherwise), and
- * "# openblas_threads: T" (from OPENBLAS_NUM_THREADS, "unset" otherwise). */
+ * "# openblas_threads: T", the number of OpenBLAS threads in force (results
+ * are bit-identical for a given T; the package's programs use 1). */
 void pc_io_provenance(FILE *fp, const char *program);
 
 /* Write one LaTeX macro "\newcommand{\NAME}{VALUE}" for the report.  NAME

@@ -136,8 +136,8 @@ int pc_lm_train(pc_lm_fn fn, void *ctx, size_t n, size_t p, double *w,
         /* trainlm's stopping tests, in its order, before each step */
         if (perf <= par->goal) stop = PC_LM_STOP_GOAL;
         else if (epoch >= par->epochs) stop = PC_LM_STOP_EPOCHS;
-        else if (gnorm < par->min_grad) stop = PC_LM_STOP_MIN_GRAD;
-        else if (mu > par->mu_max) stop = PC_LM_STOP_MU_MAX;
+        else if (gnorm <= par->min_grad) stop = PC_LM_STOP_MIN_GRAD;
+        else if (mu >= par->mu_max) stop = PC_LM_STOP_MU_MAX; /* trainlm: <=, >= */
         else if (val_fn && fail >= par->max_fail) stop = PC_LM_STOP_VAL_FAIL;
         if (stop) break;
 

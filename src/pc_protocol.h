@@ -13,6 +13,12 @@
 /* The paper's split: samples 1..1300 train, 1301..2000 test. */
 #define PC_PROTOCOL_NTRAIN 1300
 
+/* Where the paper is silent on validation (BP's early stopping, the
+ * hyper-parameter selection), the first 80 % of the training targets are fitted
+ * and the rest, the validation tail, is scored (MATLAB divides 70/15/15 at
+ * random; a time-ordered tail keeps the paper's block structure). */
+#define PC_PROTOCOL_FIT_FRACTION 0.8
+
 /* A normalised, split record. */
 typedef struct {
     size_t n;        /* number of samples */

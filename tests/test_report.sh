@@ -22,14 +22,18 @@ for model in Bp Elman Narx; do
     done
 done
 [ $bad -eq 0 ] && echo "PASS report_table1_macros_defined count=$n"
-# Every \Macro used in paper/*.tex that is not a LaTeX command is defined by a
-# generated macro file.
-used=$(cat paper/*.tex | grep -o '\\\(TabOne\|FigFour\|FigEight\|FigNine\|FigTen\|FigEleven\|Ceil\|Sel\|Sim\|Param\|Narx\|Elman\|PaperFit\|prov\)[A-Za-z]*' | sort -u | sed 's/^\\//')
-missing=""
+# Every capitalised \Macro used in paper/ (the report's numbers and text
+# macros are all capitalised; LaTeX's own capitalised commands are listed) is
+# defined by a generated macro file.
+LATEX_OWN=" Big Delta Sigma TeX LaTeX Large LARGE Huge "
+used=$(cat paper/*.tex paper/diagrams/*.tex | grep -o '\\[A-Z][A-Za-z]*' | sort -u | sed 's/^\\//')
+missing=""; count=0
 for u in $used; do
+    case "$LATEX_OWN" in *" $u "*) continue ;; esac
+    count=$((count + 1))
     cat results/macros/*.tex results/models/*/*-macros.tex 2>/dev/null | grep -q "^\\\\newcommand{\\\\$u}" || missing="$missing $u"
 done
-if [ -z "$missing" ]; then echo "PASS report_every_used_macro_defined count=$(echo $used | wc -w)"; else echo "FAIL report_every_used_macro_defined missing:$missing"; fi
+if [ -z "$missing" ]; then echo "PASS report_every_used_macro_defined count=$count"; else echo "FAIL report_every_used_macro_defined missing:$missing"; fi
 if grep -qE 'undefined|Reference .* undefined|Citation .* undefined' "$LOG"; then
     echo "FAIL report_no_undefined_references $(grep -cE 'undefined' "$LOG") warnings"
 else

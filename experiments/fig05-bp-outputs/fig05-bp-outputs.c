@@ -19,15 +19,12 @@
 /* First target: sample 46, as NARX-R, so every window size is scored on the
  * same targets. */
 enum { FIRST_TARGET = 45, EPOCHS = 1000, MAX_FAIL = 6 };
-/* Fraction of the training targets used for fitting; the rest is the
- * validation tail that stops training (MATLAB divides 70/15/15 at random; a
- * time-ordered tail keeps the block structure of the paper's split). */
-#define FIT_FRACTION 0.8
 enum { STREAM_BP_INIT = 5 };
 
 int main(int argc, char **argv)
 {
     pc_cli_prog = "fig05-bp-outputs";
+    pc_cli_blas_threads();
     if (argc != 5) pc_cli_die("usage: fig05-bp-outputs SEED RECORD CHOSEN OUTPREFIX");
     uint64_t seed = pc_cli_u64("SEED", argv[1]);
     const char *rec = argv[2], *chosen = argv[3], *prefix = argv[4];
@@ -47,7 +44,7 @@ int main(int argc, char **argv)
     pc_tdl_init(&tdl, 0, R, 0);
     pc_nn_init(&net, pc_tdl_ncols(&tdl), H, PC_NN_LAMBDA_TANSIG);
     const size_t ntr = ds.n_train - FIRST_TARGET, nte = ds.n - ds.n_train;
-    const size_t nfit = (size_t)(FIT_FRACTION * ntr), nval = ntr - nfit;
+    const size_t nfit = (size_t)(PC_PROTOCOL_FIT_FRACTION * ntr), nval = ntr - nfit;
     const size_t ncol = pc_tdl_ncols(&tdl), P = pc_nn_nparam(&net), nall = ntr + nte;
     double *X = malloc(nall * ncol * sizeof *X), *d = malloc(nall * sizeof *d);
     double *w = malloc(P * sizeof *w), *out = malloc(nall * sizeof *out);
@@ -77,7 +74,7 @@ int main(int argc, char **argv)
     const char *what[] = {"curve", "outputs", "metrics"};
     for (int f = 0; f < 3; f++) {
         snprintf(path, sizeof path, "%s-%s.tsv", prefix, what[f]);
-        pc_cli_open(&o, path);
+        o.fp = pc_cli_create(path);
         pc_io_provenance(o.fp, "fig05-bp-outputs");
         fprintf(o.fp, "# model: BP, inputs u(t)..u(t-%zu), %zu hidden (tansig), linear output; "
                       "Levenberg-Marquardt (trainlm), early stopping max_fail %d\n",
@@ -103,9 +100,9 @@ int main(int argc, char **argv)
             fprintf(o.fp, "# evaluation: training = all %zu training targets (fit + validation tail)\n", ntr);
             pc_scores_write(o.fp, &s);
         }
-        pc_cli_commit(&o, path);
     }
     pc_dataset_free(&ds);
     free(X), free(d), free(w), free(out), free(mse), free(vmse);
+    pc_cli_finish();
     return 0;
 }

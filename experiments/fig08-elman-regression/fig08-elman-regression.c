@@ -6,5 +6,6 @@
 int main(int argc, char **argv)
 {
     pc_cli_prog = "fig08-elman-regression";
+    pc_cli_blas_threads();
     return pc_figdata_regression(argc, argv, "FigEight");
 }

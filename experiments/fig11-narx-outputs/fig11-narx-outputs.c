@@ -6,5 +6,6 @@
 int main(int argc, char **argv)
 {
     pc_cli_prog = "fig11-narx-outputs";
+    pc_cli_blas_threads();
     return pc_figdata_series(argc, argv, "FigEleven");
 }

@@ -20,6 +20,7 @@ enum { STREAM_NARX_INIT = 3, STREAM_ABLATION_INPUT = 6 };
 int main(int argc, char **argv)
 {
     pc_cli_prog = "input-ablation";
+    pc_cli_blas_threads();
     if (argc != 5) pc_cli_die("usage: input-ablation SEED RECORD CHOSEN OUTPREFIX");
     uint64_t seed = pc_cli_u64("SEED", argv[1]);
     const char *chosen = argv[3];
@@ -29,6 +30,9 @@ int main(int argc, char **argv)
     sp.eta = pc_cli_kv(chosen, "narx_eta");
     sp.epochs = EPOCHS;
     double init_a = pc_cli_kv(chosen, "narx_init_a");
+    if (!(sp.gamma >= 0 && sp.gamma <= 1)) pc_cli_die("%s: narx_gamma must lie in [0, 1]", chosen);
+    if (!(sp.eta > 0)) pc_cli_die("%s: narx_eta must be positive", chosen);
+    if (!(init_a >= 0)) pc_cli_die("%s: narx_init_a must not be negative", chosen);
     char err[512];
     pc_dataset ds;
     if (pc_dataset_load(argv[2], "u_mm", "fc_noisy_N", PC_PROTOCOL_NTRAIN, &ds, err, sizeof err))
@@ -53,13 +57,14 @@ int main(int argc, char **argv)
     else pc_nn_init_nw(&net, w, 0.0, 1.0, &rng);
     int rc = pc_fit_narx_sgdreg(&net, &tdl, ds.u, ds.y, ds.n, t0, ntr, &sp, w, NULL);
     if (rc) pc_cli_die("training failed: %s", pc_strerror(rc));
-    pc_narx_predict(&net, w, &tdl, ds.u, ds.y, ds.n, t0, ntr + nte, row, out);
+    if ((rc = pc_narx_predict(&net, w, &tdl, ds.u, ds.y, ds.n, t0, ntr + nte, row, out)))
+        pc_cli_die("evaluation failed: %s", pc_strerror(rc));
     pc_scores sc;
     if (pc_scores_compute(ds.y + t0, out, ntr, nte, &sc)) pc_cli_die("metrics failed");
     char path[1024];
     snprintf(path, sizeof path, "%s-metrics.tsv", argv[4]);
     pc_out o;
-    pc_cli_open(&o, path);
+    o.fp = pc_cli_create(path);
     pc_io_provenance(o.fp, "input-ablation");
     fprintf(o.fp, "# model: NARX-R as fig07-narx-training, input replaced by an independent "
                   "uniform draw (stream %d); gamma %g eta %g init_a %g\n",
@@ -67,8 +72,8 @@ int main(int argc, char **argv)
     fprintf(o.fp, "# record: %s; seed %llu; evaluation one-step-ahead\n", argv[2],
             (unsigned long long)seed);
     pc_scores_write(o.fp, &sc);
-    pc_cli_commit(&o, path);
     pc_dataset_free(&ds);
     free(w), free(row), free(out);
+    pc_cli_finish();
     return 0;
 }

@@ -15,6 +15,7 @@ enum { R_DELAYS = 45, Q_DELAYS = 45 };
 int main(int argc, char **argv)
 {
     pc_cli_prog = "linear-arx-baseline";
+    pc_cli_blas_threads();
     if (argc != 4) pc_cli_die("usage: linear-arx-baseline SEED RECORD OUTPREFIX");
     uint64_t seed = pc_cli_u64("SEED", argv[1]);
     char err[512];
@@ -35,15 +36,15 @@ int main(int argc, char **argv)
     char path[1024];
     snprintf(path, sizeof path, "%s-metrics.tsv", argv[3]);
     pc_out o;
-    pc_cli_open(&o, path);
+    o.fp = pc_cli_create(path);
     pc_io_provenance(o.fp, "linear-arx-baseline");
     fprintf(o.fp, "# model: linear ARX, taps u(t)..u(t-%d), y(t-1)..y(t-%d), intercept; least squares\n",
             R_DELAYS, Q_DELAYS);
     fprintf(o.fp, "# record: %s; seed %llu; evaluation one-step-ahead\n", argv[2],
             (unsigned long long)seed);
     pc_scores_write(o.fp, &s);
-    pc_cli_commit(&o, path);
     pc_dataset_free(&ds);
     free(beta), free(out);
+    pc_cli_finish();
     return 0;
 }

@@ -80,7 +80,7 @@ static void stem(const char *model, char *out, size_t n)
     static const struct { const char *m, *s; } map[] = {
         {"BP", "Bp"}, {"Elman-LM", "Elman"}, {"NARX-R", "Narx"},
         {"Elman-LM-exact", "ElmanExact"}, {"NARX-R-freerun", "NarxFreerun"},
-        {"ARX-linear", "Arx"}, {"NARX-R-independent-u", "NarxIndep"}};
+        {"ARX-linear", "Arx"}, {"NARX-R-independent-u", "NarxIndep"}, {"Figure-4", "FigFour"}};
     for (size_t i = 0; i < sizeof map / sizeof map[0]; i++)
         if (!strcmp(model, map[i].m)) { snprintf(out, n, "%s", map[i].s); return; }
     size_t k = 0; /* fallback: letters of the name, first of each word upper-case */
@@ -98,6 +98,7 @@ static const char *const METRIC_STEM[] = {"TrainRmse", "TestRmse", "TrainR", "Te
 int main(int argc, char **argv)
 {
     pc_cli_prog = "table1-model-comparison";
+    pc_cli_blas_threads();
     if (argc < 8)
         pc_cli_die("usage: table1-model-comparison PAPER.tsv OUT.tsv MACROS.tex ROWS.tex CANON "
                    "SEEDS MODEL=TEMPLATE...");
@@ -140,9 +141,9 @@ int main(int argc, char **argv)
     }
 
     pc_out o, om, orow;
-    pc_cli_open(&o, argv[2]);
-    pc_cli_open(&om, argv[3]);
-    pc_cli_open(&orow, argv[4]);
+    o.fp = pc_cli_create(argv[2]);
+    om.fp = pc_cli_create(argv[3]);
+    orow.fp = pc_cli_create(argv[4]);
     pc_io_provenance(o.fp, "table1-model-comparison");
     fprintf(o.fp, "# paper values and tolerances: %s (tolerance applied to the seed mean)\n", argv[1]);
     fprintf(o.fp, "# canonical seed: %llu; seeds: %s\n", (unsigned long long)canon, argv[6]);
@@ -180,7 +181,7 @@ int main(int argc, char **argv)
             }
             fprintf(o.fp, "%s\t%s\t", models[m], METRICS[k]);
             if (e) fprintf(o.fp, "%.4f", e->paper); else fprintf(o.fp, "NA");
-            fprintf(o.fp, "\t%.4f\t%.4f\t%.4f\t%.4f\t%.4f\t%zu\t%s\n", single[m][k], mu, sd, lo,
+            fprintf(o.fp, "\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%zu\t%s\n", single[m][k], mu, sd, lo,
                     hi, ns, status);
             char name[96];
 #define MAC(suffix, ...) (snprintf(name, sizeof name, "TabOne%s%s%s", st, METRIC_STEM[k], suffix), \
@@ -236,25 +237,30 @@ int main(int argc, char **argv)
             pc_io_macro(om.fp, name, c[i].holds ? "holds" : "does not hold");
         }
     }
-    /* The paper's regression-line annotations (Figures 8 and 9), typeset in
-     * the report from the same file: macros PaperFit<Model><Metric>. */
-    static const struct { const char *m, *s; } fit[] = {
-        {"train_a", "TrainA"}, {"train_b", "TrainB"}, {"train_fit_r", "TrainR"},
-        {"test_a", "TestA"},   {"test_b", "TestB"},   {"test_fit_r", "TestR"}};
-    for (size_t i = 0; i < nE; i++)
-        for (size_t j = 0; j < sizeof fit / sizeof fit[0]; j++)
-            if (!strcmp(E[i].metric, fit[j].m)) {
-                char st[32], name[96];
-                stem(E[i].model, st, sizeof st);
-                snprintf(name, sizeof name, "PaperFit%s%s", st, fit[j].s);
-                pc_io_macrof(om.fp, name, "%g", E[i].paper);
-            }
+    /* The paper's other published values (regression-line annotations of
+     * Figures 8-9, the force range of Figure 4): rows without a tolerance,
+     * typeset in the report from this same file as Paper<Model><Metric>, the
+     * metric in camel case ("train_fit_r" -> "TrainFitR"). */
+    for (size_t i = 0; i < nE; i++) {
+        if (!isnan(E[i].tol) || !strcmp(E[i].model, "claim")) continue;
+        char st[32], cm[64], name[128];
+        stem(E[i].model, st, sizeof st);
+        size_t k = 0;
+        int up = 1;
+        for (const char *s = E[i].metric; *s && k + 1 < sizeof cm; s++) {
+            if (*s == '_') { up = 1; continue; }
+            cm[k++] = up ? toupper((unsigned char)*s) : *s;
+            up = 0;
+        }
+        cm[k] = '\0';
+        snprintf(name, sizeof name, "Paper%s%s", st, cm);
+        pc_io_macrof(om.fp, name, "%g", E[i].paper);
+    }
+    pc_io_macrof(om.fp, "TabOneNEntries", "%d", nrepro + nnot);
     pc_io_macrof(om.fp, "TabOneNReproduced", "%d", nrepro);
     pc_io_macrof(om.fp, "TabOneNNotReproduced", "%d", nnot);
     pc_io_macrof(om.fp, "TabOneNSeeds", "%zu", ns);
     pc_io_macrof(om.fp, "TabOneCanonicalSeed", "%llu", (unsigned long long)canon);
-    pc_cli_commit(&o, argv[2]);
-    pc_cli_commit(&om, argv[3]);
-    pc_cli_commit(&orow, argv[4]);
+    pc_cli_finish();
     return 0;
 }

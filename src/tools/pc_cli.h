@@ -14,6 +14,31 @@
 
 static const char *pc_cli_prog = "pc";
 
+/* Every output file a program writes is created through pc_cli_create and
+ * appears only when pc_cli_finish renames all of them into place; a fatal error
+ * before then removes them all, so a failed run leaves no partial output. */
+#define PC_CLI_MAX_OUTPUTS 16
+static pc_out pc_cli_outputs[PC_CLI_MAX_OUTPUTS];
+static int pc_cli_noutputs;
+
+static void pc_cli_abort_outputs(void)
+{
+    for (int i = 0; i < pc_cli_noutputs; i++) pc_out_abort(&pc_cli_outputs[i]);
+    pc_cli_noutputs = 0;
+}
+
+/* OpenBLAS's own API (not in every cblas.h). */
+void openblas_set_num_threads(int n);
+
+/* Use one OpenBLAS thread unless OPENBLAS_NUM_THREADS says otherwise: BLAS
+ * sums then run in one fixed order, so a seed gives bit-identical results
+ * however the program is started (the Makefile exports 1 as well). */
+__attribute__((unused)) static void pc_cli_blas_threads(void)
+{
+    const char *e = getenv("OPENBLAS_NUM_THREADS");
+    if (!e || !*e) openblas_set_num_threads(1);
+}
+
 /* Print "PROG: message" on stderr and exit with status 2. */
 static void pc_cli_die(const char *fmt, ...) __attribute__((format(printf, 1, 2), noreturn));
 static void pc_cli_die(const char *fmt, ...)
@@ -24,6 +49,7 @@ static void pc_cli_die(const char *fmt, ...)
     vfprintf(stderr, fmt, ap);
     va_end(ap);
     fputc('\n', stderr);
+    pc_cli_abort_outputs();
     exit(2);
 }
 
@@ -43,16 +69,31 @@ __attribute__((unused)) static double pc_cli_double(const char *what, const char
     return v;
 }
 
-/* Open `path` for atomic writing, or die. */
-__attribute__((unused)) static void pc_cli_open(pc_out *o, const char *path)
+/* Create the output `path` (written to PATH.tmp until pc_cli_finish), or die. */
+__attribute__((unused)) static FILE *pc_cli_create(const char *path)
 {
-    if (pc_out_open(o, path) != PC_OK) pc_cli_die("%s: cannot open for writing", path);
+    if (pc_cli_noutputs == PC_CLI_MAX_OUTPUTS) pc_cli_die("more than %d output files", PC_CLI_MAX_OUTPUTS);
+    if (pc_out_open(&pc_cli_outputs[pc_cli_noutputs], path) != PC_OK)
+        pc_cli_die("%s: cannot open for writing", path);
+    return pc_cli_outputs[pc_cli_noutputs++].fp;
 }
 
-/* Commit an atomic output, or die (the temporary file is removed). */
-__attribute__((unused)) static void pc_cli_commit(pc_out *o, const char *path)
+/* Rename every created output into place, or remove them all and die. */
+__attribute__((unused)) static void pc_cli_finish(void)
 {
-    if (pc_out_commit(o) != PC_OK) pc_cli_die("%s: write failed", path);
+    for (int i = 0; i < pc_cli_noutputs; i++) {
+        pc_out *o = &pc_cli_outputs[i];
+        const char *path = o->path ? o->path : "standard output";
+        if (o->fp && (fflush(o->fp) != 0 || ferror(o->fp))) pc_cli_die("%s: write failed", path);
+    }
+    for (int i = 0; i < pc_cli_noutputs; i++) {
+        char path[1024];
+        snprintf(path, sizeof path, "%s", pc_cli_outputs[i].path ? pc_cli_outputs[i].path : "-");
+        /* pc_out_commit leaves the entry empty either way; on failure the ones
+         * not yet renamed are removed by pc_cli_die. */
+        if (pc_out_commit(&pc_cli_outputs[i]) != PC_OK) pc_cli_die("%s: write failed", path);
+    }
+    pc_cli_noutputs = 0;
 }
 
 /* Value of `key` in a "key = number" file, or die. */

@@ -50,6 +50,7 @@ static size_t count_arg(const char *opt, const char *v, size_t lo, size_t hi)
 int main(int argc, char **argv)
 {
     pc_cli_prog = "pcfit";
+    pc_cli_blas_threads();
     const char *model = "narx", *incol = "u_mm", *outcol = "fc_noisy_N", *out = NULL, *rec = NULL;
     size_t ntrain = 0, R = 45, Q = 45, hidden = 0, epochs = 0, first = 0;
     double gamma = 0.1, eta = 0.01, init_a = 0;
@@ -132,7 +133,7 @@ int main(int argc, char **argv)
             pc_lm_param lp;
             pc_lm_param_default(&lp);
             lp.epochs = epochs ? epochs : 1000;
-            size_t nfit = (size_t)(0.8 * ntr);
+            size_t nfit = (size_t)(PC_PROTOCOL_FIT_FRACTION * ntr);
             if (!rc) rc = pc_fit_ff_lm(&net, &tdl, ds.u, ds.y, ds.n, t0, nfit, ntr - nfit, &lp, w, NULL);
             if (!rc) rc = pc_narx_predict(&net, w, &tdl, ds.u, ds.y, ds.n, t0, ntr + nte, row, yhat);
         }
@@ -165,7 +166,7 @@ int main(int argc, char **argv)
     if (pc_scores_compute(ds.y + t0, yhat, ntr, nte, &s)) pc_cli_die("metrics failed: constant output");
     if (out) {
         pc_out o;
-        pc_cli_open(&o, out);
+        o.fp = pc_cli_create(out);
         pc_io_provenance(o.fp, "pcfit");
         fprintf(o.fp, "# record: %s (%s -> %s), model %s, train 1..%zu, seed %llu\n", rec, incol,
                 outcol, model, ds.n_train, (unsigned long long)seed);
@@ -174,12 +175,12 @@ int main(int argc, char **argv)
         fprintf(o.fp, "# sample\tblock\ttarget\toutput\n");
         for (size_t k = 0; k < ntr + nte; k++)
             fprintf(o.fp, "%zu\t%d\t%.10g\t%.10g\n", t0 + k + 1, k >= ntr, ds.y[t0 + k], yhat[k]);
-        pc_cli_commit(&o, out);
     }
     printf("# pcfit: %s on %s (%s -> %s), %zu training and %zu testing targets\n", model, rec,
            incol, outcol, ntr, nte);
     pc_scores_write(stdout, &s);
     pc_dataset_free(&ds);
     free(yhat);
+    pc_cli_finish();
     return 0;
 }
