@@ -34,7 +34,7 @@ check_paper() {
     done
     if [ -z "$missing" ]; then
         gnuplot -e 'set terminal' 2>&1 | grep -q cairolatex || missing="$missing gnuplot-cairolatex"
-        for f in tikz.sty booktabs.sty; do
+        for f in tikz.sty booktabs.sty url.sty hyperref.sty microtype.sty; do
             [ -n "$(kpsewhich $f)" ] || missing="$missing $f"
         done
     fi

@@ -127,7 +127,8 @@ int main(int argc, char **argv)
     for (size_t e = 0; e <= lr.n_epochs; e++)
         if (isfinite(grad[e]) && grad[e] > gmax) gmax = grad[e];
     snprintf(name, sizeof name, "%sMaxGrad", pre);
-    pc_io_macrof(o.fp, name, "%.1e", gmax);
+    int gexp = gmax > 0 ? (int)floor(log10(gmax)) : 0;
+    pc_io_macrof(o.fp, name, "$%.1f\\times10^{%d}$", gmax > 0 ? gmax / pow(10, gexp) : 0.0, gexp);
     snprintf(name, sizeof name, "%sFinalMse", pre);
     pc_io_macrof(o.fp, name, "%.4f", mse[lr.n_epochs]);
     pc_elman_workspace_free(ews);
