@@ -25,14 +25,8 @@ int main(int argc, char **argv)
     uint64_t seed = pc_cli_u64("SEED", argv[1]);
     const char *chosen = argv[3];
     pc_sgdreg_param sp;
-    pc_sgdreg_param_default(&sp);
-    sp.gamma = pc_cli_kv(chosen, "narx_gamma");
-    sp.eta = pc_cli_kv(chosen, "narx_eta");
-    sp.epochs = EPOCHS;
-    double init_a = pc_cli_kv(chosen, "narx_init_a");
-    if (!(sp.gamma >= 0 && sp.gamma <= 1)) pc_cli_die("%s: narx_gamma must lie in [0, 1]", chosen);
-    if (!(sp.eta > 0)) pc_cli_die("%s: narx_eta must be positive", chosen);
-    if (!(init_a >= 0)) pc_cli_die("%s: narx_init_a must not be negative", chosen);
+    double init_a;
+    pc_cli_narx_chosen(chosen, EPOCHS, &sp, &init_a);
     char err[512];
     pc_dataset ds;
     if (pc_dataset_load(argv[2], "u_mm", "fc_noisy_N", PC_PROTOCOL_NTRAIN, &ds, err, sizeof err))

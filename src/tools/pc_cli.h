@@ -7,6 +7,7 @@
 
 #include "pc_err.h"
 #include "pc_io.h"
+#include "pc_sgdreg.h"
 #include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -103,6 +104,23 @@ __attribute__((unused)) static double pc_cli_kv(const char *path, const char *ke
     double v;
     if (pc_io_kv_get(path, key, &v, err, sizeof err) != PC_OK) pc_cli_die("%s", err);
     return v;
+}
+
+/* NARX-R training settings from a select-hyperparameters "chosen" file
+ * (narx_gamma, narx_eta, narx_init_a: 0 = Nguyen-Widrow, a > 0 = uniform on
+ * [-a, a]), range-checked, with `epochs` epochs in time order; or die naming
+ * the file and the key. */
+__attribute__((unused)) static void pc_cli_narx_chosen(const char *path, size_t epochs,
+                                                       pc_sgdreg_param *sp, double *init_a)
+{
+    pc_sgdreg_param_default(sp);
+    sp->gamma = pc_cli_kv(path, "narx_gamma");
+    sp->eta = pc_cli_kv(path, "narx_eta");
+    sp->epochs = epochs;
+    *init_a = pc_cli_kv(path, "narx_init_a");
+    if (!(sp->gamma >= 0 && sp->gamma <= 1)) pc_cli_die("%s: narx_gamma must lie in [0, 1]", path);
+    if (!(sp->eta > 0)) pc_cli_die("%s: narx_eta must be positive", path);
+    if (!(*init_a >= 0)) pc_cli_die("%s: narx_init_a must not be negative", path);
 }
 
 #endif
