@@ -122,11 +122,14 @@ $(foreach e,$(EXPS),$(if $(wildcard experiments/$(e)/$(e).c),$(eval $(call exp_p
 # Draw figures/NAME.tex + figures/NAME.pdf from experiments/NAME/NAME.gp, in a
 # scratch directory so that the two outputs appear together or not at all and
 # the .tex refers to the pdf by its bare name (the report's graphicspath).
+# Cairo stamps the PDF with the wall-clock time; the stamp is replaced by a
+# fixed one of the same length, so a figure is byte-identical from run to run.
 define exp_fig
 figures/$(1).tex figures/$(1).pdf &: experiments/$(1)/$(1).gp figures/style.gp $$($(1)_DATA) | $(B)/deps-paper.ok
 	$$(call msg,PLOT,$(1))
 	$$(Q)rm -rf $(B)/gp/$(1) && mkdir -p $(B)/gp/$(1) figures
 	$$(Q)cd $(B)/gp/$(1) && TOP=$$(CURDIR) gnuplot -e "top='$$(CURDIR)'; canon='$(CANONICAL_SEED)'; seeds='$(strip $(SEEDS))'" $$(CURDIR)/experiments/$(1)/$(1).gp
+	$$(Q)perl -pi -e 's{/CreationDate \(D:\d{14}Z\)}{/CreationDate (D:19700101000000Z)}' $(B)/gp/$(1)/$(1).pdf
 	$$(Q)mv $(B)/gp/$(1)/$(1).pdf figures/$(1).pdf && mv $(B)/gp/$(1)/$(1).tex figures/$(1).tex
 endef
 
