@@ -59,6 +59,10 @@ $(B)/obj/%.o: src/%.c | $(B)/deps-build.ok
 	$(Q)mkdir -p $(@D)
 	$(Q)$(CC) $(CPPFLAGS) $(CFLAGS) -c $< -o $@
 
+# The eqs. (9)-(12) loop is the package's hot spot; -O3 lets gcc vectorise it
+# (IEEE semantics unchanged: no fast-math, no FMA contraction), see pc_sgdreg.c.
+$(B)/obj/pc_sgdreg.o: CFLAGS += -O3
+
 $(LIB): $(LIB_OBJ)
 	$(call msg,AR,$@)
 	$(Q)rm -f $@.tmp && ar rcs $@.tmp $^ && mv $@.tmp $@

@@ -131,6 +131,15 @@ static inline double update(size_t ni, size_t nh, double lambda, double *restric
     return yn;
 }
 
+/* The training loop is compiled twice, for AVX2 and for baseline x86-64, and
+ * the variant is picked when the library loads (the Makefile builds this file
+ * at -O3, whose vectoriser handles the loops below).  Neither variant contracts
+ * to FMA (-ffp-contract=off) or reassociates: the vector code performs the same
+ * roundings in the same order as the scalar code, so the choice changes the
+ * speed, never a digit (tests/test_nn.c pins the trained weights). */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__gnu_linux__)
+__attribute__((target_clones("avx2", "default")))
+#endif
 int pc_sgdreg_train(const pc_nn *net, double *w, const double *X, const double *d,
                     size_t n, const pc_sgdreg_param *p, pc_rng *rng,
                     pc_sgdreg_workspace *ws, double *rmse_epoch)
