@@ -16,6 +16,6 @@ set ylabel 'Contact force $F_c$ / N'
 set xlabel '(b) Output: pantograph-catenary contact force, time / s'
 set yrange [50:130]
 set key top right horizontal
-plot rec using 1:4 with lines ls 2 lw 0.8 title 'with noise', \
-     rec using 1:3 with lines ls 1 lw 1.0 title 'noise-free'
+plot rec using 1:4 with lines ls 2 lw 1.2 title 'with noise', \
+     rec using 1:3 with lines ls 1 lw 0.6 title 'noise-free'
 unset multiplot

@@ -67,8 +67,8 @@ int main(int argc, char **argv)
 
     static const char *const stop[] = {"", "epoch limit", "goal", "min_grad", "mu_max",
                                        "validation"};
-    static const char *const stop_tex[] = {"", "epoch limit", "goal", "min\\_grad",
-                                           "mu\\_max", "validation"};
+    static const char *const stop_tex[] = {"", "the epoch limit", "the goal", "min\\_grad",
+                                           "$\\mu_\\mathrm{max}$", "validation"};
     char path[1024];
     pc_out o;
     const char *what[] = {"curve", "outputs", "metrics"};

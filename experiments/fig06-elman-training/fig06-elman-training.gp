@@ -11,7 +11,7 @@ set xrange [0:300]
 set xlabel 'Number of iterations (epochs)'
 set ylabel 'Mean squared error'
 set key top right
-plot for [s in seeds] dir.'static-seed-'.s.'-curve.tsv' using 1:2 with lines lc rgb '#c0c0c0' lw 1 notitle, \
+plot for [s in seeds] dir.'static-seed-'.s.'-curve.tsv' using 1:2 with lines lc rgb '#a8a8a8' lw 1.5 notitle, \
      dir.'static-seed-'.canon.'-curve.tsv' using 1:2 with lines ls 1 title sprintf('static Jacobian (faithful), seed %s', canon), \
      dir.'exact-seed-'.canon.'-curve.tsv' using 1:2 with lines ls 3 title sprintf('exact Jacobian, seed %s', canon), \
-     1/0 with lines lc rgb '#c0c0c0' lw 1 title 'static, all seeds'
+     1/0 with lines lc rgb '#a8a8a8' lw 1.5 title 'static, all seeds'

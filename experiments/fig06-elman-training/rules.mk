@@ -15,7 +15,7 @@ fig06-elman-training_DATA := $(SEEDS:%=$(ELMAN_DIR)/static-seed-%-curve.tsv) $(S
 MACROS += $(ELMAN_DIR)/static-seed-$(CANONICAL_SEED)-macros.tex $(ELMAN_DIR)/exact-seed-$(CANONICAL_SEED)-macros.tex
 
 # How the LM runs ended, over all seeds: how many stopped at mu_max, and the
-# median number of epochs run, per Jacobian.
+# median number of epochs run over all runs, per Jacobian.
 results/macros/fig06-elman-stops.tex: $(ELMAN_METRICS) $(ELMAN_EXACT_METRICS)
 	$(call msg,GEN,$@)
 	$(Q)mkdir -p $(@D)
@@ -23,7 +23,7 @@ results/macros/fig06-elman-stops.tex: $(ELMAN_METRICS) $(ELMAN_EXACT_METRICS)
 	  for v in static exact; do \
 	    V=$$(echo $$v | sed 's/^./\U&/'); \
 	    grep -h '^# lm:' $(ELMAN_DIR)/$$v-seed-*-metrics.tsv | sed 's/.*ran \([0-9]*\), stop: \(.*\)/\1 \2/' | sort -n | \
-	    awk -v V=$$V '{e[NR]=$$1; if ($$2 ~ /mu/) m++} END {printf "\\newcommand{\\Elman%sNMuMax}{%d}\n\\newcommand{\\Elman%sNRuns}{%d}\n\\newcommand{\\Elman%sMedianEpochs}{%d}\n", V, m, V, NR, V, e[int((NR+1)/2)]}'; \
+	    awk -v V=$$V '{e[NR]=$$1; if ($$2 ~ /mu/) m++} END {med = NR % 2 ? e[(NR+1)/2] : (e[NR/2] + e[NR/2+1]) / 2; printf "\\newcommand{\\Elman%sNMuMax}{%d}\n\\newcommand{\\Elman%sNRuns}{%d}\n\\newcommand{\\Elman%sMedianEpochs}{%g}\n", V, m, V, NR, V, med}'; \
 	  done; } > $@.tmp && mv $@.tmp $@
 MACROS += results/macros/fig06-elman-stops.tex
 fig06: figures/fig06-elman-training.pdf

@@ -9,6 +9,6 @@ set xrange [0:500]
 set xlabel 'Number of iterations (epochs)'
 set ylabel 'Training RMSE'
 set key top right
-plot for [s in seeds] dir.'seed-'.s.'-curve.tsv' using 1:2 with lines lc rgb '#c0c0c0' lw 1 notitle, \
+plot for [s in seeds] dir.'seed-'.s.'-curve.tsv' using 1:2 with lines lc rgb '#a8a8a8' lw 1.5 notitle, \
      dir.'seed-'.canon.'-curve.tsv' using 1:2 with lines ls 1 title sprintf('seed %s (canonical)', canon), \
-     1/0 with lines lc rgb '#c0c0c0' lw 1 title 'all seeds'
+     1/0 with lines lc rgb '#a8a8a8' lw 1.5 title 'all seeds'

@@ -5,8 +5,10 @@
  *                in expectation, so its RMSE is the noise floor and its R the
  *                ceiling of R;
  *   u-only     : the part of the force the irregularity causes, Fc(u) - Fc(u=0),
- *                plus the mean -- the best any model of the irregularity alone
- *                (BP, Elman) can do, since the rest is periodic in time;
+ *                plus the mean -- in expectation the best a static map of the
+ *                irregularity history (BP) can do, since the rest is periodic
+ *                in time (a recurrent model started at a known phase could
+ *                generate that rest, so it is not bounded by this);
  *   periodic   : the force with u = 0 -- what is left when the irregularity is
  *                ignored.
  * usage: noise-ceiling OUT.tsv MACROS.tex RECORD... */
@@ -102,6 +104,9 @@ int main(int argc, char **argv)
             snprintf(name, sizeof name, "Ceil%s%sSd", ORACLE_TEX[k], MET[m]);
             pc_io_macrof(out.fp, name, "%.3f", nrec > 1 ? sqrt(q / (nrec - 1)) : 0.0);
         }
+    double umax = -1;
+    for (int r = 0; r < nrec; r++) umax = fmax(umax, sc[r][1][3]);
+    pc_io_macrof(out.fp, "CeilUOnlyTestRMax", "%.3f", umax);
     double s = 0;
     for (int r = 0; r < nrec; r++) s += noise_sd[r];
     pc_io_macrof(out.fp, "CeilNoiseSdNorm", "%.3f", s / nrec);

@@ -93,6 +93,9 @@ int main(int argc, char **argv)
         pc_io_macrof(mac, name, "%.3f", c_r);
     }
     pc_io_macrof(mac, "NoiseNLevels", "%d", argc - 4);
+    int nseeds = 1;
+    for (const char *s = argv[3]; *s; s++) nseeds += *s == ',';
+    pc_io_macrof(mac, "NoiseNSeeds", "%d", nseeds);
     pc_cli_finish();
     return 0;
 }

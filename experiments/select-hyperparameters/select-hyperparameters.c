@@ -26,6 +26,9 @@ static const size_t BP_WINDOWS[] = {0, 9, 45};
 static const size_t BP_HIDDEN[] = {5, 10, 20};
 
 #define N_ELEM(a) (sizeof(a) / sizeof((a)[0]))
+/* For the report only: how many candidates lie within this fraction of the
+ * best validation RMSE (how flat the criterion is). */
+#define NEAR_FRACTION 0.01
 
 int main(int argc, char **argv)
 {
@@ -165,9 +168,21 @@ int main(int argc, char **argv)
     size_t near = 0;
     for (size_t k = 0; k < ncfg; k++) {
         if (isfinite(vr[k]) && vr[k] > worst) worst = vr[k];
-        if (vr[k] <= 1.01 * narx_best) near++;
+        if (vr[k] <= (1 + NEAR_FRACTION) * narx_best) near++;
     }
     pc_io_macrof(o.fp, "SelNarxValWorst", "%.4f", worst);
+    pc_io_macrof(o.fp, "SelNearPct", "%g", 100 * NEAR_FRACTION);
+    /* The constant predictor (the mean of the fit targets) on the tail: the
+     * level a model that learns nothing reaches. */
+    double cmean = 0, css = 0;
+    for (size_t k = 0; k < nfit; k++) cmean += ds.y[FIRST_TARGET + k] / nfit;
+    for (size_t k = 0; k < nval; k++) css += pow(ds.y[tval + k] - cmean, 2);
+    pc_io_macrof(o.fp, "SelConstValRmse", "%.4f", sqrt(css / nval));
+    double bpmin = INFINITY, bpmax = 0;
+    for (size_t k = 0; k < nb; k++)
+        if (isfinite(bv[k])) bpmin = fmin(bpmin, bv[k]), bpmax = fmax(bpmax, bv[k]);
+    pc_io_macrof(o.fp, "SelBpValMin", "%.4f", bpmin);
+    pc_io_macrof(o.fp, "SelBpValMax", "%.4f", bpmax);
     pc_io_macrof(o.fp, "SelNarxNearBest", "%zu", near);
     pc_io_macrof(o.fp, "SelGammaGrid", "%g--%g", GAMMAS[0], GAMMAS[N_ELEM(GAMMAS) - 1]);
     pc_io_macrof(o.fp, "SelEtaGrid", "%g--%g", ETAS[0], ETAS[N_ELEM(ETAS) - 1]);

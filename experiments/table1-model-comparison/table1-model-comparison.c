@@ -95,6 +95,13 @@ static void stem(const char *model, char *out, size_t n)
 
 static const char *const METRIC_STEM[] = {"TrainRmse", "TestRmse", "TrainR", "TestR"};
 
+/* A number for a LaTeX table cell, with a true minus sign. */
+static void tex_num(char *buf, size_t n, double v)
+{
+    if (v < 0) snprintf(buf, n, "$-$%.4f", -v);
+    else snprintf(buf, n, "%.4f", v);
+}
+
 int main(int argc, char **argv)
 {
     pc_cli_prog = "table1-model-comparison";
@@ -203,8 +210,11 @@ int main(int argc, char **argv)
                 snprintf(paper_s, sizeof paper_s, "%.4f", e->paper);
                 snprintf(tol_s, sizeof tol_s, "$\\pm$%.2f", e->tol);
             }
-            fprintf(orow.fp, "%s & %s & %s & %.4f & %.4f $\\pm$ %.4f & %s & %s \\\\\n",
-                    k == 0 ? models[m] : "", METRIC_TEX[k], paper_s, single[m][k], mu, sd, tol_s,
+            char single_s[32], mean_s[32];
+            tex_num(single_s, sizeof single_s, single[m][k]);
+            tex_num(mean_s, sizeof mean_s, mu);
+            fprintf(orow.fp, "%s & %s & %s & %s & %s $\\pm$ %.4f & %s & %s \\\\\n",
+                    k == 0 ? models[m] : "", METRIC_TEX[k], paper_s, single_s, mean_s, sd, tol_s,
                     e ? (within ? "reproduced" : "\\textbf{not reproduced}") : "extra");
         }
         /* The closing rule is written here, not after \input in the report:
@@ -255,6 +265,38 @@ int main(int argc, char **argv)
         cm[k] = '\0';
         snprintf(name, sizeof name, "Paper%s%s", st, cm);
         pc_io_macrof(om.fp, name, "%g", E[i].paper);
+    }
+    /* Paired by seed: NARX-R minus the linear ARX and minus NARX-R on an
+     * independent input, on the testing block (mean, sd, and the number of
+     * seeds in which NARX-R is the better of the two). */
+    static const struct { const char *model, *stem; } pairs[] = {
+        {"ARX-linear", "Arx"}, {"NARX-R-independent-u", "Indep"}};
+    for (size_t q = 0; in >= 0 && q < sizeof pairs / sizeof pairs[0]; q++) {
+        int jm = -1;
+        for (size_t m = 0; m < nm; m++)
+            if (!strcmp(models[m], pairs[q].model)) jm = (int)m;
+        if (jm < 0) continue;
+        for (int k = 1; k <= 3; k += 2) { /* 1 = test_rmse, 3 = test_r */
+            double s = 0, s2 = 0;
+            int wins = 0;
+            for (size_t i = 0; i < ns; i++) {
+                double dlt = val[in][k][i] - val[jm][k][i];
+                s += dlt;
+                wins += k == 1 ? dlt < 0 : dlt > 0;
+            }
+            double mu = s / ns;
+            for (size_t i = 0; i < ns; i++) {
+                double dlt = val[in][k][i] - val[jm][k][i] - mu;
+                s2 += dlt * dlt;
+            }
+            char name[96];
+            snprintf(name, sizeof name, "TabOnePair%s%sMean", pairs[q].stem, METRIC_STEM[k]);
+            pc_io_macrof(om.fp, name, "$%+.4f$", mu); /* math mode: a true minus sign */
+            snprintf(name, sizeof name, "TabOnePair%s%sSd", pairs[q].stem, METRIC_STEM[k]);
+            pc_io_macrof(om.fp, name, "%.4f", ns > 1 ? sqrt(s2 / (ns - 1)) : NAN);
+            snprintf(name, sizeof name, "TabOnePair%s%sWins", pairs[q].stem, METRIC_STEM[k]);
+            pc_io_macrof(om.fp, name, "%d", wins);
+        }
     }
     pc_io_macrof(om.fp, "TabOneNEntries", "%d", nrepro + nnot);
     pc_io_macrof(om.fp, "TabOneNReproduced", "%d", nrepro);
