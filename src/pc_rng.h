@@ -1,6 +1,6 @@
 /* pc_rng.h -- the package's only source of randomness: xoshiro256** (Blackman &
  * Vigna, 2018) seeded through splitmix64, so a seed gives the same stream on every
- * platform and compiler.  Never use libc rand(). */
+ * platform and compiler (the C library's generator is never used). */
 #ifndef PC_RNG_H
 #define PC_RNG_H
 
