@@ -19,7 +19,6 @@
 /* First target: sample 46, as NARX-R, so every window size is scored on the
  * same targets. */
 enum { FIRST_TARGET = 45, EPOCHS = 1000, MAX_FAIL = 6 };
-enum { STREAM_BP_INIT = 5 };
 
 int main(int argc, char **argv)
 {
@@ -53,7 +52,7 @@ int main(int argc, char **argv)
     pc_tdl_build(&tdl, ds.u, ds.y, ds.n, FIRST_TARGET, nall, X, d);
 
     pc_rng rng;
-    pc_rng_seed_stream(&rng, seed, STREAM_BP_INIT);
+    pc_rng_seed_stream(&rng, seed, PC_STREAM_BP_INIT);
     if (pc_nn_init_nw(&net, w, 0.0, 1.0, &rng)) pc_cli_die("initialisation failed");
     pc_lm_param lp;
     pc_lm_param_default(&lp);
@@ -84,7 +83,7 @@ int main(int argc, char **argv)
         fprintf(o.fp, "# fit targets: samples %d..%zu; validation tail: %zu..%zu\n",
                 FIRST_TARGET + 1, FIRST_TARGET + nfit, FIRST_TARGET + nfit + 1, ds.n_train);
         fprintf(o.fp, "# seed: %llu (weight stream %d, Nguyen-Widrow)\n",
-                (unsigned long long)seed, STREAM_BP_INIT);
+                (unsigned long long)seed, PC_STREAM_BP_INIT);
         fprintf(o.fp, "# lm: ran %zu epochs, best validation epoch %zu, stop code %d\n",
                 lr.n_epochs, lr.best_epoch, lr.stop);
         if (f == 0) {

@@ -16,9 +16,8 @@
 #include <string.h>
 
 enum { N_HID = 20, EPOCHS = 300 };
-/* Sub-stream of the seed for the weight initialisation: the same for both
- * Jacobians, so the two variants start from identical weights. */
-enum { STREAM_ELMAN_INIT = 4 };
+/* The weight stream (PC_STREAM_ELMAN_INIT) is the same for both Jacobians,
+ * so the two variants start from identical weights. */
 
 int main(int argc, char **argv)
 {
@@ -46,7 +45,7 @@ int main(int argc, char **argv)
     if (!w || !out || !mse || !mu || !grad || !ews) pc_cli_die("out of memory");
 
     pc_rng rng;
-    pc_rng_seed_stream(&rng, seed, STREAM_ELMAN_INIT);
+    pc_rng_seed_stream(&rng, seed, PC_STREAM_ELMAN_INIT);
     if (pc_elman_init_nw(&net, w, 0.0, 1.0, &rng)) pc_cli_die("initialisation failed");
     pc_lm_param lp;
     pc_lm_param_default(&lp);
@@ -82,7 +81,7 @@ int main(int argc, char **argv)
         fprintf(o.fp, "# record: %s (normalised over all %zu samples; train 1..%zu)\n", rec,
                 ds.n, ds.n_train);
         fprintf(o.fp, "# seed: %llu (weight stream %d, Nguyen-Widrow)\n",
-                (unsigned long long)seed, STREAM_ELMAN_INIT);
+                (unsigned long long)seed, PC_STREAM_ELMAN_INIT);
         fprintf(o.fp, "# lm: mu0 %g, dec %g, inc %g, max %g, min_grad %g, epochs %d; "
                       "ran %zu, stop: %s\n",
                 lp.mu0, lp.mu_dec, lp.mu_inc, lp.mu_max, lp.min_grad, EPOCHS, lr.n_epochs,

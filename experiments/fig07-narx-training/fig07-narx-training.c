@@ -17,8 +17,6 @@
 
 /* The paper's structure (section 4.2). */
 enum { R_DELAYS = 45, Q_DELAYS = 45, N_HID = 17, EPOCHS = 500 };
-/* Sub-stream of the seed for the weight initialisation (pcsim uses 1 and 2). */
-enum { STREAM_NARX_INIT = 3 };
 
 int main(int argc, char **argv)
 {
@@ -49,7 +47,7 @@ int main(int argc, char **argv)
     if (!w || !curve || !row || !sp_out || !fr_out) pc_cli_die("out of memory");
 
     pc_rng rng;
-    pc_rng_seed_stream(&rng, seed, STREAM_NARX_INIT);
+    pc_rng_seed_stream(&rng, seed, PC_STREAM_NARX_INIT);
     int rc = init_a > 0 ? pc_nn_init_uniform(&net, w, init_a, &rng)
                         : pc_nn_init_nw(&net, w, 0.0, 1.0, &rng);
     if (rc) pc_cli_die("initialisation failed: %s", pc_strerror(rc));
@@ -82,7 +80,7 @@ int main(int argc, char **argv)
                 ds.n, ds.n_train);
         fprintf(o.fp, "# seed: %llu (weight stream %d)\n# gamma: %.6g\n# eta: %.6g\n"
                       "# init: %s %.6g\n",
-                (unsigned long long)seed, STREAM_NARX_INIT, sp.gamma, sp.eta,
+                (unsigned long long)seed, PC_STREAM_NARX_INIT, sp.gamma, sp.eta,
                 init_a > 0 ? "uniform" : "nguyen-widrow", init_a);
         if (f == 0) {
             fprintf(o.fp, "# epoch\ttrain_rmse\n");

@@ -13,9 +13,8 @@
 #include "tools/pc_cli.h"
 
 enum { R_DELAYS = 45, Q_DELAYS = 45, N_HID = 17, EPOCHS = 500 };
-/* Weight stream as NARX-R (identical initial weights); a new stream for the
- * replacement input. */
-enum { STREAM_NARX_INIT = 3, STREAM_ABLATION_INPUT = 6 };
+/* Weights from NARX-R's stream (identical initial weights); the replacement
+ * input from a stream of its own. */
 
 int main(int argc, char **argv)
 {
@@ -32,7 +31,7 @@ int main(int argc, char **argv)
     if (pc_dataset_load(argv[2], "u_mm", "fc_noisy_N", PC_PROTOCOL_NTRAIN, &ds, err, sizeof err))
         pc_cli_die("%s", err);
     pc_rng rng;
-    pc_rng_seed_stream(&rng, seed, STREAM_ABLATION_INPUT);
+    pc_rng_seed_stream(&rng, seed, PC_STREAM_ABLATION_INPUT);
     pc_data_irregularity(&rng, 0.5, ds.n, ds.u); /* then rescaled to [0, 1] like u */
     pc_minmax s;
     if (pc_minmax_fit(ds.u, ds.n, &s)) pc_cli_die("constant replacement input");
@@ -46,7 +45,7 @@ int main(int argc, char **argv)
     double *w = malloc(pc_nn_nparam(&net) * sizeof *w), *row = malloc(net.n_in * sizeof *row),
            *out = malloc((ntr + nte) * sizeof *out);
     if (!w || !row || !out) pc_cli_die("out of memory");
-    pc_rng_seed_stream(&rng, seed, STREAM_NARX_INIT);
+    pc_rng_seed_stream(&rng, seed, PC_STREAM_NARX_INIT);
     if (init_a > 0) pc_nn_init_uniform(&net, w, init_a, &rng);
     else pc_nn_init_nw(&net, w, 0.0, 1.0, &rng);
     int rc = pc_fit_narx_sgdreg(&net, &tdl, ds.u, ds.y, ds.n, t0, ntr, &sp, w, NULL);
@@ -62,7 +61,7 @@ int main(int argc, char **argv)
     pc_io_provenance(o.fp, "input-ablation");
     fprintf(o.fp, "# model: NARX-R as fig07-narx-training, input replaced by an independent "
                   "uniform draw (stream %d); gamma %g eta %g init_a %g\n",
-            STREAM_ABLATION_INPUT, sp.gamma, sp.eta, init_a);
+            PC_STREAM_ABLATION_INPUT, sp.gamma, sp.eta, init_a);
     fprintf(o.fp, "# record: %s; seed %llu; evaluation one-step-ahead\n", argv[2],
             (unsigned long long)seed);
     pc_scores_write(o.fp, &sc);

@@ -17,7 +17,7 @@
 #include <string.h>
 
 enum { FIRST_TARGET = 45, NARX_R = 45, NARX_Q = 45, NARX_HID = 17, NARX_EPOCHS = 500 };
-enum { SELECT_SEED = 1, STREAM_NARX_INIT = 3, STREAM_BP_INIT = 5 };
+enum { SELECT_SEED = 1 };
 
 static const double GAMMAS[] = {0.0, 0.1, 0.3, 0.6};
 static const double ETAS[] = {0.001, 0.003, 0.01, 0.03};
@@ -74,7 +74,7 @@ int main(int argc, char **argv)
         for (size_t ig = 0; ig < N_ELEM(GAMMAS); ig++)
             for (size_t ie = 0; ie < N_ELEM(ETAS); ie++, c++) {
                 pc_rng rng;
-                pc_rng_seed_stream(&rng, SELECT_SEED, STREAM_NARX_INIT);
+                pc_rng_seed_stream(&rng, SELECT_SEED, PC_STREAM_NARX_INIT);
                 if (INIT_A[ia] > 0) pc_nn_init_uniform(&net, w, INIT_A[ia], &rng);
                 else pc_nn_init_nw(&net, w, 0.0, 1.0, &rng);
                 pc_sgdreg_param sp;
@@ -116,7 +116,7 @@ int main(int argc, char **argv)
                    *fm = malloc(1001 * sizeof *fm);
             if (!bw_ || !vm || !fm) pc_cli_die("out of memory");
             pc_rng rng;
-            pc_rng_seed_stream(&rng, SELECT_SEED, STREAM_BP_INIT);
+            pc_rng_seed_stream(&rng, SELECT_SEED, PC_STREAM_BP_INIT);
             pc_nn_init_nw(&bn, bw_, 0.0, 1.0, &rng);
             pc_lm_param lp;
             pc_lm_param_default(&lp);

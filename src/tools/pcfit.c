@@ -109,11 +109,12 @@ int main(int argc, char **argv)
     const size_t ntr = ds.n_train - t0, nte = ds.n - ds.n_train;
     double *yhat = malloc((ntr + nte) * sizeof *yhat);
     if (!yhat) pc_cli_die("out of memory");
-    /* The weight stream of each model is the sub-stream the experiments use
-     * (3 NARX-R, 5 BP, 4 Elman-LM), so pcfit on a pcsim record with the same
-     * seed and settings gives the experiments' numbers exactly. */
+    /* The weight stream of each model is the one the experiments use, so
+     * pcfit on a pcsim record with the same seed and settings gives the
+     * experiments' numbers exactly. */
     pc_rng rng;
-    pc_rng_seed_stream(&rng, seed, kind == 0 ? 3 : kind == 1 ? 5 : 4);
+    pc_rng_seed_stream(&rng, seed, kind == 0 ? PC_STREAM_NARX_INIT
+                                   : kind == 1 ? PC_STREAM_BP_INIT : PC_STREAM_ELMAN_INIT);
     int rc = 0;
     if (kind == 0 || kind == 1) {
         pc_tdl tdl;

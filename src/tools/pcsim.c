@@ -5,6 +5,7 @@
 #include "pc_data.h"
 #include "pc_err.h"
 #include "pc_io.h"
+#include "pc_protocol.h"
 #include "pc_rng.h"
 #include "pc_sim.h"
 #include <math.h>
@@ -14,8 +15,6 @@
 
 #define PCSIM_VERSION "1.0"
 
-/* Sub-streams of the master seed (see pc_rng_seed_stream). */
-enum { STREAM_IRREGULARITY = 1, STREAM_NOISE = 2 };
 
 /* The largest record pcsim accepts: a guard against a typo such as
  * --rate 1e9 exhausting memory (10^8 samples = 4.8 GB of output text). */
@@ -217,14 +216,14 @@ int main(int argc, char **argv)
         memcpy(u_mm, t.data, n * sizeof *u_mm);
         pc_table_free(&t);
     } else {
-        pc_rng_seed_stream(&r, c.seed, STREAM_IRREGULARITY);
+        pc_rng_seed_stream(&r, c.seed, PC_STREAM_IRREGULARITY);
         pc_data_irregularity(&r, c.amplitude_mm, n, u_mm);
     }
     for (size_t i = 0; i < n; i++) u_m[i] = 1e-3 * u_mm[i];
 
     int rc = pc_sim_run(&c.p, u_m, n, c.rate, (unsigned)c.substeps, fc, NULL);
     if (rc != PC_OK) die("simulation failed: %s", pc_strerror(rc));
-    pc_rng_seed_stream(&r, c.seed, STREAM_NOISE);
+    pc_rng_seed_stream(&r, c.seed, PC_STREAM_NOISE);
     if (pc_data_add_noise(&r, c.noise, c.form, fc, n, fcn) != PC_OK)
         die("cannot add noise");
     size_t nloss = 0;
@@ -246,7 +245,7 @@ int main(int argc, char **argv)
     fprintf(fp, "# substeps = %llu (h = %.6g s)\n", (unsigned long long)c.substeps,
             1.0 / (c.rate * (double)c.substeps));
     fprintf(fp, "# seed = %llu (streams: irregularity %d, noise %d)\n",
-            (unsigned long long)c.seed, STREAM_IRREGULARITY, STREAM_NOISE);
+            (unsigned long long)c.seed, PC_STREAM_IRREGULARITY, PC_STREAM_NOISE);
     if (c.ufile)
         fprintf(fp, "# irregularity = file %s (first %zu values, mm)\n", c.ufile, n);
     else
