@@ -14,9 +14,23 @@
 .DEFAULT_GOAL := all
 
 CC      ?= cc
-CFLAGS  ?= -std=c11 -O2 -Wall -Wextra -ffp-contract=off
-CPPFLAGS = -Isrc -MMD -MP
+CFLAGS  ?= -O2 -Wall -Wextra
+# The flags the bit-identical results rest on (ISO C11, no FMA contraction,
+# no fast-math), appended after any CFLAGS from the environment or the command
+# line so that none can drop them.
+override CFLAGS += -std=c11 -ffp-contract=off -fno-fast-math
+CPPFLAGS = -Isrc -Isrc/cli -MMD -MP
 LDLIBS   = -lopenblas -lm
+
+# SAN=1: the sanitizer build (AddressSanitizer with leak checking, and
+# UndefinedBehaviorSanitizer, every report fatal) in build-san/; `make check
+# SAN=1` rebuilds the results with it and runs every test.
+ifeq ($(SAN),1)
+override CFLAGS += -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
+override LDFLAGS += -fsanitize=address,undefined
+export ASAN_OPTIONS := detect_leaks=1:abort_on_error=0:exitcode=86
+export UBSAN_OPTIONS := print_stacktrace=1:halt_on_error=1:exitcode=87
+endif
 
 # One BLAS thread: results bit-identical for a given seed whatever the
 # machine, and make -j runs experiments side by side instead.
@@ -31,7 +45,8 @@ Q := @
 msg = @printf '  %-5s %s\n' '$(1)' '$(2)'
 endif
 
-B := build
+B := $(if $(filter 1,$(SAN)),build-san,build)
+export B
 
 # The canonical seed: the single run of Table 1 and the data set of Figure 4.
 # SEEDS: the independent seeds of the spread (irregularity draw, force noise and
@@ -40,14 +55,20 @@ CANONICAL_SEED := 1
 SEEDS := $(shell seq 1 20)
 
 # ---- library and tools -------------------------------------------------------
+# libpc.a: the numerical library (never prints, never exits).  libpccli.a:
+# src/cli/, the command-line helpers the tools and experiments share.
 LIB_SRC  := $(wildcard src/*.c)
 LIB_OBJ  := $(LIB_SRC:src/%.c=$(B)/obj/%.o)
 LIB      := $(B)/libpc.a
+CLI_SRC  := $(wildcard src/cli/*.c)
+CLI_OBJ  := $(CLI_SRC:src/cli/%.c=$(B)/obj/cli/%.o)
+CLILIB   := $(B)/libpccli.a
 TOOL_SRC := $(wildcard src/tools/*.c)
 TOOLS    := $(TOOL_SRC:src/tools/%.c=$(B)/bin/%)
 PCSIM    := $(B)/bin/pcsim
+PCFIT    := $(B)/bin/pcfit
 
-all: $(LIB) $(TOOLS)
+all: $(LIB) $(CLILIB) $(TOOLS)
 
 $(B)/deps-build.ok: tools/deps.sh
 	$(call msg,DEPS,build tools)
@@ -59,18 +80,27 @@ $(B)/obj/%.o: src/%.c | $(B)/deps-build.ok
 	$(Q)mkdir -p $(@D)
 	$(Q)$(CC) $(CPPFLAGS) $(CFLAGS) -c $< -o $@
 
+$(B)/obj/cli/%.o: src/cli/%.c | $(B)/deps-build.ok
+	$(call msg,CC,$<)
+	$(Q)mkdir -p $(@D)
+	$(Q)$(CC) $(CPPFLAGS) $(CFLAGS) -c $< -o $@
+
 # The eqs. (9)-(12) loop is the package's hot spot; -O3 lets gcc vectorise it
 # (IEEE semantics unchanged: no fast-math, no FMA contraction), see pc_sgdreg.c.
-$(B)/obj/pc_sgdreg.o: CFLAGS += -O3
+$(B)/obj/pc_sgdreg.o: override CFLAGS += -O3
 
 $(LIB): $(LIB_OBJ)
 	$(call msg,AR,$@)
 	$(Q)rm -f $@.tmp && ar rcs $@.tmp $^ && mv $@.tmp $@
 
-$(B)/bin/%: src/tools/%.c $(LIB)
+$(CLILIB): $(CLI_OBJ)
+	$(call msg,AR,$@)
+	$(Q)rm -f $@.tmp && ar rcs $@.tmp $^ && mv $@.tmp $@
+
+$(B)/bin/%: src/tools/%.c $(CLILIB) $(LIB)
 	$(call msg,LINK,$@)
 	$(Q)mkdir -p $(@D) $(B)/obj/tools
-	$(Q)$(CC) $(CPPFLAGS) -MF $(B)/obj/tools/$*.d -MT $@ $(CFLAGS) $< $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
+	$(Q)$(CC) $(CPPFLAGS) -MF $(B)/obj/tools/$*.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $(CLILIB) $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
 
 # ---- tests ---------------------------------------------------------------------
 TEST_SRC  := $(wildcard tests/test_*.c)
@@ -79,7 +109,7 @@ TEST_BINS := $(TEST_SRC:tests/%.c=$(B)/tests/%)
 $(B)/tests/%: tests/%.c tests/pc_test.h $(LIB)
 	$(call msg,LINK,$@)
 	$(Q)mkdir -p $(@D)
-	$(Q)$(CC) $(CPPFLAGS) -Itests -MF $@.d -MT $@ $(CFLAGS) $< $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
+	$(Q)$(CC) $(CPPFLAGS) -Itests -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
 
 # Tests of the results (Table 1 tolerances, report macros) need the results;
 # CHECK_DEPS collects what rules.mk files add.
@@ -98,12 +128,12 @@ endif
 $(B)/bench/bench_fann: bench/bench_fann.c $(LIB)
 	$(call msg,LINK,$@)
 	$(Q)mkdir -p $(@D)
-	$(Q)$(CC) $(CPPFLAGS) -MF $@.d -MT $@ $(CFLAGS) $< $(LIB) -ldoublefann $(LDLIBS) -o $@.tmp && mv $@.tmp $@
+	$(Q)$(CC) $(CPPFLAGS) -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $(LIB) -ldoublefann $(LDLIBS) -o $@.tmp && mv $@.tmp $@
 
 $(B)/bench/%: bench/%.c $(LIB)
 	$(call msg,LINK,$@)
 	$(Q)mkdir -p $(@D)
-	$(Q)$(CC) $(CPPFLAGS) -MF $@.d -MT $@ $(CFLAGS) $< $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
+	$(Q)$(CC) $(CPPFLAGS) -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
 
 # BENCH_SCRIPTS: shell benchmarks that rules.mk files add (wall-clock of whole
 # pipelines); each prints its own "bench" lines.
@@ -116,10 +146,10 @@ BENCH_SCRIPTS := bench/bench_pipeline.sh
 # by the generic rule below.
 EXPS := $(notdir $(wildcard experiments/*))
 define exp_prog
-$(B)/exp/$(1): experiments/$(1)/$(1).c $(LIB)
+$(B)/exp/$(1): experiments/$(1)/$(1).c $(CLILIB) $(LIB)
 	$$(call msg,LINK,$$@)
 	$$(Q)mkdir -p $$(@D)
-	$$(Q)$$(CC) $$(CPPFLAGS) -MF $$@.d -MT $$@ $$(CFLAGS) $$< $$(LIB) $$(LDLIBS) -o $$@.tmp && mv $$@.tmp $$@
+	$$(Q)$$(CC) $$(CPPFLAGS) -MF $$@.d -MT $$@ $$(CFLAGS) $$(LDFLAGS) $$< $$(CLILIB) $$(LIB) $$(LDLIBS) -o $$@.tmp && mv $$@.tmp $$@
 endef
 $(foreach e,$(EXPS),$(if $(wildcard experiments/$(e)/$(e).c),$(eval $(call exp_prog,$(e)))))
 
@@ -198,7 +228,7 @@ deps:
 	$(Q)sh tools/deps.sh install
 
 clean:
-	rm -rf $(B) results/* figures/*.pdf figures/*.tex paper/report.pdf
+	rm -rf build build-san results/* figures/*.pdf figures/*.tex paper/report.pdf
 
 FORCE:
 .PHONY: all check bench paper deps clean FORCE

@@ -2,13 +2,10 @@
  * pc_fit.h); a thin layer over pc_tdl, pc_sgdreg, pc_lm and pc_elman. */
 #include "pc_fit.h"
 #include "pc_err.h"
+#include "pc_lapack.h"
 #include <cblas.h>
 #include <stdlib.h>
 
-/* LAPACK (OpenBLAS carries it): Cholesky solve of a symmetric positive
- * definite system. */
-void dposv_(const char *uplo, const int *n, const int *nrhs, double *a, const int *lda,
-            double *b, const int *ldb, int *info);
 
 int pc_fit_narx_sgdreg(const pc_nn *net, const pc_tdl *tdl, const double *u,
                        const double *y, size_t n_series, size_t t0, size_t n_rows,
@@ -85,7 +82,7 @@ int pc_fit_arx_ls(const pc_tdl *tdl, const double *u, const double *y, size_t n_
                     0.0, beta, 1);
         /* The row-major upper triangle is LAPACK's column-major lower one. */
         int n = (int)p, one = 1, info = 0;
-        dposv_("L", &n, &one, A, &n, beta, &n, &info);
+        dposv_("L", &n, &one, A, &n, beta, &n, &info, 1);
         if (info != 0) rc = PC_ENUMERIC;
     }
     free(X), free(d), free(A), free(Xi);

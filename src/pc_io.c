@@ -1,6 +1,7 @@
 /* pc_io.c -- strict parsing, atomic output and table input (see pc_io.h). */
 #define _POSIX_C_SOURCE 200809L
 #include "pc_io.h"
+#include "pc_blas.h"
 #include "pc_err.h"
 #include <ctype.h>
 #include <errno.h>
@@ -236,15 +237,13 @@ void pc_table_free(pc_table *t)
     memset(t, 0, sizeof *t);
 }
 
-/* OpenBLAS's own API (not in every cblas.h). */
-int openblas_get_num_threads(void);
 
 void pc_io_provenance(FILE *fp, const char *program)
 {
     const char *c = getenv("PC_COMMIT");
     fprintf(fp, "# program: %s\n", program);
     fprintf(fp, "# commit: %s\n", c && *c ? c : "unknown");
-    fprintf(fp, "# openblas_threads: %d\n", openblas_get_num_threads());
+    fprintf(fp, "# openblas_threads: %d\n", pc_blas_threads());
 }
 
 int pc_io_macro(FILE *fp, const char *name, const char *value)

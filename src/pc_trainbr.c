@@ -1,27 +1,15 @@
 /* pc_trainbr.c -- Bayesian-regularised Levenberg-Marquardt (trainbr; Foresee &
- * Hagan 1997): the LM step on beta*E_D + alpha*E_W and the MacKay update of
- * alpha, beta from the effective number of parameters, with dsyrk and LAPACK
- * Cholesky (dpotrf/dpotrs for the step, dpotri for the trace of the inverse). */
+ * Hagan 1997) on the damped Gauss-Newton core: the step on beta*E_D + alpha*E_W
+ * is pc_gn's, and its epoch hook does the MacKay update of alpha and beta from
+ * the effective number of parameters, the trace taken over the core's
+ * eigenvalues of J'J. */
 #include "pc_trainbr.h"
 #include "pc_err.h"
-#include <cblas.h>
 #include <math.h>
 #include <stdlib.h>
-#include <string.h>
-
-/* LAPACK prototypes; trailing size_t = gfortran's hidden character length. */
-void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *info,
-             size_t uplo_len);
-void dpotrs_(const char *uplo, const int *n, const int *nrhs, const double *a,
-             const int *lda, double *b, const int *ldb, int *info, size_t uplo_len);
-void dpotri_(const char *uplo, const int *n, double *a, const int *lda, int *info,
-             size_t uplo_len);
 
 struct pc_trainbr_workspace {
-    size_t n, p;          /* capacities */
-    double *J, *r, *r_try; /* Jacobian N x P and residuals */
-    double *JtJ, *A;      /* P x P: J'J (upper, row-major) and the factored matrix */
-    double *g, *dx, *w_try; /* gradient beta J'r + alpha w, step, trial w */
+    pc_gn_workspace *gn; /* the core's scratch */
 };
 
 void pc_trainbr_param_default(pc_trainbr_param *p)
@@ -40,19 +28,9 @@ pc_trainbr_workspace *pc_trainbr_workspace_alloc(size_t n, size_t p)
     if (n == 0 || p == 0) return NULL;
     pc_trainbr_workspace *ws = calloc(1, sizeof *ws);
     if (!ws) return NULL;
-    ws->n = n;
-    ws->p = p;
-    ws->J = malloc(n * p * sizeof(double));
-    ws->r = malloc(n * sizeof(double));
-    ws->r_try = malloc(n * sizeof(double));
-    ws->JtJ = malloc(p * p * sizeof(double));
-    ws->A = malloc(p * p * sizeof(double));
-    ws->g = malloc(p * sizeof(double));
-    ws->dx = malloc(p * sizeof(double));
-    ws->w_try = malloc(p * sizeof(double));
-    if (!ws->J || !ws->r || !ws->r_try || !ws->JtJ || !ws->A || !ws->g || !ws->dx ||
-        !ws->w_try) {
-        pc_trainbr_workspace_free(ws);
+    ws->gn = pc_gn_workspace_alloc(n, p);
+    if (!ws->gn) {
+        free(ws);
         return NULL;
     }
     return ws;
@@ -61,126 +39,68 @@ pc_trainbr_workspace *pc_trainbr_workspace_alloc(size_t n, size_t p)
 void pc_trainbr_workspace_free(pc_trainbr_workspace *ws)
 {
     if (!ws) return;
-    free(ws->J); free(ws->r); free(ws->r_try); free(ws->JtJ); free(ws->A);
-    free(ws->g); free(ws->dx); free(ws->w_try);
+    pc_gn_workspace_free(ws->gn);
     free(ws);
 }
 
-static double sumsq(const double *v, size_t n)
+/* State of the MacKay hook. */
+typedef struct {
+    double gam;             /* effective number of parameters */
+    pc_trainbr_record *rec;
+} br_hook;
+
+/* beta = (N - gamma)/(2 E_D), replaced by 1 where that is not a positive number. */
+static double beta_of(double n, double gam, double sse)
 {
-    double s = 0.0;
-    for (size_t k = 0; k < n; k++) s += v[k] * v[k];
-    return s;
+    double b = (n - gam) / (2.0 * sse);
+    return (b > 0.0 && isfinite(b)) ? b : 1.0;
 }
 
-/* A = beta*JtJ + shift*I in the lower-column-major (= upper-row-major) triangle. */
-static void damped(const double *JtJ, double beta, double shift, size_t p, double *A)
+static int hook(void *hctx, const pc_gn_state *st, double *beta, double *alpha, int *stop)
 {
-    for (size_t i = 0; i < p * p; i++) A[i] = beta * JtJ[i];
-    for (size_t i = 0; i < p; i++) A[i * p + i] += shift;
-}
-
-static void put(pc_trainbr_record *rec, size_t e, double sse, double ssw, double gam,
-                double al, double be, double mu)
-{
-    if (!rec) return;
-    if (rec->sse) rec->sse[e] = sse;
-    if (rec->ssw) rec->ssw[e] = ssw;
-    if (rec->gamma_eff) rec->gamma_eff[e] = gam;
-    if (rec->alpha) rec->alpha[e] = al;
-    if (rec->beta) rec->beta[e] = be;
-    if (rec->mu) rec->mu[e] = mu;
+    (void)stop;
+    br_hook *h = hctx;
+    const double n = (double)st->n, p = (double)st->p;
+    if (st->epoch == 0) { /* trainbr's start */
+        h->gam = p;
+        *alpha = st->ssw == 0.0 ? 1.0 : p / (2.0 * st->ssw);
+        *beta = beta_of(n, p, st->sse);
+    } else if (st->accepted) {
+        /* gamma_eff from the Gauss-Newton Hessian at the epoch's starting
+         * weights (the eigenvalues the step was computed with), as trainbr. */
+        double tr = 0.0;
+        for (size_t i = 0; i < st->p; i++) tr += 1.0 / (*beta * st->eig[i] + *alpha);
+        h->gam = p - *alpha * tr;
+        *alpha = st->ssw == 0.0 ? 1.0 : h->gam / (2.0 * st->ssw);
+        *beta = beta_of(n, h->gam, st->sse);
+    }
+    pc_trainbr_record *rec = h->rec;
+    if (rec) {
+        size_t e = st->epoch;
+        if (rec->sse) rec->sse[e] = st->sse;
+        if (rec->ssw) rec->ssw[e] = st->ssw;
+        if (rec->gamma_eff) rec->gamma_eff[e] = h->gam;
+        if (rec->alpha) rec->alpha[e] = *alpha;
+        if (rec->beta) rec->beta[e] = *beta;
+    }
+    return PC_OK;
 }
 
 int pc_trainbr_train(pc_lm_fn fn, void *ctx, size_t n, size_t p, double *w,
                      const pc_trainbr_param *par, pc_trainbr_workspace *ws,
                      pc_trainbr_record *rec)
 {
-    if (!fn || !w || !par || !ws || n == 0 || p == 0 || ws->n < n || ws->p < p)
-        return PC_EINVAL;
-    if (!(par->mu0 > 0.0) || !(par->mu_dec > 0.0 && par->mu_dec < 1.0) ||
-        !(par->mu_inc > 1.0) || !(par->mu_max >= par->mu0) || !(par->mu_min >= 0.0) ||
-        !(par->min_grad >= 0.0))
-        return PC_EINVAL;
-    if ((size_t)(int)p != p) return PC_EINVAL;
-    const int ip = (int)p, one = 1;
-    int rc;
-    if ((rc = fn(ctx, w, ws->r, ws->J)) != 0) return rc;
-    double sse = sumsq(ws->r, n), ssw = sumsq(w, p);
-    if (!isfinite(sse)) return PC_ENUMERIC;
-    double gam = (double)p;
-    double alpha = ssw == 0.0 ? 1.0 : gam / (2.0 * ssw);
-    double beta = ((double)n - gam) / (2.0 * sse);
-    if (!(beta > 0.0) || !isfinite(beta)) beta = 1.0;
-    double perf = beta * sse + alpha * ssw, mu = par->mu0;
-    put(rec, 0, sse, ssw, gam, alpha, beta, mu);
-    size_t epoch = 0;
-    int stop = 0, have_J = 1;
-    for (;;) {
-        if (!have_J && (rc = fn(ctx, w, ws->r, ws->J)) != 0) return rc;
-        have_J = 1;
-        /* g = beta J'r + alpha w: half the gradient of F */
-        cblas_dgemv(CblasRowMajor, CblasTrans, (int)n, ip, beta, ws->J, ip, ws->r, 1, 0.0,
-                    ws->g, 1);
-        for (size_t i = 0; i < p; i++) ws->g[i] += alpha * w[i];
-        double gnorm = cblas_dnrm2(ip, ws->g, 1);
-        if (epoch >= par->epochs) stop = PC_LM_STOP_EPOCHS;
-        else if (gnorm < par->min_grad) stop = PC_LM_STOP_MIN_GRAD;
-        else if (mu > par->mu_max) stop = PC_LM_STOP_MU_MAX;
-        if (stop) break;
-        cblas_dsyrk(CblasRowMajor, CblasUpper, CblasTrans, ip, (int)n, 1.0, ws->J, ip, 0.0,
-                    ws->JtJ, ip);
-        double sse2 = sse, ssw2 = ssw;
-        while (mu <= par->mu_max) {
-            damped(ws->JtJ, beta, mu + alpha, p, ws->A);
-            int info = 0;
-            dpotrf_("L", &ip, ws->A, &ip, &info, 1);
-            double perf2 = INFINITY;
-            if (info == 0) {
-                for (size_t i = 0; i < p; i++) ws->dx[i] = -ws->g[i];
-                dpotrs_("L", &ip, &one, ws->A, &ip, ws->dx, &ip, &info, 1);
-                if (info == 0) {
-                    for (size_t i = 0; i < p; i++) ws->w_try[i] = w[i] + ws->dx[i];
-                    if ((rc = fn(ctx, ws->w_try, ws->r_try, NULL)) != 0) return rc;
-                    sse2 = sumsq(ws->r_try, n);
-                    ssw2 = sumsq(ws->w_try, p);
-                    perf2 = beta * sse2 + alpha * ssw2;
-                }
-            }
-            if (perf2 < perf) {
-                memcpy(w, ws->w_try, p * sizeof *w);
-                double *t = ws->r; ws->r = ws->r_try; ws->r_try = t;
-                sse = sse2;
-                ssw = ssw2;
-                perf = perf2;
-                mu *= par->mu_dec;
-                if (mu < par->mu_min) mu = par->mu_min;
-                have_J = 0;
-                break;
-            }
-            mu *= par->mu_inc;
-        }
-        epoch++;
-        if (mu <= par->mu_max) {
-            /* gamma_eff from the Hessian at the epoch's starting weights */
-            damped(ws->JtJ, beta, alpha, p, ws->A);
-            int info = 0;
-            dpotrf_("L", &ip, ws->A, &ip, &info, 1);
-            if (info == 0) dpotri_("L", &ip, ws->A, &ip, &info, 1);
-            if (info != 0) return PC_ENUMERIC;
-            double tr = 0.0;
-            for (size_t i = 0; i < p; i++) tr += ws->A[i * p + i];
-            gam = (double)p - alpha * tr;
-            alpha = ssw == 0.0 ? 1.0 : gam / (2.0 * ssw);
-            beta = ((double)n - gam) / (2.0 * sse);
-            if (!(beta > 0.0) || !isfinite(beta)) beta = 1.0;
-            perf = beta * sse + alpha * ssw;
-        }
-        put(rec, epoch, sse, ssw, gam, alpha, beta, mu);
-    }
+    if (!fn || !w || !par || !ws || n == 0 || p == 0) return PC_EINVAL;
+    /* No goal test (-1): trainbr stops on epochs, min_grad and mu_max. */
+    pc_gn_param gp = {par->epochs, -1.0, par->mu0, par->mu_dec, par->mu_inc,
+                      par->mu_max, par->mu_min, par->min_grad};
+    br_hook h = {(double)p, rec};
+    pc_gn_record gr = {0};
+    if (rec) gr.mu = rec->mu;
+    int rc = pc_gn_train(fn, ctx, n, p, w, &gp, 1.0, 0.0, hook, &h, ws->gn, &gr);
     if (rec) {
-        rec->n_epochs = epoch;
-        rec->stop = stop;
+        rec->n_epochs = gr.n_epochs;
+        rec->stop = gr.stop;
     }
-    return PC_OK;
+    return rc;
 }

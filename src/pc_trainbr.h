@@ -7,6 +7,9 @@
  *   gamma_eff = P - alpha * tr((beta J'J + alpha I)^-1)   (Gauss-Newton Hessian/2
  *               at the epoch's starting weights, as trainbr),
  *   alpha = gamma_eff / (2 E_W),   beta = (N - gamma_eff) / (2 E_D).
+ * It is the damped Gauss-Newton core of pc_gn.h, whose epoch hook performs the
+ * updates: the trace comes from the core's eigenvalues of J'J,
+ *   tr((beta J'J + alpha I)^-1) = sum_i 1 / (beta lambda_i + alpha).
  * Uses the pc_lm callback type for residuals r = y - d and Jacobian dr/dw. */
 #ifndef PC_TRAINBR_H
 #define PC_TRAINBR_H
@@ -20,9 +23,9 @@ typedef struct {
     double mu0;      /* initial damping (trainbr: 0.005) */
     double mu_dec;   /* damping factor after an accepted step (0.1) */
     double mu_inc;   /* damping factor after a rejected step (10) */
-    double mu_max;   /* stop when mu exceeds this (1e10) */
+    double mu_max;   /* stop when mu reaches this (1e10) */
     double mu_min;   /* floor after mu_dec (1e-20) */
-    double min_grad; /* stop when ||beta J'r + alpha w|| < min_grad (1e-7) */
+    double min_grad; /* stop when ||beta J'r + alpha w|| <= min_grad (1e-7) */
 } pc_trainbr_param;
 
 /* Fill `p` with the defaults above. */
@@ -38,7 +41,7 @@ typedef struct {
     double *beta;      /* data hyper-parameter after the epoch */
     double *mu;        /* damping after the epoch */
     size_t n_epochs;   /* output: epochs completed */
-    int stop;          /* output: PC_LM_STOP_EPOCHS, _MIN_GRAD or _MU_MAX */
+    int stop;          /* output: a PC_GN_STOP_* reason (PC_GN_STOP_HOOK never) */
 } pc_trainbr_record;
 
 /* Scratch for N residuals and P parameters. */
@@ -52,9 +55,13 @@ void pc_trainbr_workspace_free(pc_trainbr_workspace *ws);
 
 /* Train w[p] in place.  Initial hyper-parameters as trainbr: gamma_eff = P,
  * alpha = P/(2 E_W) (1 if E_W = 0), beta = (N - P)/(2 E_D); a beta that is not
- * positive (N <= gamma_eff, or E_D = 0) is replaced by 1.  PC_EINVAL on NULL
- * required pointers, zero sizes, a workspace too small or parameters out of
- * range; PC_ENUMERIC if the initial residuals are not finite; callback errors. */
+ * positive or not finite (N <= gamma_eff, or E_D = 0) is replaced by 1.  The
+ * hyper-parameters are updated after every epoch whose step was accepted.  On
+ * return w holds the last accepted weights and rec its stop reason, for every
+ * stop and every error after the start.  PC_EINVAL on NULL required pointers,
+ * zero sizes, a workspace too small or parameters out of range (nothing
+ * changed); PC_ENUMERIC if the initial residuals are not finite (w unchanged);
+ * callback errors (rec->stop = PC_GN_STOP_ERROR). */
 int pc_trainbr_train(pc_lm_fn fn, void *ctx, size_t n, size_t p, double *w,
                      const pc_trainbr_param *par, pc_trainbr_workspace *ws,
                      pc_trainbr_record *rec);

@@ -155,7 +155,7 @@ static void test_lm_elman(int mode, const char *tag)
     pc_lm_param_default(&par);
     par.epochs = 100;
     pc_lm_workspace *ws = pc_lm_workspace_alloc(N, P, 0);
-    pc_lm_record rec = {mse, NULL, NULL, NULL, NULL, 0, 0, 0};
+    pc_lm_record rec = {.mse = mse};
     pc_lm_train(pc_elman_lm_fn, &c, N, P, w, &par, NULL, NULL, 0, ws, &rec);
     pc_lm_train(pc_elman_lm_fn, &c, N, P, w2, &par, NULL, NULL, 0, ws, NULL);
     char nm[96];

@@ -342,7 +342,7 @@ static void test_lm(void)
     pc_lm_param_default(&par);
     par.epochs = 300;
     pc_lm_workspace *ws = pc_lm_workspace_alloc(N, P, 0);
-    pc_lm_record rec = {mse, mu, NULL, NULL, rej, 0, 0, 0};
+    pc_lm_record rec = {.mse = mse, .mu = mu, .n_reject = rej};
     int rc = pc_lm_train(ff_fn, &c, N, P, w, &par, NULL, NULL, 0, ws, &rec);
     pc_test_ok(rc == PC_OK, "lm_rc");
     pc_test_range(mse[rec.n_epochs], 0.0, 1e-12, "lm_recovers_generating_net_mse");
@@ -358,7 +358,7 @@ static void test_lm(void)
     double x = 2.0, m[6], ms[6];
     size_t rj[6];
     pc_lm_workspace *w1 = pc_lm_workspace_alloc(1, 1, 0);
-    pc_lm_record r1 = {ms, m, NULL, NULL, rj, 0, 0, 0};
+    pc_lm_record r1 = {.mse = ms, .mu = m, .n_reject = rj};
     par.epochs = 2;
     pc_lm_train(atan_fn, NULL, 1, 1, &x, &par, NULL, NULL, 0, w1, &r1);
     pc_test_ok(rj[1] == 2, "lm_mu_epoch1_two_rejections got=%zu want=2", rj[1]);
@@ -411,7 +411,7 @@ static void test_lm_val(void)
     pc_lm_param_default(&par);
     par.epochs = 200;
     pc_lm_workspace *ws = pc_lm_workspace_alloc(N, P, NV);
-    pc_lm_record rec = {mse, NULL, NULL, vm, NULL, 0, 0, 0};
+    pc_lm_record rec = {.mse = mse, .val_mse = vm};
     int rc = pc_lm_train(ff_fn, &c, N, P, w, &par, ff_fn, &cv, NV, ws, &rec);
     pc_test_ok(rc == PC_OK && rec.stop == PC_LM_STOP_VAL_FAIL,
                "lm_val_stops_on_validation got_stop=%d epochs=%zu", rec.stop, rec.n_epochs);

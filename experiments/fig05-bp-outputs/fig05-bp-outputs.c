@@ -13,8 +13,13 @@
 #include "pc_protocol.h"
 #include "pc_rng.h"
 #include "pc_tdl.h"
-#include "tools/pc_cli.h"
+#include "pc_chosen.h"
+#include "pc_cli.h"
+#include "pc_err.h"
+#include "pc_io.h"
 #include <string.h>
+#include <stdlib.h>
+#include <stdio.h>
 
 /* First target: sample 46, as NARX-R, so every window size is scored on the
  * same targets. */
@@ -22,17 +27,12 @@ enum { FIRST_TARGET = 45, EPOCHS = 1000, MAX_FAIL = 6 };
 
 int main(int argc, char **argv)
 {
-    pc_cli_prog = "fig05-bp-outputs";
-    pc_cli_blas_threads();
+    pc_cli_init("fig05-bp-outputs");
     if (argc != 5) pc_cli_die("usage: fig05-bp-outputs SEED RECORD CHOSEN OUTPREFIX");
     uint64_t seed = pc_cli_u64("SEED", argv[1]);
     const char *rec = argv[2], *chosen = argv[3], *prefix = argv[4];
-    double Rd = pc_cli_kv(chosen, "bp_window"), Hd = pc_cli_kv(chosen, "bp_hidden");
-    if (!(Rd >= 0 && Rd <= FIRST_TARGET && Rd == (size_t)Rd))
-        pc_cli_die("%s: bp_window must be an integer in 0..%d", chosen, FIRST_TARGET);
-    if (!(Hd >= 1 && Hd <= 1000 && Hd == (size_t)Hd))
-        pc_cli_die("%s: bp_hidden must be an integer in 1..1000", chosen);
-    const size_t R = (size_t)Rd, H = (size_t)Hd;
+    size_t R, H;
+    pc_chosen_bp(chosen, FIRST_TARGET, &R, &H);
 
     char err[512];
     pc_dataset ds;
@@ -69,35 +69,35 @@ int main(int argc, char **argv)
     if (pc_scores_compute(d, out, ntr, nte, &s)) pc_cli_die("metrics failed (constant output?)");
 
     char path[1024];
-    pc_out o;
+    FILE *fp;
     const char *what[] = {"curve", "outputs", "metrics"};
     for (int f = 0; f < 3; f++) {
         snprintf(path, sizeof path, "%s-%s.tsv", prefix, what[f]);
-        o.fp = pc_cli_create(path);
-        pc_io_provenance(o.fp, "fig05-bp-outputs");
-        fprintf(o.fp, "# model: BP, inputs u(t)..u(t-%zu), %zu hidden (tansig), linear output; "
+        fp = pc_cli_create(path);
+        pc_io_provenance(fp, "fig05-bp-outputs");
+        fprintf(fp, "# model: BP, inputs u(t)..u(t-%zu), %zu hidden (tansig), linear output; "
                       "Levenberg-Marquardt (trainlm), early stopping max_fail %d\n",
                 R, H, MAX_FAIL);
-        fprintf(o.fp, "# record: %s (normalised over all %zu samples; train 1..%zu)\n", rec,
+        fprintf(fp, "# record: %s (normalised over all %zu samples; train 1..%zu)\n", rec,
                 ds.n, ds.n_train);
-        fprintf(o.fp, "# fit targets: samples %d..%zu; validation tail: %zu..%zu\n",
+        fprintf(fp, "# fit targets: samples %d..%zu; validation tail: %zu..%zu\n",
                 FIRST_TARGET + 1, FIRST_TARGET + nfit, FIRST_TARGET + nfit + 1, ds.n_train);
-        fprintf(o.fp, "# seed: %llu (weight stream %d, Nguyen-Widrow)\n",
+        fprintf(fp, "# seed: %llu (weight stream %d, Nguyen-Widrow)\n",
                 (unsigned long long)seed, PC_STREAM_BP_INIT);
-        fprintf(o.fp, "# lm: ran %zu epochs, best validation epoch %zu, stop code %d\n",
-                lr.n_epochs, lr.best_epoch, lr.stop);
+        fprintf(fp, "# lm: ran %zu epochs, best validation epoch %zu, stop: %s\n",
+                lr.n_epochs, lr.best_epoch, pc_gn_stop_name(lr.stop));
         if (f == 0) {
-            fprintf(o.fp, "# epoch\tfit_mse\tvalidation_mse\n");
+            fprintf(fp, "# epoch\tfit_mse\tvalidation_mse\n");
             for (size_t e = 0; e <= lr.n_epochs; e++)
-                fprintf(o.fp, "%zu\t%.10g\t%.10g\n", e, mse[e], vmse[e]);
+                fprintf(fp, "%zu\t%.10g\t%.10g\n", e, mse[e], vmse[e]);
         } else if (f == 1) {
-            fprintf(o.fp, "# sample\tblock\ttarget\toutput\n");
+            fprintf(fp, "# sample\tblock\ttarget\toutput\n");
             for (size_t k = 0; k < nall; k++)
-                fprintf(o.fp, "%zu\t%d\t%.10g\t%.10g\n", FIRST_TARGET + k + 1, k >= ntr, d[k],
+                fprintf(fp, "%zu\t%d\t%.10g\t%.10g\n", FIRST_TARGET + k + 1, k >= ntr, d[k],
                         out[k]);
         } else {
-            fprintf(o.fp, "# evaluation: training = all %zu training targets (fit + validation tail)\n", ntr);
-            pc_scores_write(o.fp, &s);
+            fprintf(fp, "# evaluation: training = all %zu training targets (fit + validation tail)\n", ntr);
+            pc_scores_write(fp, &s);
         }
     }
     pc_dataset_free(&ds);

@@ -10,7 +10,12 @@
 #include "pc_narx.h"
 #include "pc_protocol.h"
 #include "pc_rng.h"
-#include "tools/pc_cli.h"
+#include "pc_chosen.h"
+#include "pc_cli.h"
+#include "pc_err.h"
+#include "pc_io.h"
+#include <stdlib.h>
+#include <stdio.h>
 
 enum { R_DELAYS = 45, Q_DELAYS = 45, N_HID = 17, EPOCHS = 500 };
 /* Weights from NARX-R's stream (identical initial weights); the replacement
@@ -18,14 +23,13 @@ enum { R_DELAYS = 45, Q_DELAYS = 45, N_HID = 17, EPOCHS = 500 };
 
 int main(int argc, char **argv)
 {
-    pc_cli_prog = "input-ablation";
-    pc_cli_blas_threads();
+    pc_cli_init("input-ablation");
     if (argc != 5) pc_cli_die("usage: input-ablation SEED RECORD CHOSEN OUTPREFIX");
     uint64_t seed = pc_cli_u64("SEED", argv[1]);
     const char *chosen = argv[3];
     pc_sgdreg_param sp;
     double init_a;
-    pc_cli_narx_chosen(chosen, EPOCHS, &sp, &init_a);
+    pc_chosen_narx(chosen, EPOCHS, &sp, &init_a);
     char err[512];
     pc_dataset ds;
     if (pc_dataset_load(argv[2], "u_mm", "fc_noisy_N", PC_PROTOCOL_NTRAIN, &ds, err, sizeof err))
@@ -56,15 +60,15 @@ int main(int argc, char **argv)
     if (pc_scores_compute(ds.y + t0, out, ntr, nte, &sc)) pc_cli_die("metrics failed");
     char path[1024];
     snprintf(path, sizeof path, "%s-metrics.tsv", argv[4]);
-    pc_out o;
-    o.fp = pc_cli_create(path);
-    pc_io_provenance(o.fp, "input-ablation");
-    fprintf(o.fp, "# model: NARX-R as fig07-narx-training, input replaced by an independent "
+    FILE *fp;
+    fp = pc_cli_create(path);
+    pc_io_provenance(fp, "input-ablation");
+    fprintf(fp, "# model: NARX-R as fig07-narx-training, input replaced by an independent "
                   "uniform draw (stream %d); gamma %g eta %g init_a %g\n",
             PC_STREAM_ABLATION_INPUT, sp.gamma, sp.eta, init_a);
-    fprintf(o.fp, "# record: %s; seed %llu; evaluation one-step-ahead\n", argv[2],
+    fprintf(fp, "# record: %s; seed %llu; evaluation one-step-ahead\n", argv[2],
             (unsigned long long)seed);
-    pc_scores_write(o.fp, &sc);
+    pc_scores_write(fp, &sc);
     pc_dataset_free(&ds);
     free(w), free(row), free(out);
     pc_cli_finish();

@@ -8,14 +8,17 @@
 #include "pc_fit.h"
 #include "pc_protocol.h"
 #include "pc_tdl.h"
-#include "tools/pc_cli.h"
+#include "pc_cli.h"
+#include "pc_err.h"
+#include "pc_io.h"
+#include <stdlib.h>
+#include <stdio.h>
 
 enum { R_DELAYS = 45, Q_DELAYS = 45 };
 
 int main(int argc, char **argv)
 {
-    pc_cli_prog = "linear-arx-baseline";
-    pc_cli_blas_threads();
+    pc_cli_init("linear-arx-baseline");
     if (argc != 4) pc_cli_die("usage: linear-arx-baseline SEED RECORD OUTPREFIX");
     uint64_t seed = pc_cli_u64("SEED", argv[1]);
     char err[512];
@@ -35,14 +38,14 @@ int main(int argc, char **argv)
     if (pc_scores_compute(ds.y + t0, out, ntr, nte, &s)) pc_cli_die("metrics failed");
     char path[1024];
     snprintf(path, sizeof path, "%s-metrics.tsv", argv[3]);
-    pc_out o;
-    o.fp = pc_cli_create(path);
-    pc_io_provenance(o.fp, "linear-arx-baseline");
-    fprintf(o.fp, "# model: linear ARX, taps u(t)..u(t-%d), y(t-1)..y(t-%d), intercept; least squares\n",
+    FILE *fp;
+    fp = pc_cli_create(path);
+    pc_io_provenance(fp, "linear-arx-baseline");
+    fprintf(fp, "# model: linear ARX, taps u(t)..u(t-%d), y(t-1)..y(t-%d), intercept; least squares\n",
             R_DELAYS, Q_DELAYS);
-    fprintf(o.fp, "# record: %s; seed %llu; evaluation one-step-ahead\n", argv[2],
+    fprintf(fp, "# record: %s; seed %llu; evaluation one-step-ahead\n", argv[2],
             (unsigned long long)seed);
-    pc_scores_write(o.fp, &s);
+    pc_scores_write(fp, &s);
     pc_dataset_free(&ds);
     free(beta), free(out);
     pc_cli_finish();

@@ -7,9 +7,13 @@
  * usage: noise-sensitivity OUT.tsv MACROS.tex SEEDS LEVEL=METRICS_TEMPLATE=CEILING.tsv...
  *   METRICS_TEMPLATE: path with '@' for the seed; SEEDS comma-separated. */
 #include "pc_protocol.h"
-#include "tools/pc_cli.h"
+#include "pc_cli.h"
+#include "pc_err.h"
+#include "pc_io.h"
 #include <math.h>
 #include <string.h>
+#include <stdlib.h>
+#include <stdio.h>
 
 #define MAX_LEVELS 16
 
@@ -35,7 +39,7 @@ static double ceiling_mean(const char *path, int col)
 
 int main(int argc, char **argv)
 {
-    pc_cli_prog = "noise-sensitivity";
+    pc_cli_init("noise-sensitivity");
     if (argc < 5) pc_cli_die("usage: noise-sensitivity OUT.tsv MACROS.tex SEEDS LEVEL=TEMPLATE=CEILING...");
     FILE *out = pc_cli_create(argv[1]), *mac = pc_cli_create(argv[2]);
     pc_io_provenance(out, "noise-sensitivity");

@@ -8,9 +8,13 @@
 #include "pc_narx.h"
 #include "pc_protocol.h"
 #include "pc_rng.h"
-#include "tools/pc_cli.h"
+#include "pc_cli.h"
+#include "pc_err.h"
+#include "pc_io.h"
 #include <math.h>
 #include <string.h>
+#include <stdlib.h>
+#include <stdio.h>
 
 static void usage(void)
 {
@@ -49,8 +53,7 @@ static size_t count_arg(const char *opt, const char *v, size_t lo, size_t hi)
 
 int main(int argc, char **argv)
 {
-    pc_cli_prog = "pcfit";
-    pc_cli_blas_threads();
+    pc_cli_init("pcfit");
     const char *model = "narx", *incol = "u_mm", *outcol = "fc_noisy_N", *out = NULL, *rec = NULL;
     size_t ntrain = 0, R = 45, Q = 45, hidden = 0, epochs = 0, first = 0;
     double gamma = 0.1, eta = 0.01, init_a = 0;
@@ -166,16 +169,16 @@ int main(int argc, char **argv)
     pc_scores s;
     if (pc_scores_compute(ds.y + t0, yhat, ntr, nte, &s)) pc_cli_die("metrics failed: constant output");
     if (out) {
-        pc_out o;
-        o.fp = pc_cli_create(out);
-        pc_io_provenance(o.fp, "pcfit");
-        fprintf(o.fp, "# record: %s (%s -> %s), model %s, train 1..%zu, seed %llu\n", rec, incol,
+        FILE *fp;
+        fp = pc_cli_create(out);
+        pc_io_provenance(fp, "pcfit");
+        fprintf(fp, "# record: %s (%s -> %s), model %s, train 1..%zu, seed %llu\n", rec, incol,
                 outcol, model, ds.n_train, (unsigned long long)seed);
-        fprintf(o.fp, "# scaling: input [%.10g, %.10g], output [%.10g, %.10g]\n", ds.su.min, ds.su.max,
+        fprintf(fp, "# scaling: input [%.10g, %.10g], output [%.10g, %.10g]\n", ds.su.min, ds.su.max,
                 ds.sy.min, ds.sy.max);
-        fprintf(o.fp, "# sample\tblock\ttarget\toutput\n");
+        fprintf(fp, "# sample\tblock\ttarget\toutput\n");
         for (size_t k = 0; k < ntr + nte; k++)
-            fprintf(o.fp, "%zu\t%d\t%.10g\t%.10g\n", t0 + k + 1, k >= ntr, ds.y[t0 + k], yhat[k]);
+            fprintf(fp, "%zu\t%d\t%.10g\t%.10g\n", t0 + k + 1, k >= ntr, ds.y[t0 + k], yhat[k]);
     }
     printf("# pcfit: %s on %s (%s -> %s), %zu training and %zu testing targets\n", model, rec,
            incol, outcol, ntr, nte);

@@ -2,6 +2,7 @@
  * and write the paired record (irregularity u, contact force Fc, noisy Fc) of
  * its section 4.1 as a provenance-headed, tab-separated text table. */
 #define _POSIX_C_SOURCE 200809L
+#include "pc_cli.h"
 #include "pc_data.h"
 #include "pc_err.h"
 #include "pc_io.h"
@@ -59,40 +60,12 @@ static void usage(FILE *fp)
     }
 }
 
-static void die(const char *fmt, ...) __attribute__((format(printf, 1, 2), noreturn));
-#include <stdarg.h>
-static void die(const char *fmt, ...)
-{
-    va_list ap;
-    fputs("pcsim: ", stderr);
-    va_start(ap, fmt);
-    vfprintf(stderr, fmt, ap);
-    va_end(ap);
-    fputc('\n', stderr);
-    exit(2);
-}
-
-static double number(const char *opt, const char *s)
-{
-    double v;
-    if (!s) die("%s needs a value", opt);
-    if (pc_parse_double(s, &v) != PC_OK) die("%s: '%s' is not a number", opt, s);
-    return v;
-}
-
-static uint64_t count(const char *opt, const char *s)
-{
-    uint64_t v;
-    if (!s) die("%s needs a value", opt);
-    if (pc_parse_u64(s, &v) != PC_OK) die("%s: '%s' is not a non-negative integer", opt, s);
-    return v;
-}
 
 /* Apply a `name = value` parameter file. */
 static void read_params(config *c, const char *path)
 {
     FILE *fp = fopen(path, "r");
-    if (!fp) die("%s: cannot open parameter file", path);
+    if (!fp) pc_cli_die("%s: cannot open parameter file", path);
     char *line = NULL;
     size_t cap = 0, lineno = 0;
     while (getline(&line, &cap, fp) != -1) {
@@ -103,7 +76,7 @@ static void read_params(config *c, const char *path)
         while (*s == ' ' || *s == '\t') s++;
         if (*s == '\0' || *s == '\n' || *s == '\r') continue;
         char *eq = strchr(s, '=');
-        if (!eq) die("%s: line %zu: expected 'name = value'", path, lineno);
+        if (!eq) pc_cli_die("%s: line %zu: expected 'name = value'", path, lineno);
         *eq = '\0';
         char *name = s, *val = eq + 1, *e = eq;
         while (e > name && (e[-1] == ' ' || e[-1] == '\t')) *--e = '\0';
@@ -111,11 +84,11 @@ static void read_params(config *c, const char *path)
         while (*val == ' ' || *val == '\t') val++;
         if (pc_parse_double(val, &v) != PC_OK) {
             val[strcspn(val, "\r\n")] = '\0';
-            die("%s: line %zu: '%s' is not a number", path, lineno, val);
+            pc_cli_die("%s: line %zu: '%s' is not a number", path, lineno, val);
         }
         if (strcmp(name, "speed_kmh") == 0) name = "v";
         if (pc_sim_param_set(&c->p, name, v) != PC_OK)
-            die("%s: line %zu: unknown parameter '%s'", path, lineno, name);
+            pc_cli_die("%s: line %zu: unknown parameter '%s'", path, lineno, name);
     }
     free(line);
     fclose(fp);
@@ -136,7 +109,7 @@ static void parse(config *c, int argc, char **argv)
      * the order of the options. */
     for (int i = 1; i < argc; i++)
         if (strcmp(argv[i], "--params") == 0) {
-            if (i + 1 >= argc) die("--params needs a value");
+            if (i + 1 >= argc) pc_cli_die("--params needs a value");
             read_params(c, argv[++i]);
         }
     for (int i = 1; i < argc; i++) {
@@ -147,71 +120,72 @@ static void parse(config *c, int argc, char **argv)
         } else if (strcmp(a, "--params") == 0) {
             i++;
         } else if (strcmp(a, "--duration") == 0) {
-            c->duration = number(a, v), i++;
+            c->duration = pc_cli_double(a, v), i++;
         } else if (strcmp(a, "--rate") == 0) {
-            c->rate = number(a, v), i++;
+            c->rate = pc_cli_double(a, v), i++;
         } else if (strcmp(a, "--substeps") == 0) {
-            c->substeps = count(a, v), i++;
+            c->substeps = pc_cli_u64(a, v), i++;
         } else if (strcmp(a, "--seed") == 0) {
-            c->seed = count(a, v), i++;
+            c->seed = pc_cli_u64(a, v), i++;
         } else if (strcmp(a, "--irregularity-amplitude") == 0) {
-            c->amplitude_mm = number(a, v), i++;
+            c->amplitude_mm = pc_cli_double(a, v), i++;
         } else if (strcmp(a, "--irregularity-file") == 0) {
-            if (!v) die("%s needs a value", a);
+            if (!v) pc_cli_die("%s needs a value", a);
             c->ufile = v, i++;
         } else if (strcmp(a, "--noise") == 0) {
-            c->noise = number(a, v), i++;
+            c->noise = pc_cli_double(a, v), i++;
         } else if (strcmp(a, "--noise-form") == 0) {
-            if (!v) die("%s needs a value", a);
+            if (!v) pc_cli_die("%s needs a value", a);
             if (strcmp(v, "relative") == 0) c->form = PC_NOISE_RELATIVE;
             else if (strcmp(v, "mean") == 0) c->form = PC_NOISE_MEAN;
-            else die("%s: '%s' is neither 'relative' nor 'mean'", a, v);
+            else pc_cli_die("%s: '%s' is neither 'relative' nor 'mean'", a, v);
             i++;
         } else if (strcmp(a, "-o") == 0) {
-            if (!v) die("%s needs a value", a);
+            if (!v) pc_cli_die("%s needs a value", a);
             c->out = v, i++;
         } else if (strcmp(a, "--speed-kmh") == 0) {
-            c->p.v_kmh = number(a, v), i++;
+            c->p.v_kmh = pc_cli_double(a, v), i++;
         } else if (strncmp(a, "--", 2) == 0 &&
                    pc_sim_param_set(&c->p, a + 2, 0.0) == PC_OK) {
-            pc_sim_param_set(&c->p, a + 2, number(a, v)), i++;
+            pc_sim_param_set(&c->p, a + 2, pc_cli_double(a, v)), i++;
         } else {
-            die("unknown option '%s' (see pcsim --help)", a);
+            pc_cli_die("unknown option '%s' (see pcsim --help)", a);
         }
     }
-    if (!(c->duration > 0)) die("--duration: must be positive, got %g", c->duration);
-    if (!(c->rate > 0)) die("--rate: must be positive, got %g", c->rate);
+    if (!(c->duration > 0)) pc_cli_die("--duration: must be positive, got %g", c->duration);
+    if (!(c->rate > 0)) pc_cli_die("--rate: must be positive, got %g", c->rate);
     if (c->substeps == 0 || c->substeps > 1000000)
-        die("--substeps: must be between 1 and 1000000, got %llu",
+        pc_cli_die("--substeps: must be between 1 and 1000000, got %llu",
             (unsigned long long)c->substeps);
     if (!(c->amplitude_mm >= 0))
-        die("--irregularity-amplitude: must not be negative, got %g", c->amplitude_mm);
-    if (!(c->noise >= 0)) die("--noise: must not be negative, got %g", c->noise);
+        pc_cli_die("--irregularity-amplitude: must not be negative, got %g", c->amplitude_mm);
+    if (!(c->noise >= 0)) pc_cli_die("--noise: must not be negative, got %g", c->noise);
     const char *why;
-    if (pc_sim_params_check(&c->p, &why) != PC_OK) die("invalid model parameter: %s", why);
+    if (pc_sim_params_check(&c->p, &why) != PC_OK) pc_cli_die("invalid model parameter: %s", why);
     double ns = floor(c->duration * c->rate + 0.5);
-    if (ns < 1) die("--duration x --rate gives no sample");
-    if (ns > MAX_SAMPLES) die("--duration x --rate gives %.0f samples, more than %.0f", ns, MAX_SAMPLES);
+    if (ns < 1) pc_cli_die("--duration x --rate gives no sample");
+    if (ns > MAX_SAMPLES) pc_cli_die("--duration x --rate gives %.0f samples, more than %.0f", ns, MAX_SAMPLES);
 }
 
 int main(int argc, char **argv)
 {
+    pc_cli_init("pcsim");
     config c;
     parse(&c, argc, argv);
     size_t n = (size_t)floor(c.duration * c.rate + 0.5);
     double *u_mm = malloc(n * sizeof *u_mm), *u_m = malloc(n * sizeof *u_m);
     double *fc = malloc(n * sizeof *fc), *fcn = malloc(n * sizeof *fcn);
-    if (!u_mm || !u_m || !fc || !fcn) die("out of memory for %zu samples", n);
+    if (!u_mm || !u_m || !fc || !fcn) pc_cli_die("out of memory for %zu samples", n);
 
     pc_rng r;
     if (c.ufile) {
         pc_table t;
         char err[512];
-        if (pc_table_read(c.ufile, &t, err, sizeof err) != PC_OK) die("%s", err);
+        if (pc_table_read(c.ufile, &t, err, sizeof err) != PC_OK) pc_cli_die("%s", err);
         if (t.ncol != 1)
-            die("%s: expected one value per line, found %zu columns", c.ufile, t.ncol);
+            pc_cli_die("%s: expected one value per line, found %zu columns", c.ufile, t.ncol);
         if (t.nrow < n)
-            die("%s: has %zu values, the record needs %zu (duration x rate)", c.ufile,
+            pc_cli_die("%s: has %zu values, the record needs %zu (duration x rate)", c.ufile,
                 t.nrow, n);
         memcpy(u_mm, t.data, n * sizeof *u_mm);
         pc_table_free(&t);
@@ -222,16 +196,14 @@ int main(int argc, char **argv)
     for (size_t i = 0; i < n; i++) u_m[i] = 1e-3 * u_mm[i];
 
     int rc = pc_sim_run(&c.p, u_m, n, c.rate, (unsigned)c.substeps, fc, NULL);
-    if (rc != PC_OK) die("simulation failed: %s", pc_strerror(rc));
+    if (rc != PC_OK) pc_cli_die("simulation failed: %s", pc_strerror(rc));
     pc_rng_seed_stream(&r, c.seed, PC_STREAM_NOISE);
     if (pc_data_add_noise(&r, c.noise, c.form, fc, n, fcn) != PC_OK)
-        die("cannot add noise");
+        pc_cli_die("cannot add noise");
     size_t nloss = 0;
     for (size_t i = 0; i < n; i++) nloss += fc[i] < 0;
 
-    pc_out o;
-    if (pc_out_open(&o, c.out) != PC_OK) die("%s: cannot open for writing", c.out);
-    FILE *fp = o.fp;
+    FILE *fp = pc_cli_create(c.out ? c.out : "-");
     double kmin, kmax;
     pc_sim_stiffness_range(&c.p, &kmin, &kmax);
     pc_io_provenance(fp, "pcsim " PCSIM_VERSION);
@@ -259,10 +231,7 @@ int main(int argc, char **argv)
     fprintf(fp, "# t_s\tu_mm\tfc_N\tfc_noisy_N\n");
     for (size_t i = 0; i < n; i++)
         fprintf(fp, "%.6f\t%.9g\t%.10g\t%.10g\n", (double)i / c.rate, u_mm[i], fc[i], fcn[i]);
-    if (pc_out_commit(&o) != PC_OK) {
-        pc_out_abort(&o);
-        die("%s: write failed", c.out ? c.out : "standard output");
-    }
+    pc_cli_finish();
     if (nloss)
         fprintf(stderr, "pcsim: warning: %zu samples have a negative contact force "
                         "(the linear model does not lose contact)\n", nloss);

@@ -1,0 +1,148 @@
+/* pc_cli.c -- fatal errors, strict arguments and all-or-nothing outputs for
+ * the tools and experiment programs (see pc_cli.h). */
+#define _POSIX_C_SOURCE 200809L
+#include "pc_cli.h"
+#include "pc_blas.h"
+#include "pc_err.h"
+#include "pc_io.h"
+#include <signal.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+static const char *prog = "pc";
+
+/* Pending outputs.  The signal handler reads only `tmp_paths` and
+ * `n_pending`, and calls only unlink and raise (async-signal-safe): a path is
+ * stored before the count that publishes it is raised. */
+static pc_out outputs[PC_CLI_MAX_OUTPUTS];
+static const char *volatile tmp_paths[PC_CLI_MAX_OUTPUTS];
+static volatile sig_atomic_t n_pending;
+
+static void remove_pending(void)
+{
+    for (int i = 0; i < n_pending; i++) pc_out_abort(&outputs[i]);
+    n_pending = 0;
+}
+
+static void on_signal(int sig)
+{
+    for (int i = 0; i < n_pending; i++)
+        if (tmp_paths[i]) unlink(tmp_paths[i]);
+    n_pending = 0;
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+void pc_cli_init(const char *name)
+{
+    prog = name;
+    pc_blas_pin_threads();
+    static const int sigs[] = {SIGINT, SIGTERM, SIGHUP};
+    for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++) {
+        struct sigaction sa;
+        memset(&sa, 0, sizeof sa);
+        sa.sa_handler = on_signal;
+        sigemptyset(&sa.sa_mask);
+        sigaction(sigs[i], &sa, NULL);
+    }
+}
+
+const char *pc_cli_prog(void) { return prog; }
+
+void pc_cli_die(const char *fmt, ...)
+{
+    va_list ap;
+    fprintf(stderr, "%s: ", prog);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+    remove_pending();
+    exit(2);
+}
+
+uint64_t pc_cli_u64(const char *what, const char *s)
+{
+    uint64_t v;
+    if (!s) pc_cli_die("%s needs a value", what);
+    if (pc_parse_u64(s, &v) != PC_OK) pc_cli_die("%s: '%s' is not a non-negative integer", what, s);
+    return v;
+}
+
+double pc_cli_double(const char *what, const char *s)
+{
+    double v;
+    if (!s) pc_cli_die("%s needs a value", what);
+    if (pc_parse_double(s, &v) != PC_OK) pc_cli_die("%s: '%s' is not a number", what, s);
+    return v;
+}
+
+FILE *pc_cli_create(const char *path)
+{
+    if (n_pending == PC_CLI_MAX_OUTPUTS) pc_cli_die("more than %d output files", PC_CLI_MAX_OUTPUTS);
+    int k = n_pending;
+    int rc = pc_out_open(&outputs[k], path);
+    if (rc == PC_ENOMEM) pc_cli_die("out of memory");
+    if (rc != PC_OK) pc_cli_die("%s: cannot open for writing", path);
+    tmp_paths[k] = outputs[k].tmp; /* NULL for standard output */
+    n_pending = k + 1;
+    return outputs[k].fp;
+}
+
+void pc_cli_finish(void)
+{
+    for (int i = 0; i < n_pending; i++) {
+        pc_out *o = &outputs[i];
+        if (o->fp && (fflush(o->fp) != 0 || ferror(o->fp)))
+            pc_cli_die("%s: write failed", o->path ? o->path : "standard output");
+    }
+    /* Rename in creation order; a failure leaves the not yet renamed ones to
+     * pc_cli_die.  Entry i is retired (shifted out) before the next. */
+    while (n_pending > 0) {
+        char path[1024];
+        snprintf(path, sizeof path, "%s", outputs[0].path ? outputs[0].path : "standard output");
+        int rc = pc_out_commit(&outputs[0]);
+        for (int i = 1; i < n_pending; i++) {
+            outputs[i - 1] = outputs[i];
+            tmp_paths[i - 1] = tmp_paths[i];
+        }
+        n_pending--;
+        if (rc != PC_OK) pc_cli_die("%s: write failed", path);
+    }
+}
+
+double pc_cli_kv(const char *path, const char *key)
+{
+    char err[512];
+    double v;
+    if (pc_io_kv_get(path, key, &v, err, sizeof err) != PC_OK) pc_cli_die("%s", err);
+    return v;
+}
+
+size_t pc_cli_seed_list(const char *what, const char *list, uint64_t *seeds, size_t max)
+{
+    size_t n = 0;
+    const char *s = list;
+    for (;;) {
+        size_t len = strcspn(s, ",");
+        char tok[32];
+        if (len == 0 || len >= sizeof tok) pc_cli_die("%s: '%s' is not a comma-separated list of seeds", what, list);
+        memcpy(tok, s, len);
+        tok[len] = '\0';
+        if (n == max) pc_cli_die("%s: more than %zu seeds", what, max);
+        seeds[n++] = pc_cli_u64(what, tok);
+        if (s[len] == '\0') break;
+        s += len + 1;
+    }
+    return n;
+}
+
+void pc_cli_template(const char *tmpl, uint64_t seed, char *buf, size_t n)
+{
+    const char *at = strchr(tmpl, '@');
+    if (!at) pc_cli_die("template '%s' has no '@' for the seed", tmpl);
+    int len = snprintf(buf, n, "%.*s%llu%s", (int)(at - tmpl), tmpl, (unsigned long long)seed, at + 1);
+    if (len < 0 || (size_t)len >= n) pc_cli_die("template '%s': path too long", tmpl);
+}

@@ -1,0 +1,34 @@
+/* pc_lapack.h -- private: the LAPACK routines the library calls, declared
+ * once, each with the hidden string-length arguments (size_t, one per
+ * character argument) that gfortran-compiled LAPACK expects after the
+ * visible ones; OpenBLAS's own C builds ignore them.  Matrices are
+ * column-major: a row-major upper triangle (as cblas_dsyrk CblasRowMajor
+ * CblasUpper writes it) is LAPACK's column-major lower one, uplo "L". */
+#ifndef PC_LAPACK_H
+#define PC_LAPACK_H
+
+#include <stddef.h>
+
+/* Cholesky factorisation and solve of a symmetric positive definite system. */
+void dposv_(const char *uplo, const int *n, const int *nrhs, double *a, const int *lda,
+            double *b, const int *ldb, int *info, size_t uplo_len);
+
+/* Reduction of a symmetric matrix to tridiagonal form, A = Q T Q'. */
+void dsytrd_(const char *uplo, const int *n, double *a, const int *lda, double *d,
+             double *e, double *tau, double *work, const int *lwork, int *info,
+             size_t uplo_len);
+
+/* Multiply a matrix by the Q of dsytrd (or its transpose). */
+void dormtr_(const char *side, const char *uplo, const char *trans, const int *m,
+             const int *n, const double *a, const int *lda, const double *tau, double *c,
+             const int *ldc, double *work, const int *lwork, int *info, size_t side_len,
+             size_t uplo_len, size_t trans_len);
+
+/* Eigenvalues and eigenvectors of a symmetric tridiagonal matrix (MRRR). */
+void dstevr_(const char *jobz, const char *range, const int *n, double *d, double *e,
+             const double *vl, const double *vu, const int *il, const int *iu,
+             const double *abstol, int *m, double *w, double *z, const int *ldz,
+             int *isuppz, double *work, const int *lwork, int *iwork, const int *liwork,
+             int *info, size_t jobz_len, size_t range_len);
+
+#endif
