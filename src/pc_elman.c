@@ -3,6 +3,9 @@
  * learning (forward sensitivities), with W_ctx S(t-1) done by cblas_dgemm. */
 #include "pc_elman.h"
 #include "pc_err.h"
+#include "pc_lapack.h"
+
+#define PC_ELMAN_PI 3.14159265358979323846
 #include "pc_nn.h"
 #include <cblas.h>
 #include <math.h>
@@ -174,6 +177,83 @@ int pc_elman_init_nw(const pc_elman *net, double *w, double u_lo, double u_hi,
         for (size_t j = 0; j <= nh; j++) w[nph + j] = pc_rng_uniform_range(rng, -1.0, 1.0);
     }
     free(lo); free(hi); free(W);
+    return rc;
+}
+
+/* w_in and b uniform on [-in_scale, in_scale), then W_ctx as the caller fills
+ * it, then w_out and b_out on [-out_scale, out_scale): the draw order of both
+ * structured starts. */
+static void draw_in(const pc_elman *net, double *w, double in_scale, pc_rng *rng)
+{
+    const size_t nh = net->n_hid;
+    for (size_t j = 0; j < nh; j++) w[j] = pc_rng_uniform_range(rng, -in_scale, in_scale);
+    double *b = w + nh + nh * nh;
+    for (size_t j = 0; j < nh; j++) b[j] = pc_rng_uniform_range(rng, -in_scale, in_scale);
+}
+
+static void draw_out(const pc_elman *net, double *w, double out_scale, pc_rng *rng)
+{
+    const size_t nh = net->n_hid, nph = nh * nh + 2 * nh;
+    for (size_t j = 0; j <= nh; j++) w[nph + j] = pc_rng_uniform_range(rng, -out_scale, out_scale);
+}
+
+static int scales_ok(double in_scale, double out_scale)
+{
+    return isfinite(in_scale) && in_scale >= 0.0 && isfinite(out_scale) && out_scale >= 0.0;
+}
+
+int pc_elman_init_oscillator(const pc_elman *net, double *w, double period, double gain,
+                             double in_scale, double out_scale, pc_rng *rng)
+{
+    if (!net || !w || !rng || !isfinite(period) || !(period > 2.0) || !isfinite(gain) ||
+        !(gain > 0.0) || !scales_ok(in_scale, out_scale))
+        return PC_EINVAL;
+    const size_t nh = net->n_hid;
+    double *Wc = w + nh;
+    draw_in(net, w, in_scale, rng);
+    memset(Wc, 0, nh * nh * sizeof *Wc);
+    for (size_t k = 0; 2 * k + 1 < nh; k++) {
+        const double th = 2.0 * PC_ELMAN_PI * (double)(k + 1) / period;
+        const double c = gain * cos(th), s = gain * sin(th);
+        const size_t a = 2 * k, b = 2 * k + 1;
+        Wc[a * nh + a] = c;
+        Wc[a * nh + b] = -s;
+        Wc[b * nh + a] = s;
+        Wc[b * nh + b] = c;
+    }
+    draw_out(net, w, out_scale, rng);
+    return PC_OK;
+}
+
+int pc_elman_init_spectral(const pc_elman *net, double *w, double radius, double in_scale,
+                           double out_scale, pc_rng *rng)
+{
+    if (!net || !w || !rng || !isfinite(radius) || !(radius > 0.0) ||
+        !scales_ok(in_scale, out_scale))
+        return PC_EINVAL;
+    const size_t nh = net->n_hid;
+    double *Wc = w + nh;
+    draw_in(net, w, in_scale, rng);
+    for (size_t i = 0; i < nh * nh; i++) Wc[i] = pc_rng_uniform_range(rng, -1.0, 1.0);
+    draw_out(net, w, out_scale, rng);
+    /* Spectral radius of W_ctx (the transpose has the same eigenvalues, so the
+     * row-major copy can go to LAPACK as it is). */
+    const int n = (int)nh;
+    int lwork = 4 * n, info = 0, one = 1;
+    double *A = malloc(nh * nh * sizeof *A), *wr = malloc(nh * sizeof *wr),
+           *wi = malloc(nh * sizeof *wi), *work = malloc((size_t)lwork * sizeof *work);
+    int rc = (!A || !wr || !wi || !work) ? PC_ENOMEM : PC_OK;
+    if (rc == PC_OK) {
+        memcpy(A, Wc, nh * nh * sizeof *A);
+        double dummy = 0.0;
+        dgeev_("N", "N", &n, A, &n, wr, wi, &dummy, &one, &dummy, &one, work, &lwork, &info, 1, 1);
+        double rho = 0.0;
+        for (size_t i = 0; info == 0 && i < nh; i++) rho = fmax(rho, hypot(wr[i], wi[i]));
+        if (info != 0 || !(rho > 0.0) || !isfinite(rho)) rc = PC_ENUMERIC;
+        else
+            for (size_t i = 0; i < nh * nh; i++) Wc[i] *= radius / rho;
+    }
+    free(A), free(wr), free(wi), free(work);
     return rc;
 }
 

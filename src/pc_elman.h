@@ -81,6 +81,29 @@ int pc_elman_init_uniform(const pc_elman *net, double *w, double a, pc_rng *rng)
 int pc_elman_init_nw(const pc_elman *net, double *w, double u_lo, double u_hi,
                      pc_rng *rng);
 
+/* Oscillator start: the context units in pairs, each pair's block of W_ctx a
+ * rotation by 2 pi k / period (k = 1, 2, ... for pair k) scaled by `gain`, so
+ * that near h = 0 the network is a bank of linear oscillators at the first
+ * n_hid/2 harmonics of a base period given in samples (for the paper's data,
+ * the span period L/v times the sampling rate: the frequencies come from the
+ * line's geometry and speed, never from the data).  A gain just above 1 makes
+ * each pair a slowly growing oscillation that the activation saturates into a
+ * limit cycle.  The rest of W_ctx is zero (an odd last unit has no self-loop);
+ * w_in and b uniform on [-in_scale, in_scale), w_out and b_out uniform on
+ * [-out_scale, out_scale), drawn in layout order.  PC_EINVAL unless
+ * period > 2 (a rotation of less than pi per sample), gain > 0 and the scales
+ * are finite and >= 0. */
+int pc_elman_init_oscillator(const pc_elman *net, double *w, double period, double gain,
+                             double in_scale, double out_scale, pc_rng *rng);
+
+/* Random start with a given spectral radius: W_ctx uniform on [-1, 1) and
+ * rescaled so that its largest eigenvalue modulus (LAPACK dgeev) is `radius`;
+ * w_in and b uniform on [-in_scale, in_scale), w_out and b_out on
+ * [-out_scale, out_scale).  PC_EINVAL unless radius > 0 and the scales are
+ * finite and >= 0; PC_ENOMEM; PC_ENUMERIC if the eigensolver fails. */
+int pc_elman_init_spectral(const pc_elman *net, double *w, double radius, double in_scale,
+                           double out_scale, pc_rng *rng);
+
 /* Context for pc_elman_lm_fn: one training sequence. */
 typedef struct {
     const pc_elman *net;     /* the network shape */

@@ -9,8 +9,12 @@
 #include <stdint.h>
 #include <stdio.h>
 
-/* Parse the whole of `s` as a finite decimal number.  Returns 0, or PC_EPARSE
- * for an empty string, trailing characters, inf/nan or overflow. */
+/* Parse the whole of `s` as a finite decimal number: an optional sign, digits
+ * with an optional decimal point (at least one digit), an optional exponent
+ * (e or E, optional sign, digits).  Nothing else: no blanks, no hexadecimal,
+ * no inf or nan.  A value below the smallest normal double is accepted as the
+ * nearest subnormal (or zero); one beyond the largest double is refused.
+ * Returns 0, or PC_EPARSE. */
 int pc_parse_double(const char *s, double *out);
 
 /* Parse the whole of `s` as an unsigned decimal integer (no sign).  Returns 0
@@ -35,27 +39,6 @@ int pc_out_commit(pc_out *o);
 /* Close and delete the temporary file, leaving no partial output.  Safe to
  * call on a zeroed or already committed pc_out. */
 void pc_out_abort(pc_out *o);
-
-/* A numeric table read from text. */
-typedef struct {
-    size_t nrow;    /* number of data rows */
-    size_t ncol;    /* number of columns (the same in every row) */
-    double *data;   /* nrow * ncol values, row-major */
-    char **names;   /* ncol column names from the last '#' line before the
-                       data, or NULL when that line has another field count */
-} pc_table;
-
-/* Read `path` ('-' = standard input): lines starting with '#' and blank lines
- * are skipped; every other line holds the same number of whitespace-separated
- * numbers.  On failure returns PC_EIO, PC_EPARSE, PC_ESHORT (no data rows) or
- * PC_ENOMEM and writes one line "PATH: line N: ..." to err (errlen bytes). */
-int pc_table_read(const char *path, pc_table *t, char *err, size_t errlen);
-
-/* Index of the column called `name`, or -1 if absent or unnamed. */
-int pc_table_column(const pc_table *t, const char *name);
-
-/* Release the table's memory; a zeroed table is fine. */
-void pc_table_free(pc_table *t);
 
 /* Write the common provenance lines: "# program: NAME", "# commit: C" (from the
  * environment variable PC_COMMIT, which the Makefile sets from

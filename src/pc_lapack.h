@@ -31,4 +31,9 @@ void dstevr_(const char *jobz, const char *range, const int *n, double *d, doubl
              int *isuppz, double *work, const int *lwork, int *iwork, const int *liwork,
              int *info, size_t jobz_len, size_t range_len);
 
+/* Eigenvalues (and optionally eigenvectors) of a general real matrix. */
+void dgeev_(const char *jobvl, const char *jobvr, const int *n, double *a, const int *lda,
+            double *wr, double *wi, double *vl, const int *ldvl, double *vr, const int *ldvr,
+            double *work, const int *lwork, int *info, size_t jobvl_len, size_t jobvr_len);
+
 #endif

@@ -4,6 +4,7 @@
 #include "pc_err.h"
 #include "pc_io.h"
 #include "pc_metrics.h"
+#include "pc_table.h"
 #include <stdlib.h>
 #include <string.h>
 
@@ -14,9 +15,9 @@ int pc_dataset_load(const char *path, const char *ucol, const char *ycol,
     pc_table t;
     int rc = pc_table_read(path, &t, err, errlen);
     if (rc != PC_OK) return rc;
-    int cu = pc_table_column(&t, ucol), cy = pc_table_column(&t, ycol);
+    long cu = pc_table_find(&t, path, ucol, err, errlen), cy = -1;
+    if (cu >= 0) cy = pc_table_find(&t, path, ycol, err, errlen);
     if (cu < 0 || cy < 0) {
-        snprintf(err, errlen, "%s: no column named '%s'", path, cu < 0 ? ucol : ycol);
         pc_table_free(&t);
         return PC_EINVAL;
     }
@@ -29,7 +30,7 @@ int pc_dataset_load(const char *path, const char *ucol, const char *ycol,
     ds->n = t.nrow;
     ds->n_train = n_train;
     ds->u = malloc(t.nrow * sizeof *ds->u);
-    ds->y = malloc(t.nrow * sizeof *ds->y);
+    ds->y = malloc(t.nrow * sizeof *ds->y);  /* nrow * ncol doubles fit: no overflow */
     if (!ds->u || !ds->y) {
         pc_table_free(&t);
         pc_dataset_free(ds);
@@ -41,10 +42,10 @@ int pc_dataset_load(const char *path, const char *ucol, const char *ycol,
         ds->y[i] = t.data[i * t.ncol + cy];
     }
     pc_table_free(&t);
-    if (pc_minmax_fit(ds->u, ds->n, &ds->su) != PC_OK ||
-        pc_minmax_fit(ds->y, ds->n, &ds->sy) != PC_OK) {
-        snprintf(err, errlen, "%s: column '%s' or '%s' is constant or not finite", path,
-                 ucol, ycol);
+    int bad_u = pc_minmax_fit(ds->u, ds->n, &ds->su) != PC_OK;
+    if (bad_u || pc_minmax_fit(ds->y, ds->n, &ds->sy) != PC_OK) {
+        snprintf(err, errlen, "%s: column '%s' is constant (min-max scaling, eq. 13, would "
+                 "divide by zero)", path, bad_u ? ucol : ycol);
         pc_dataset_free(ds);
         return PC_ENUMERIC;
     }

@@ -42,7 +42,8 @@ typedef struct {
     pc_minmax sy;    /* scaling of the output (its raw unit, e.g. N) */
 } pc_dataset;
 
-/* Read columns `ucol` and `ycol` of the table `path` (see pc_table_read),
+/* Read columns `ucol` and `ycol` (names or 1-based numbers, pc_table_find) of
+ * the table `path` (pc_table_read),
  * normalise each over the whole record and split at n_train.  On failure
  * returns a negative code and writes one line to err: PC_EIO / PC_EPARSE from
  * the table, PC_EINVAL for a missing column, PC_ESHORT when n_train >= n or

@@ -5,6 +5,7 @@
  * usage: fig04-simulated-data RECORD SUMMARY.tsv MACROS.tex */
 #include "pc_err.h"
 #include "pc_io.h"
+#include "pc_table.h"
 #include "pc_sim.h"
 #include "pc_cli.h"
 #include <math.h>

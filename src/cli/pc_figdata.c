@@ -2,6 +2,7 @@
 #include "pc_figdata.h"
 #include "pc_cli.h"
 #include "pc_io.h"
+#include "pc_table.h"
 #include "pc_metrics.h"
 #include <math.h>
 #include <stdlib.h>

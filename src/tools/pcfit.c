@@ -11,6 +11,7 @@
 #include "pc_cli.h"
 #include "pc_err.h"
 #include "pc_io.h"
+#include "pc_table.h"
 #include <math.h>
 #include <string.h>
 #include <stdlib.h>

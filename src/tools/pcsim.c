@@ -6,6 +6,7 @@
 #include "pc_data.h"
 #include "pc_err.h"
 #include "pc_io.h"
+#include "pc_table.h"
 #include "pc_protocol.h"
 #include "pc_rng.h"
 #include "pc_sim.h"

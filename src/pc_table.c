@@ -1,0 +1,319 @@
+/* pc_table.c -- the strict table reader of pc_table.h.  One pass over the
+ * lines (getline, so line length is bounded only by memory and an embedded
+ * NUL is seen), rows appended to a doubling buffer: time linear in the file's
+ * size, memory about 8 bytes per value plus one line. */
+#define _POSIX_C_SOURCE 200809L
+#include "pc_table.h"
+#include "pc_err.h"
+#include "pc_io.h"
+#include <ctype.h>
+#include <errno.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void seterr(char *err, size_t errlen, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static void seterr(char *err, size_t errlen, const char *fmt, ...)
+{
+    if (!err || errlen == 0) return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err, errlen, fmt, ap);
+    va_end(ap);
+}
+
+static int blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+
+/* A field of a line: [s, s + len). */
+typedef struct {
+    const char *s;
+    size_t len;
+} field;
+
+/* Split `line` (NUL-terminated, no newline) into fields: on commas (csv) or on
+ * runs of blanks.  Returns the count, or (size_t)-1 if out of memory; *fv is
+ * grown as needed. */
+static size_t split(const char *line, int csv, field **fv, size_t *cap)
+{
+    size_t n = 0;
+    const char *p = line;
+    for (;;) {
+        const char *a, *b;
+        if (csv) {
+            a = p;
+            b = a + strcspn(a, ",");
+            while (a < b && blank(*a)) a++;
+            const char *e = b;
+            while (e > a && blank(e[-1])) e--;
+            if (n == *cap) {
+                size_t nc = *cap ? 2 * *cap : 16;
+                field *nv = realloc(*fv, nc * sizeof *nv);
+                if (!nv) return (size_t)-1;
+                *fv = nv, *cap = nc;
+            }
+            (*fv)[n].s = a, (*fv)[n].len = (size_t)(e - a), n++;
+            if (*b != ',') break;
+            p = b + 1;
+        } else {
+            while (blank(*p)) p++;
+            if (!*p) break;
+            a = p;
+            while (*p && !blank(*p)) p++;
+            b = p;
+            if (n == *cap) {
+                size_t nc = *cap ? 2 * *cap : 16;
+                field *nv = realloc(*fv, nc * sizeof *nv);
+                if (!nv) return (size_t)-1;
+                *fv = nv, *cap = nc;
+            }
+            (*fv)[n].s = a, (*fv)[n].len = (size_t)(b - a), n++;
+        }
+    }
+    return n;
+}
+
+/* Parse one field as a number into *v; the field is copied so that the
+ * strict whole-string parser sees exactly it. */
+static int number(const field *f, double *v, char *buf, size_t bufcap)
+{
+    if (f->len == 0 || f->len >= bufcap) return PC_EPARSE;
+    memcpy(buf, f->s, f->len);
+    buf[f->len] = '\0';
+    return pc_parse_double(buf, v);
+}
+
+static void free_names(char **names, size_t n)
+{
+    if (!names) return;
+    for (size_t i = 0; i < n; i++) free(names[i]);
+    free(names);
+}
+
+/* Names from fields (header quotes removed); NULL if out of memory. */
+static char **make_names(const field *fv, size_t n)
+{
+    char **names = calloc(n ? n : 1, sizeof *names);
+    if (!names) return NULL;
+    for (size_t i = 0; i < n; i++) {
+        const char *s = fv[i].s;
+        size_t len = fv[i].len;
+        if (len >= 2 && s[0] == '"' && s[len - 1] == '"') s++, len -= 2;
+        names[i] = malloc(len + 1);
+        if (!names[i]) { free_names(names, n); return NULL; }
+        memcpy(names[i], s, len);
+        names[i][len] = '\0';
+    }
+    return names;
+}
+
+/* A short printable rendering of a field for a message. */
+static void show(char *out, size_t n, const field *f)
+{
+    size_t k = 0;
+    for (size_t i = 0; i < f->len && k + 5 < n; i++) {
+        unsigned char c = (unsigned char)f->s[i];
+        if (isprint(c)) out[k++] = (char)c;
+        else k += (size_t)snprintf(out + k, n - k, "\\x%02X", c);
+        if (i == 39 && f->len > 40) { snprintf(out + k, n - k, "..."); k += 3; break; }
+    }
+    out[k < n ? k : n - 1] = '\0';
+}
+
+int pc_table_read(const char *path, pc_table *t, char *err, size_t errlen)
+{
+    memset(t, 0, sizeof *t);
+    int use_stdin = strcmp(path, "-") == 0;
+    FILE *fp = use_stdin ? stdin : fopen(path, "r");
+    if (!fp) {
+        seterr(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        return PC_EIO;
+    }
+    char *line = NULL, *comment = NULL;
+    size_t cap_line = 0, lineno = 0, comment_line = 0, cap_rows = 0, fcap = 0;
+    size_t header_line = 0;
+    field *fv = NULL;
+    char **header = NULL;
+    size_t nheader = 0;
+    double *row = NULL;
+    int csv = -1, rc = PC_OK;
+    char num[512], shown[200];
+    ssize_t len;
+    while ((len = getline(&line, &cap_line, fp)) != -1) {
+        lineno++;
+        size_t n = (size_t)len;
+        if (memchr(line, '\0', n)) {
+            seterr(err, errlen, "%s: line %zu: contains a NUL byte", path, lineno);
+            rc = PC_EPARSE;
+            goto done;
+        }
+        while (n > 0 && (line[n - 1] == '\n' || line[n - 1] == '\r')) line[--n] = '\0';
+        char *s = line;
+        if (lineno == 1 && (unsigned char)s[0] == 0xEF && (unsigned char)s[1] == 0xBB &&
+            (unsigned char)s[2] == 0xBF)
+            s += 3; /* UTF-8 byte-order mark */
+        while (blank(*s)) s++;
+        if (*s == '\0') continue;
+        if (*s == '#') {
+            if (t->nrow == 0 && !header) {
+                free(comment);
+                comment = strdup(s + 1);
+                if (!comment) { rc = PC_ENOMEM; goto done; }
+                comment_line = lineno;
+            }
+            continue;
+        }
+        if (csv < 0) csv = strchr(s, ',') != NULL;
+        size_t nf = split(s, csv, &fv, &fcap);
+        if (nf == (size_t)-1) { rc = PC_ENOMEM; goto done; }
+        if (t->nrow == 0 && !header) {
+            /* The first non-comment line is a header row when none of its
+             * fields is a number (a row with some numbers is data, so that a
+             * malformed first row is reported, not taken for names). */
+            int any_number = 0;
+            for (size_t i = 0; i < nf && !any_number; i++) {
+                double v;
+                if (number(&fv[i], &v, num, sizeof num) == PC_OK) any_number = 1;
+            }
+            if (!any_number) {
+                for (size_t i = 0; i < nf; i++)
+                    if (fv[i].len == 0) {
+                        seterr(err, errlen, "%s: line %zu, column %zu: empty name in the header row",
+                               path, lineno, i + 1);
+                        rc = PC_EPARSE;
+                        goto done;
+                    }
+                header = make_names(fv, nf);
+                if (!header) { rc = PC_ENOMEM; goto done; }
+                nheader = nf;
+                header_line = lineno;
+                continue;
+            }
+        }
+        if (t->nrow == 0) {
+            t->ncol = nf;
+            if (header && nheader != nf) {
+                seterr(err, errlen, "%s: line %zu: the header row (line %zu) has %zu names, "
+                       "the data %zu fields", path, lineno, header_line, nheader, nf);
+                rc = PC_EPARSE;
+                goto done;
+            }
+            row = malloc((nf ? nf : 1) * sizeof *row);
+            if (!row) { rc = PC_ENOMEM; goto done; }
+        } else if (nf != t->ncol) {
+            seterr(err, errlen, "%s: line %zu: %zu fields, expected %zu as on line %zu", path,
+                   lineno, nf, t->ncol, t->line[0]);
+            rc = PC_EPARSE;
+            goto done;
+        }
+        for (size_t i = 0; i < nf; i++) {
+            if (fv[i].len == 0) {
+                seterr(err, errlen, "%s: line %zu, column %zu: empty field (missing value)",
+                       path, lineno, i + 1);
+                rc = PC_EPARSE;
+                goto done;
+            }
+            if (number(&fv[i], &row[i], num, sizeof num) != PC_OK) {
+                show(shown, sizeof shown, &fv[i]);
+                seterr(err, errlen, "%s: line %zu, column %zu: '%s' is not a number", path,
+                       lineno, i + 1, shown);
+                rc = PC_EPARSE;
+                goto done;
+            }
+        }
+        if (t->nrow == cap_rows) {
+            size_t nc = cap_rows ? 2 * cap_rows : 1024;
+            if (t->ncol && nc > SIZE_MAX / sizeof(double) / t->ncol) { rc = PC_ENOMEM; goto done; }
+            double *nd = realloc(t->data, nc * (t->ncol ? t->ncol : 1) * sizeof *nd);
+            if (!nd) { rc = PC_ENOMEM; goto done; }
+            t->data = nd;
+            size_t *nl = realloc(t->line, nc * sizeof *nl);
+            if (!nl) { rc = PC_ENOMEM; goto done; }
+            t->line = nl;
+            cap_rows = nc;
+        }
+        memcpy(t->data + t->nrow * t->ncol, row, t->ncol * sizeof *row);
+        t->line[t->nrow] = lineno;
+        t->nrow++;
+    }
+    if (ferror(fp)) {
+        seterr(err, errlen, "%s: read error", path);
+        rc = PC_EIO;
+    } else if (t->nrow == 0) {
+        seterr(err, errlen, "%s: no data rows", path);
+        rc = PC_ESHORT;
+    } else if (header) {
+        t->names = header;
+        header = NULL;
+    } else if (comment) {
+        size_t nf = split(comment, csv > 0, &fv, &fcap);
+        if (nf == (size_t)-1) {
+            rc = PC_ENOMEM;
+        } else if (nf == t->ncol) {
+            t->names = make_names(fv, nf);
+            if (!t->names) rc = PC_ENOMEM;
+        } else {
+            snprintf(t->unnamed_why, sizeof t->unnamed_why,
+                     "the last '#' line before the data (line %zu) has %zu fields, the data %zu",
+                     comment_line, nf, t->ncol);
+        }
+    }
+done:
+    if (rc == PC_ENOMEM) seterr(err, errlen, "%s: out of memory", path);
+    free(line);
+    free(row);
+    free(fv);
+    free(comment);
+    free_names(header, nheader);
+    if (!use_stdin) fclose(fp);
+    if (rc != PC_OK) pc_table_free(t);
+    return rc;
+}
+
+long pc_table_column(const pc_table *t, const char *name)
+{
+    if (!t->names) return -1;
+    for (size_t i = 0; i < t->ncol; i++)
+        if (strcmp(t->names[i], name) == 0) return (long)i;
+    return -1;
+}
+
+long pc_table_find(const pc_table *t, const char *path, const char *spec, char *err,
+                   size_t errlen)
+{
+    if (spec[0] && strspn(spec, "0123456789") == strlen(spec)) {
+        errno = 0;
+        unsigned long long k = strtoull(spec, NULL, 10);
+        if (errno == 0 && k >= 1 && k <= t->ncol) return (long)(k - 1);
+        seterr(err, errlen, "%s: no column %s (the table has %zu)", path, spec, t->ncol);
+        return -1;
+    }
+    long c = pc_table_column(t, spec);
+    if (c >= 0) return c;
+    if (!t->names) {
+        seterr(err, errlen, "%s: no column named '%s': the columns are unnamed (%s); "
+               "give a header row or choose a column by number",
+               path, spec, t->unnamed_why[0] ? t->unnamed_why : "no header row or '#' line");
+        return -1;
+    }
+    char list[256];
+    size_t k = 0;
+    for (size_t i = 0; i < t->ncol && k + 1 < sizeof list; i++) {
+        int w = snprintf(list + k, sizeof list - k, "%s%s", i ? ", " : "", t->names[i]);
+        if (w < 0) break;
+        k += (size_t)w;
+    }
+    if (k >= sizeof list) snprintf(list + sizeof list - 4, 4, "...");
+    seterr(err, errlen, "%s: no column named '%s' (columns: %s)", path, spec, list);
+    return -1;
+}
+
+void pc_table_free(pc_table *t)
+{
+    free(t->data);
+    free(t->line);
+    free_names(t->names, t->ncol);
+    memset(t, 0, sizeof *t);
+}

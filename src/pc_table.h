@@ -1,0 +1,50 @@
+/* pc_table.h -- numeric tables read from text, the one reader of outside data
+ * (records, irregularity files, results).  Accepted:
+ *   - whitespace-separated columns (spaces, tabs) or comma-separated (CSV: the
+ *     first non-comment line decides; blanks around a CSV field are ignored);
+ *   - '#' comment lines and blank lines anywhere (skipped);
+ *   - column names from a header row (a first non-comment line none of whose
+ *     fields is a number; "double-quoted" names are unquoted) or from the
+ *     last '#' line before the data when it has as many fields as the data
+ *     (the provenance-headed files this package writes);
+ *   - LF or CRLF line ends, a UTF-8 byte-order mark at the start;
+ *   - numbers as pc_parse_double takes them (finite decimals).
+ * Refused, with one line "PATH: line N[, column C]: reason": a NUL byte, an
+ * empty field (a missing value), a field that is not a number (NA, nan, inf,
+ * hexadecimal), a row whose field count differs from the first data row's, a
+ * header row whose name count differs from the data's, a file with no data. */
+#ifndef PC_TABLE_H
+#define PC_TABLE_H
+
+#include <stddef.h>
+
+/* A numeric table. */
+typedef struct {
+    size_t nrow;       /* number of data rows */
+    size_t ncol;       /* number of columns (the same in every row) */
+    double *data;      /* nrow * ncol values, row-major */
+    size_t *line;      /* line number of each data row in the file (1-based) */
+    char **names;      /* ncol column names, or NULL when the columns are unnamed */
+    char unnamed_why[160]; /* when names is NULL: why (e.g. the last '#' line has
+                              another field count); "" if there was no header */
+} pc_table;
+
+/* Read `path` ('-' = standard input) into *t.  Returns 0; PC_EIO (cannot open
+ * or read), PC_EPARSE (any refusal above), PC_ESHORT (no data rows) or
+ * PC_ENOMEM, each with one line in err (errlen bytes) and *t left empty. */
+int pc_table_read(const char *path, pc_table *t, char *err, size_t errlen);
+
+/* Find the column `spec` of the table read from `path`: a 1-based column
+ * number (all digits) or a column name.  Returns its 0-based index, or -1 with
+ * one line in err naming the file, the spec and the columns there are (or why
+ * the columns are unnamed). */
+long pc_table_find(const pc_table *t, const char *path, const char *spec, char *err,
+                   size_t errlen);
+
+/* Index of the column called `name`, or -1 if absent or unnamed. */
+long pc_table_column(const pc_table *t, const char *name);
+
+/* Release the table's memory; a zeroed table is fine. */
+void pc_table_free(pc_table *t);
+
+#endif
