@@ -9,7 +9,7 @@
 
 int pc_fit_narx_sgdreg(const pc_nn *net, const pc_tdl *tdl, const double *u,
                        const double *y, size_t n_series, size_t t0, size_t n_rows,
-                       const pc_sgdreg_param *sp, double *w, double *curve)
+                       const pc_sgdreg_param *sp, pc_rng *rng, double *w, double *curve)
 {
     size_t ncol = pc_tdl_ncols(tdl);
     if (ncol != net->n_in || n_rows == 0) return PC_EINVAL;
@@ -17,7 +17,7 @@ int pc_fit_narx_sgdreg(const pc_nn *net, const pc_tdl *tdl, const double *u,
     pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(net->n_hid, n_rows);
     int rc = (!X || !d || !ws) ? PC_ENOMEM : PC_OK;
     if (rc == PC_OK) rc = pc_tdl_build(tdl, u, y, n_series, t0, n_rows, X, d);
-    if (rc == PC_OK) rc = pc_sgdreg_train(net, w, X, d, n_rows, sp, NULL, ws, curve);
+    if (rc == PC_OK) rc = pc_sgdreg_train(net, w, X, d, n_rows, sp, rng, ws, curve);
     pc_sgdreg_workspace_free(ws);
     free(X);
     free(d);

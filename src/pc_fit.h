@@ -18,11 +18,13 @@
 /* Train the NARX network (net, tdl; w holds the initial weights and receives
  * the trained ones) on the targets t0 .. t0+n_rows-1 of the series u, y of
  * length n_series, with the measured y in the feedback taps (series-parallel).
- * curve (may be NULL) receives the training RMSE after each epoch.  Returns 0,
- * PC_ENOMEM, or an error of pc_tdl_build / pc_sgdreg_train. */
+ * rng (the sample-order stream, PC_STREAM_NARX_ORDER) is needed only when
+ * sp->shuffle is set.  curve (may be NULL) receives the training RMSE after
+ * each epoch.  Returns 0, PC_ENOMEM, or an error of pc_tdl_build /
+ * pc_sgdreg_train. */
 int pc_fit_narx_sgdreg(const pc_nn *net, const pc_tdl *tdl, const double *u,
                        const double *y, size_t n_series, size_t t0, size_t n_rows,
-                       const pc_sgdreg_param *sp, double *w, double *curve);
+                       const pc_sgdreg_param *sp, pc_rng *rng, double *w, double *curve);
 
 /* Train a feed-forward network (net, tdl; no feedback or with measured
  * feedback) by Levenberg-Marquardt on targets t0 .. t0+n_fit-1, with early

@@ -13,14 +13,16 @@
 /* Sub-streams of a seed (pc_rng_seed_stream), one per consumer, named once
  * here so that every program (the experiments, pcsim, pcfit) draws the same
  * numbers for the same seed: the record's irregularity and force noise, the
- * initial weights of each model, and the input-ablation's replacement input. */
+ * initial weights of each model, the input-ablation's replacement input, and
+ * the sample order of a shuffled NARX-R training. */
 enum {
     PC_STREAM_IRREGULARITY = 1,
     PC_STREAM_NOISE = 2,
     PC_STREAM_NARX_INIT = 3,
     PC_STREAM_ELMAN_INIT = 4,
     PC_STREAM_BP_INIT = 5,
-    PC_STREAM_ABLATION_INPUT = 6
+    PC_STREAM_ABLATION_INPUT = 6,
+    PC_STREAM_NARX_ORDER = 7 /* NARX-R's sample order when it is shuffled */
 };
 
 /* The paper's split: samples 1..1300 train, 1301..2000 test. */

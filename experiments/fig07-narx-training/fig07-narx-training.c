@@ -55,7 +55,7 @@ int main(int argc, char **argv)
     int rc = init_a > 0 ? pc_nn_init_uniform(&net, w, init_a, &rng)
                         : pc_nn_init_nw(&net, w, 0.0, 1.0, &rng);
     if (rc) pc_cli_die("initialisation failed: %s", pc_strerror(rc));
-    rc = pc_fit_narx_sgdreg(&net, &tdl, ds.u, ds.y, ds.n, t0, ntr, &sp, w, curve);
+    rc = pc_fit_narx_sgdreg(&net, &tdl, ds.u, ds.y, ds.n, t0, ntr, &sp, NULL, w, curve);
     if (rc) pc_cli_die("training failed: %s", pc_strerror(rc));
 
     /* Series-parallel (one-step-ahead) outputs for every target t0..n-1, and

@@ -52,7 +52,7 @@ int main(int argc, char **argv)
     pc_rng_seed_stream(&rng, seed, PC_STREAM_NARX_INIT);
     if (init_a > 0) pc_nn_init_uniform(&net, w, init_a, &rng);
     else pc_nn_init_nw(&net, w, 0.0, 1.0, &rng);
-    int rc = pc_fit_narx_sgdreg(&net, &tdl, ds.u, ds.y, ds.n, t0, ntr, &sp, w, NULL);
+    int rc = pc_fit_narx_sgdreg(&net, &tdl, ds.u, ds.y, ds.n, t0, ntr, &sp, NULL, w, NULL);
     if (rc) pc_cli_die("training failed: %s", pc_strerror(rc));
     if ((rc = pc_narx_predict(&net, w, &tdl, ds.u, ds.y, ds.n, t0, ntr + nte, row, out)))
         pc_cli_die("evaluation failed: %s", pc_strerror(rc));

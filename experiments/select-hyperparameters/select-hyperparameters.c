@@ -83,7 +83,7 @@ int main(int argc, char **argv)
                 pc_sgdreg_param_default(&sp);
                 sp.gamma = GAMMAS[ig], sp.eta = ETAS[ie], sp.epochs = NARX_EPOCHS;
                 int rc = pc_fit_narx_sgdreg(&net, &tdl, ds.u, ds.y, ds.n_train, FIRST_TARGET,
-                                            nfit, &sp, w, curve);
+                                            nfit, &sp, NULL, w, curve);
                 double v = INFINITY;
                 if (rc == PC_OK) {
                     pc_narx_predict(&net, w, &tdl, ds.u, ds.y, ds.n_train, tval, nval, row, pred);

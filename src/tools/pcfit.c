@@ -132,7 +132,7 @@ int main(int argc, char **argv)
             pc_sgdreg_param sp;
             pc_sgdreg_param_default(&sp);
             sp.gamma = gamma, sp.eta = eta, sp.epochs = epochs ? epochs : 500;
-            if (!rc) rc = pc_fit_narx_sgdreg(&net, &tdl, ds.u, ds.y, ds.n, t0, ntr, &sp, w, NULL);
+            if (!rc) rc = pc_fit_narx_sgdreg(&net, &tdl, ds.u, ds.y, ds.n, t0, ntr, &sp, NULL, w, NULL);
             if (!rc) rc = pc_narx_predict(&net, w, &tdl, ds.u, ds.y, ds.n, t0, ntr + nte, row, yhat);
         } else {
             pc_lm_param lp;
