@@ -180,9 +180,8 @@ int pc_elman_init_nw(const pc_elman *net, double *w, double u_lo, double u_hi,
     return rc;
 }
 
-/* w_in and b uniform on [-in_scale, in_scale), then W_ctx as the caller fills
- * it, then w_out and b_out on [-out_scale, out_scale): the draw order of both
- * structured starts. */
+/* w_in and b uniform on [-in_scale, in_scale) (the spectral start), and w_out
+ * and b_out on [-out_scale, out_scale) (both structured starts). */
 static void draw_in(const pc_elman *net, double *w, double in_scale, pc_rng *rng)
 {
     const size_t nh = net->n_hid;
@@ -203,14 +202,15 @@ static int scales_ok(double in_scale, double out_scale)
 }
 
 int pc_elman_init_oscillator(const pc_elman *net, double *w, double period, double gain,
-                             double in_scale, double out_scale, pc_rng *rng)
+                             double bias_scale, double out_scale, pc_rng *rng)
 {
     if (!net || !w || !rng || !isfinite(period) || !(period > 2.0) || !isfinite(gain) ||
-        !(gain > 0.0) || !scales_ok(in_scale, out_scale))
+        !(gain > 0.0) || !scales_ok(bias_scale, out_scale))
         return PC_EINVAL;
     const size_t nh = net->n_hid;
-    double *Wc = w + nh;
-    draw_in(net, w, in_scale, rng);
+    double *Wc = w + nh, *b = Wc + nh * nh;
+    for (size_t j = 0; j < nh; j++) w[j] = 0.0;
+    for (size_t j = 0; j < nh; j++) b[j] = pc_rng_uniform_range(rng, -bias_scale, bias_scale);
     memset(Wc, 0, nh * nh * sizeof *Wc);
     for (size_t k = 0; 2 * k + 1 < nh; k++) {
         const double th = 2.0 * PC_ELMAN_PI * (double)(k + 1) / period;

@@ -88,13 +88,15 @@ int pc_elman_init_nw(const pc_elman *net, double *w, double u_lo, double u_hi,
  * the span period L/v times the sampling rate: the frequencies come from the
  * line's geometry and speed, never from the data).  A gain just above 1 makes
  * each pair a slowly growing oscillation that the activation saturates into a
- * limit cycle.  The rest of W_ctx is zero (an odd last unit has no self-loop);
- * w_in and b uniform on [-in_scale, in_scale), w_out and b_out uniform on
- * [-out_scale, out_scale), drawn in layout order.  PC_EINVAL unless
- * period > 2 (a rotation of less than pi per sample), gain > 0 and the scales
- * are finite and >= 0. */
+ * limit cycle.  The rest of W_ctx is zero (an odd last unit has no self-loop).
+ * The input weights w_in start at zero, so the input is coupled in only as
+ * training finds it useful; the biases b, uniform on [-bias_scale, bias_scale),
+ * are the kick that starts the oscillators from h(0) = 0 and sets their phase;
+ * w_out and b_out uniform on [-out_scale, out_scale).  Draw order: b, then
+ * w_out and b_out.  PC_EINVAL unless period > 2 (a rotation of less than pi
+ * per sample), gain > 0 and the scales are finite and >= 0. */
 int pc_elman_init_oscillator(const pc_elman *net, double *w, double period, double gain,
-                             double in_scale, double out_scale, pc_rng *rng);
+                             double bias_scale, double out_scale, pc_rng *rng);
 
 /* Random start with a given spectral radius: W_ctx uniform on [-1, 1) and
  * rescaled so that its largest eigenvalue modulus (LAPACK dgeev) is `radius`;

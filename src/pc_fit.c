@@ -4,6 +4,8 @@
 #include "pc_err.h"
 #include "pc_lapack.h"
 #include <cblas.h>
+#include <limits.h>
+#include <stdint.h>
 #include <stdlib.h>
 
 
@@ -104,4 +106,21 @@ int pc_fit_arx_predict(const pc_tdl *tdl, const double *beta, const double *u,
     }
     free(row);
     return PC_OK;
+}
+
+int pc_fit_ls(const double *X, size_t n, size_t p, const double *d, double *beta)
+{
+    if (!X || !d || !beta || p == 0) return PC_EINVAL;
+    if (n < p) return PC_ESHORT;
+    if (p > INT_MAX || n > INT_MAX || p > SIZE_MAX / sizeof(double) / p) return PC_ENOMEM;
+    double *A = malloc(p * p * sizeof *A);
+    if (!A) return PC_ENOMEM;
+    cblas_dsyrk(CblasRowMajor, CblasUpper, CblasTrans, (int)p, (int)n, 1.0, X, (int)p, 0.0, A,
+                (int)p);
+    cblas_dgemv(CblasRowMajor, CblasTrans, (int)n, (int)p, 1.0, X, (int)p, d, 1, 0.0, beta, 1);
+    /* The row-major upper triangle is LAPACK's column-major lower one. */
+    int ip = (int)p, one = 1, info = 0;
+    dposv_("L", &ip, &one, A, &ip, beta, &ip, &info, 1);
+    free(A);
+    return info == 0 ? PC_OK : PC_ENUMERIC;
 }

@@ -49,6 +49,12 @@ int pc_fit_elman_lm(const pc_elman *net, const double *u, const double *y, size_
 int pc_fit_arx_ls(const pc_tdl *tdl, const double *u, const double *y, size_t n_series,
                   size_t t0, size_t n_rows, double *beta);
 
+/* Ordinary least squares: beta[p] minimising ||X beta - d|| for the n x p
+ * row-major X, through the normal equations (cblas_dsyrk, LAPACK dposv).
+ * Returns 0, PC_EINVAL (NULL pointers, p == 0), PC_ESHORT (n < p), PC_ENOMEM,
+ * or PC_ENUMERIC (X'X not positive definite: collinear or constant columns). */
+int pc_fit_ls(const double *X, size_t n, size_t p, const double *d, double *beta);
+
 /* One-step-ahead outputs of that ARX model for targets t0 .. t0+n-1. */
 int pc_fit_arx_predict(const pc_tdl *tdl, const double *beta, const double *u,
                        const double *y, size_t n_series, size_t t0, size_t n, double *out);
