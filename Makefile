@@ -173,6 +173,10 @@ TABLES  :=
 # Files that several experiments share, named here because rule prerequisites
 # are expanded when read and the rules.mk files are read in name order.
 FIG04_REC  := results/fig04-simulated-data.tsv
+TAB1_PAPER := experiments/table1-model-comparison/paper-table1.tsv
+comma := ,
+empty :=
+space := $(empty) $(empty)
 SEL_CHOSEN := results/select-hyperparameters-chosen.txt
 include $(wildcard experiments/*/rules.mk)
 $(foreach e,$(EXPS),$(if $(wildcard experiments/$(e)/$(e).gp),$(eval $(call exp_fig,$(e)))$(eval FIGURES += figures/$(e).tex)))

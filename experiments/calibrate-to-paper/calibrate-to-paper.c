@@ -49,8 +49,8 @@
  * contact force": the level as a standard deviation (a peak-to-sigma reading of
  * 5 % gives the lower levels) and the form (of the instantaneous force, or of
  * its mean). */
-static const double LEVELS[] = {0.03, 0.035, 0.04, 0.045, 0.05};
-static const char *const FORMS[] = {"relative", "mean"};
+/* (The readings are listed in rules.mk, CAL_LEVELS and CAL_FORMS: Make runs
+ * one job per reading.) */
 
 /* NARX-R (eqs. 9-12; structure fixed by the paper: 45/45 taps, 17 hidden). */
 static const double SCREEN_GAMMA[] = {0.0, 0.05};
@@ -361,10 +361,447 @@ static int cmd_run(int argc, char **argv)
     return 0;
 }
 
+/* ---- aggregation ------------------------------------------------------------ */
+
+static const char *const MODELS[3] = {"BP", "Elman-LM", "NARX-R"};
+static const char *const METRIC[4] = {"train_rmse", "test_rmse", "train_r", "test_r"};
+static const char *const METRIC_STEM[4] = {"TrainRmse", "TestRmse", "TrainR", "TestR"};
+
+
+/* One per-seed row of a run file. */
+typedef struct {
+    char model[16], form[16], opts[256];
+    double level;
+    uint64_t seed;
+    double m[4];
+} row;
+
+/* A configuration at a reading: its rows' mean over the seeds. */
+typedef struct {
+    char model[16], form[16], opts[256];
+    double level;
+    size_t n;            /* seeds */
+    double mean[4], sd[4];
+    double dist;         /* D, or INFINITY when a seed failed */
+    double entry[4];     /* |mean - paper| / tol per entry */
+} group;
+
+/* The paper's values and tolerances of the three models (paper-table1.tsv). */
+static double PAPER[3][4], TOL[3][4];
+
+static int model_index(const char *m)
+{
+    for (int i = 0; i < 3; i++)
+        if (!strcmp(m, MODELS[i])) return i;
+    return -1;
+}
+
+static size_t split_tabs(char *line, char **f, size_t n)
+{
+    size_t k = 0;
+    line[strcspn(line, "\r\n")] = '\0';
+    for (char *p = line; k < n;) {
+        f[k++] = p;
+        char *t = strchr(p, '\t');
+        if (!t) break;
+        *t = '\0';
+        p = t + 1;
+    }
+    return k;
+}
+
+static void read_paper(const char *path)
+{
+    FILE *fp = fopen(path, "r");
+    if (!fp) pc_cli_die("%s: cannot open", path);
+    char line[2048];
+    int seen = 0;
+    while (fgets(line, sizeof line, fp)) {
+        if (line[0] == '#' || line[0] == '\n') continue;
+        char *f[8];
+        if (split_tabs(line, f, 8) < 4) continue;
+        int m = model_index(f[0]);
+        for (int k = 0; m >= 0 && k < 4; k++)
+            if (!strcmp(f[1], METRIC[k])) {
+                PAPER[m][k] = pc_cli_double("paper value", f[2]);
+                TOL[m][k] = pc_cli_double("tolerance", f[3]);
+                seen++;
+            }
+    }
+    fclose(fp);
+    if (seen != 12) pc_cli_die("%s: expected the 12 Table 1 entries, found %d", path, seen);
+}
+
+/* Rows of the same configuration and seed met twice (a screen configuration
+ * that the full grid repeats) must agree to the last digit: keep one. */
+static size_t dedup(row *r, size_t n)
+{
+    size_t k = 0;
+    for (size_t i = 0; i < n; i++) {
+        size_t q = 0;
+        while (q < k && !(r[q].seed == r[i].seed && r[q].level == r[i].level &&
+                          !strcmp(r[q].model, r[i].model) && !strcmp(r[q].form, r[i].form) &&
+                          !strcmp(r[q].opts, r[i].opts)))
+            q++;
+        if (q < k) {
+            for (int m = 0; m < 4; m++)
+                if (!(r[q].m[m] == r[i].m[m]) && !(isnan(r[q].m[m]) && isnan(r[i].m[m])))
+                    pc_cli_die("%s %s seed %llu: two runs of one configuration differ (%s)", r[i].model,
+                               r[i].opts, (unsigned long long)r[i].seed, METRIC[m]);
+            continue;
+        }
+        r[k++] = r[i];
+    }
+    return k;
+}
+
+static row *read_rows(int nfiles, char **files, size_t *nrow)
+{
+    row *r = NULL;
+    size_t n = 0, cap = 0;
+    for (int i = 0; i < nfiles; i++) {
+        FILE *fp = fopen(files[i], "r");
+        if (!fp) pc_cli_die("%s: cannot open", files[i]);
+        char line[4096];
+        size_t lineno = 0;
+        while (fgets(line, sizeof line, fp)) {
+            lineno++;
+            if (line[0] == '#' || line[0] == '\n') continue;
+            char *f[12];
+            if (split_tabs(line, f, 12) != 9)
+                pc_cli_die("%s: line %zu: expected 9 tab-separated fields", files[i], lineno);
+            if (n == cap) {
+                cap = cap ? 2 * cap : 4096;
+                r = realloc(r, cap * sizeof *r);
+                if (!r) pc_cli_die("out of memory");
+            }
+            row *x = &r[n++];
+            snprintf(x->model, sizeof x->model, "%s", f[0]);
+            if (model_index(x->model) < 0) pc_cli_die("%s: line %zu: unknown model", files[i], lineno);
+            x->level = pc_cli_double("level", f[1]);
+            snprintf(x->form, sizeof x->form, "%s", f[2]);
+            snprintf(x->opts, sizeof x->opts, "%s", f[3]);
+            x->seed = pc_cli_u64("seed", f[4]);
+            for (int k = 0; k < 4; k++)
+                x->m[k] = !strcmp(f[5 + k], "nan") || !strcmp(f[5 + k], "-nan") ? NAN
+                                                                                 : pc_cli_double("metric", f[5 + k]);
+        }
+        fclose(fp);
+    }
+    *nrow = dedup(r, n);
+    return r;
+}
+
+static int same_group(const row *a, const group *g)
+{
+    return !strcmp(a->model, g->model) && a->level == g->level && !strcmp(a->form, g->form) &&
+           !strcmp(a->opts, g->opts);
+}
+
+/* Group rows by (model, reading, options), in first-seen order; D from the
+ * paper's values.  Duplicate seeds of one group are an error. */
+static group *aggregate(const row *r, size_t nr, size_t *ngroup)
+{
+    group *g = NULL;
+    size_t n = 0, cap = 0;
+    for (size_t i = 0; i < nr; i++) {
+        size_t j = n;
+        for (size_t q = n; q-- > 0;)
+            if (same_group(&r[i], &g[q])) { j = q; break; }
+        if (j == n) {
+            if (n == cap) {
+                cap = cap ? 2 * cap : 1024;
+                g = realloc(g, cap * sizeof *g);
+                if (!g) pc_cli_die("out of memory");
+            }
+            memset(&g[n], 0, sizeof g[n]);
+            snprintf(g[n].model, sizeof g[n].model, "%s", r[i].model);
+            snprintf(g[n].form, sizeof g[n].form, "%s", r[i].form);
+            snprintf(g[n].opts, sizeof g[n].opts, "%s", r[i].opts);
+            g[n].level = r[i].level;
+            n++;
+        }
+        g[j].n++;
+        for (int k = 0; k < 4; k++) g[j].mean[k] += r[i].m[k];
+    }
+    for (size_t j = 0; j < n; j++) {
+        int m = model_index(g[j].model);
+        double d2 = 0;
+        for (int k = 0; k < 4; k++) {
+            g[j].mean[k] /= (double)g[j].n;
+            double q = 0;
+            for (size_t i = 0; i < nr; i++)
+                if (same_group(&r[i], &g[j])) q += (r[i].m[k] - g[j].mean[k]) * (r[i].m[k] - g[j].mean[k]);
+            g[j].sd[k] = g[j].n > 1 ? sqrt(q / (double)(g[j].n - 1)) : 0.0;
+            g[j].entry[k] = fabs(g[j].mean[k] - PAPER[m][k]) / TOL[m][k];
+            d2 += g[j].entry[k] * g[j].entry[k];
+        }
+        g[j].dist = isfinite(d2) ? sqrt(d2) : INFINITY;
+    }
+    *ngroup = n;
+    return g;
+}
+
+/* The readings present among groups of `model`, with that model's best D. */
+typedef struct {
+    double level;
+    char form[16];
+    double best[3];      /* best D per model (INFINITY: not run) */
+    size_t arg[3];       /* its group */
+} reading;
+
+static size_t readings(const group *g, size_t ng, reading *rd, size_t max)
+{
+    size_t n = 0;
+    for (size_t j = 0; j < ng; j++) {
+        size_t i = 0;
+        while (i < n && !(rd[i].level == g[j].level && !strcmp(rd[i].form, g[j].form))) i++;
+        if (i == n) {
+            if (n == max) pc_cli_die("more than %zu readings", max);
+            rd[n].level = g[j].level;
+            snprintf(rd[n].form, sizeof rd[n].form, "%s", g[j].form);
+            for (int m = 0; m < 3; m++) rd[n].best[m] = INFINITY, rd[n].arg[m] = (size_t)-1;
+            n++;
+        }
+        int m = model_index(g[j].model);
+        if (g[j].dist < rd[i].best[m]) rd[i].best[m] = g[j].dist, rd[i].arg[m] = j;
+    }
+    return n;
+}
+
+static int cmd_rank(int argc, char **argv)
+{
+    if (argc < 4) pc_cli_die("usage: calibrate-to-paper rank PAPER.tsv SCREEN.tsv...");
+    read_paper(argv[2]);
+    size_t nr, ng;
+    row *r = read_rows(argc - 3, argv + 3, &nr);
+    group *g = aggregate(r, nr, &ng);
+    reading rd[64];
+    size_t n = readings(g, ng, rd, 64);
+    /* Best NARX-R D first (a selection sort keeps ties in first-seen order). */
+    for (size_t i = 0; i < n; i++) {
+        size_t b = i;
+        for (size_t j = i + 1; j < n; j++)
+            if (rd[j].best[2] < rd[b].best[2]) b = j;
+        reading t = rd[i]; rd[i] = rd[b]; rd[b] = t;
+        printf("%g\t%s\t%.6f\n", rd[i].level, rd[i].form, rd[i].best[2]);
+    }
+    free(r), free(g);
+    return 0;
+}
+
+static void write_group(FILE *fp, const group *g, const char *what)
+{
+    fprintf(fp, "%s\t%s\t%g\t%s\t%s\t%zu", what, g->model, g->level, g->form, g->opts, g->n);
+    for (int k = 0; k < 4; k++) fprintf(fp, "\t%.6f\t%.6f", g->mean[k], g->sd[k]);
+    fprintf(fp, "\t%.4f\n", g->dist);
+}
+
+static void sim_options(const group *g, char *buf, size_t n)
+{
+    snprintf(buf, n, "--noise %g --noise-form %s", g->level, g->form);
+}
+
+static int cmd_choose(int argc, char **argv)
+{
+    if (argc < 6) pc_cli_die("usage: calibrate-to-paper choose PAPER.tsv CHOSEN.tsv SEARCH.tsv RUN.tsv...");
+    read_paper(argv[2]);
+    size_t nr, ng;
+    row *r = read_rows(argc - 5, argv + 5, &nr);
+    group *g = aggregate(r, nr, &ng);
+    reading rd[64];
+    size_t n = readings(g, ng, rd, 64);
+    /* The shared reading: smallest sum of the three best D among the readings
+     * at which all three models were searched. */
+    size_t shared = (size_t)-1;
+    double best_sum = INFINITY;
+    for (size_t i = 0; i < n; i++) {
+        double s = rd[i].best[0] + rd[i].best[1] + rd[i].best[2];
+        if (s < best_sum) best_sum = s, shared = i;
+    }
+    if (shared == (size_t)-1) pc_cli_die("no reading at which all three models have a finite D");
+    FILE *ch = pc_cli_create(argv[3]);
+    pc_io_provenance(ch, "calibrate-to-paper");
+    fprintf(ch, "# CALIBRATED settings (chosen by looking at the testing block of seeds 1-5; never\n"
+                "# used by the principled column).  One data reading shared by the three models:\n"
+                "# noise %g %s, sum of D %.4f.  make paper runs, for each model and seed N,\n"
+                "#   pcsim PCSIM_OPTIONS --seed N -o REC;  pcfit PCFIT_OPTIONS --seed N REC\n",
+            rd[shared].level, rd[shared].form, best_sum);
+    fprintf(ch, "model\tpcsim_options\tpcfit_options\n");
+    for (int m = 0; m < 3; m++) {
+        const group *c = &g[rd[shared].arg[m]];
+        char so[128];
+        sim_options(c, so, sizeof so);
+        fprintf(ch, "%s\t%s\t%s\n", MODELS[m], so, c->opts);
+    }
+    FILE *se = pc_cli_create(argv[4]);
+    pc_io_provenance(se, "calibrate-to-paper");
+    fprintf(se, "# CALIBRATION search (looks at the testing block): every configuration's mean and sd\n"
+                "# over the search seeds, and D = sqrt(sum ((mean - paper)/tol)^2); 'seed' rows: the\n"
+                "# chosen configurations per seed (make check compares them with make paper's runs)\n");
+    fprintf(se, "# kind\tmodel\tlevel\tform\tpcfit_options\tn_seeds");
+    for (int k = 0; k < 4; k++) fprintf(se, "\t%s_mean\t%s_sd", METRIC[k], METRIC[k]);
+    fprintf(se, "\tD\n");
+    for (size_t j = 0; j < ng; j++) {
+        int chosen = 0, model_best = 0;
+        for (int m = 0; m < 3; m++) chosen |= rd[shared].arg[m] == j;
+        for (size_t i = 0; i < n; i++)
+            for (int m = 0; m < 3; m++) model_best |= rd[i].arg[m] == j;
+        write_group(se, &g[j], chosen ? "chosen" : model_best ? "best-at-reading" : "config");
+    }
+    for (int m = 0; m < 3; m++) {
+        const group *c = &g[rd[shared].arg[m]];
+        for (size_t i = 0; i < nr; i++)
+            if (same_group(&r[i], c))
+                fprintf(se, "seed\t%s\t%g\t%s\t%s\t%llu\t%.10g\t%.10g\t%.10g\t%.10g\n", c->model,
+                        c->level, c->form, c->opts, (unsigned long long)r[i].seed, r[i].m[0], r[i].m[1],
+                        r[i].m[2], r[i].m[3]);
+    }
+    pc_cli_finish();
+    free(r), free(g);
+    return 0;
+}
+
+/* A string typeset in \texttt: TeX's special characters escaped, and "--"
+ * kept as two hyphens. */
+static void tex_tt(const char *s, char *out, size_t n)
+{
+    size_t k = 0;
+    for (; *s && k + 8 < n; s++) {
+        if (*s == '_' || *s == '%' || *s == '#' || *s == '&') out[k++] = '\\', out[k++] = *s;
+        else if (*s == '-' && s[1] == '-') { memcpy(out + k, "-{}-", 4); k += 4; s++; }
+        else out[k++] = *s;
+    }
+    out[k] = '\0';
+}
+
+/* The value of option `opt` in an options string ("" if absent). */
+static void option(const char *opts, const char *opt, char *out, size_t n)
+{
+    out[0] = '\0';
+    const char *p = strstr(opts, opt);
+    if (!p) return;
+    p += strlen(opt);
+    while (*p == ' ') p++;
+    size_t len = strcspn(p, " ");
+    snprintf(out, n, "%.*s", (int)len, p);
+}
+
+static int cmd_report(int argc, char **argv)
+{
+    if (argc != 6) pc_cli_die("usage: calibrate-to-paper report PAPER.tsv CHOSEN.tsv SEARCH.tsv MACROS.tex");
+    read_paper(argv[2]);
+    /* chosen.tsv: the three rows and the wall time of the run that made it. */
+    FILE *fp = fopen(argv[3], "r");
+    if (!fp) pc_cli_die("%s: cannot open", argv[3]);
+    char line[4096], sim[3][256] = {{0}}, fit[3][512] = {{0}};
+    long wall = -1;
+    while (fgets(line, sizeof line, fp)) {
+        if (sscanf(line, "# make calibrate wall time: %ld s", &wall) == 1) continue;
+        if (line[0] == '#') continue;
+        char *f[4];
+        if (split_tabs(line, f, 4) != 3) continue;
+        int m = model_index(f[0]);
+        if (m < 0) continue;
+        snprintf(sim[m], sizeof sim[m], "%s", f[1]);
+        snprintf(fit[m], sizeof fit[m], "%s", f[2]);
+    }
+    fclose(fp);
+    for (int m = 0; m < 3; m++)
+        if (!fit[m][0]) pc_cli_die("%s: no row for %s", argv[3], MODELS[m]);
+    for (int m = 1; m < 3; m++)
+        if (strcmp(sim[m], sim[0])) pc_cli_die("%s: the models' data readings differ", argv[3]);
+    /* search.tsv: aggregated configurations. */
+    fp = fopen(argv[4], "r");
+    if (!fp) pc_cli_die("%s: cannot open", argv[4]);
+    size_t nconf[3] = {0, 0, 0}, nread = 0, n_search_seeds = 0;
+    double levels[64];
+    char forms[64][16];
+    double best_entry[3][4], chosen_d[3] = {NAN, NAN, NAN}, model_best[3] = {INFINITY, INFINITY, INFINITY};
+    char model_best_form[3][16] = {"", "", ""};
+    double model_best_level[3] = {0, 0, 0}, model_best_at_shared[3];
+    for (int m = 0; m < 3; m++)
+        for (int k = 0; k < 4; k++) best_entry[m][k] = INFINITY;
+    while (fgets(line, sizeof line, fp)) {
+        if (line[0] == '#') continue;
+        char *f[20];
+        size_t nf = split_tabs(line, f, 20);
+        if (nf < 6 || !strcmp(f[0], "seed")) continue;
+        if (nf != 15) pc_cli_die("%s: a configuration row without 15 fields", argv[4]);
+        int m = model_index(f[1]);
+        if (m < 0) pc_cli_die("%s: unknown model '%s'", argv[4], f[1]);
+        double level = pc_cli_double("level", f[2]);
+        nconf[m]++;
+        size_t i = 0;
+        while (i < nread && !(levels[i] == level && !strcmp(forms[i], f[3]))) i++;
+        if (i == nread && nread < 64) levels[nread] = level, snprintf(forms[nread], 16, "%s", f[3]), nread++;
+        double mean[4], d = strcmp(f[14], "inf") ? pc_cli_double("D", f[14]) : INFINITY;
+        for (int k = 0; k < 4; k++) {
+            mean[k] = strcmp(f[6 + 2 * k], "nan") && strcmp(f[6 + 2 * k], "-nan") ? pc_cli_double("mean", f[6 + 2 * k]) : NAN;
+            double ek = fabs(mean[k] - PAPER[m][k]) / TOL[m][k];
+            if (ek < best_entry[m][k]) best_entry[m][k] = ek;
+        }
+        if (!strcmp(f[0], "chosen")) chosen_d[m] = d, n_search_seeds = (size_t)pc_cli_u64("n_seeds", f[5]);
+        if (d < model_best[m]) {
+            model_best[m] = d;
+            model_best_level[m] = level;
+            snprintf(model_best_form[m], sizeof model_best_form[m], "%s", f[3]);
+        }
+    }
+    fclose(fp);
+    for (int m = 0; m < 3; m++) {
+        if (isnan(chosen_d[m])) pc_cli_die("%s: no chosen row for %s", argv[4], MODELS[m]);
+        model_best_at_shared[m] = chosen_d[m];
+    }
+    static const char *const STEM[3] = {"Bp", "Elman", "Narx"};
+    FILE *mac = pc_cli_create(argv[5]);
+    fprintf(mac, "%% generated by calibrate-to-paper report from %s and %s\n", argv[3], argv[4]);
+    char buf[1024], v[64];
+    option(sim[0], "--noise", v, sizeof v);
+    pc_io_macrof(mac, "CalNoisePct", "%g", 100 * pc_cli_double("--noise", v));
+    option(sim[0], "--noise-form", v, sizeof v);
+    pc_io_macro(mac, "CalNoiseForm", v);
+    tex_tt(sim[0], buf, sizeof buf);
+    pc_io_macro(mac, "CalSimOptions", buf);
+    pc_io_macrof(mac, "CalNReadings", "%zu", nread);
+    pc_io_macrof(mac, "CalNSearchSeeds", "%zu", n_search_seeds);
+    pc_io_macrof(mac, "CalWallMin", "%.0f", wall >= 0 ? (double)wall / 60.0 : NAN);
+    double sum = 0;
+    for (int m = 0; m < 3; m++) {
+        char name[96];
+        sum += chosen_d[m];
+        tex_tt(fit[m], buf, sizeof buf);
+        snprintf(name, sizeof name, "Cal%sOptions", STEM[m]);
+        pc_io_macro(mac, name, buf);
+        snprintf(name, sizeof name, "Cal%sD", STEM[m]);
+        pc_io_macrof(mac, name, "%.2f", chosen_d[m]);
+        snprintf(name, sizeof name, "Cal%sNConfigs", STEM[m]);
+        pc_io_macrof(mac, name, "%zu", nconf[m]);
+        snprintf(name, sizeof name, "Cal%sOwnD", STEM[m]);
+        pc_io_macrof(mac, name, "%.2f", model_best[m]);
+        snprintf(name, sizeof name, "Cal%sOwnNoisePct", STEM[m]);
+        pc_io_macrof(mac, name, "%g", 100 * model_best_level[m]);
+        snprintf(name, sizeof name, "Cal%sOwnNoiseForm", STEM[m]);
+        pc_io_macro(mac, name, model_best_form[m]);
+        snprintf(name, sizeof name, "Cal%sOwnGain", STEM[m]);
+        pc_io_macrof(mac, name, "%.2f", model_best_at_shared[m] - model_best[m]);
+        for (int k = 0; k < 4; k++) {
+            snprintf(name, sizeof name, "Cal%s%sBestEntry", STEM[m], METRIC_STEM[k]);
+            pc_io_macrof(mac, name, "%.2f", best_entry[m][k]);
+        }
+    }
+    pc_io_macrof(mac, "CalSumD", "%.2f", sum);
+    pc_cli_finish();
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     pc_cli_init("calibrate-to-paper");
+    if (argc >= 2 && !strcmp(argv[1], "report")) return cmd_report(argc, argv);
     if (argc < 2) pc_cli_die("usage: calibrate-to-paper run|rank|choose|report ...");
     if (!strcmp(argv[1], "run")) return cmd_run(argc, argv);
+    if (!strcmp(argv[1], "rank")) return cmd_rank(argc, argv);
+    if (!strcmp(argv[1], "choose")) return cmd_choose(argc, argv);
     pc_cli_die("unknown command '%s' (run, rank, choose, report)", argv[1]);
 }

@@ -1,18 +1,22 @@
 # Table 1: every model's metrics over all seeds against the paper's values.
 TAB1 := table1-model-comparison
-TAB1_PAPER := experiments/$(TAB1)/paper-table1.tsv
-comma := ,
-empty :=
-space := $(empty) $(empty)
-results/$(TAB1).tsv results/macros/$(TAB1).tex results/macros/$(TAB1)-rows.tex &: $(B)/exp/$(TAB1) $(TAB1_PAPER) $(BP_METRICS) $(ELMAN_METRICS) $(NARX_METRICS) $(ELMAN_EXACT_METRICS) $(ARX_METRICS) $(ABL_METRICS)
+# The Elman oscillator rows come from the committed elman-starts runs.
+ES_TABLE_START := oscillator-a
+results/$(TAB1).tsv results/macros/$(TAB1).tex results/macros/$(TAB1)-rows.tex &: $(B)/exp/$(TAB1) $(TAB1_PAPER) $(BP_METRICS) $(ELMAN_METRICS) $(NARX_METRICS) $(ELMAN_EXACT_METRICS) $(ARX_METRICS) $(ABL_METRICS) $(HARM_METRICS) $(ES_DIR)/done.stamp $(CAL_METRICS)
 	$(call msg,RUN,$(TAB1))
 	$(Q)mkdir -p results/macros
 	$(Q)$(B)/exp/$(TAB1) $(TAB1_PAPER) results/$(TAB1).tsv results/macros/$(TAB1).tex results/macros/$(TAB1)-rows.tex \
 	  $(CANONICAL_SEED) $(subst $(space),$(comma),$(strip $(SEEDS))) \
 	  BP=$(BP_DIR)/seed-@-metrics.tsv Elman-LM=$(ELMAN_DIR)/static-seed-@-metrics.tsv \
 	  NARX-R=$(NARX_DIR)/seed-@-metrics.tsv Elman-LM-exact=$(ELMAN_DIR)/exact-seed-@-metrics.tsv \
+	  Elman-oscillator=$(ES_DIR)/$(ES_TABLE_START)-u-seed-@-metrics.tsv \
+	  Elman-oscillator-zero-input=$(ES_DIR)/$(ES_TABLE_START)-zero-seed-@-metrics.tsv \
 	  NARX-R-freerun=$(NARX_DIR)/seed-@-freerun-metrics.tsv \
-	  ARX-linear=$(ARX_DIR)/seed-@-metrics.tsv NARX-R-independent-u=$(ABL_DIR)/seed-@-metrics.tsv
+	  ARX-linear=$(ARX_DIR)/seed-@-metrics.tsv NARX-R-independent-u=$(ABL_DIR)/seed-@-metrics.tsv \
+	  harmonic-time=$(HARM_DIR)/seed-@-metrics.tsv \
+	  $(foreach m,BP Elman-LM NARX-R,cal:$(m)=$(CAL_RUN)/$(m)/seed-@-metrics.tsv) \
+	  pair:NARX-R:ARX-linear pair:NARX-R:NARX-R-independent-u pair:harmonic-time:NARX-R \
+	  pair:NARX-R:Elman-LM pair:Elman-LM:BP pair:Elman-oscillator:Elman-oscillator-zero-input
 MACROS += results/macros/$(TAB1).tex
 TABLES += results/macros/$(TAB1)-rows.tex
 CHECK_DEPS += results/$(TAB1).tsv

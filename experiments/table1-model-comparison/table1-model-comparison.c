@@ -1,71 +1,86 @@
 /* table1-model-comparison -- Table 1 of the paper: RMSE (eq. 14) and R (eq. 15)
- * on the training and testing blocks for BP, Elman-LM and NARX-R, as the single
- * canonical run and as the spread over independent seeds, against the paper's
- * values and the per-entry tolerances of paper-table1.tsv; plus extra rows
- * (Elman-LM with the exact Jacobian, NARX-R in free run).  Writes the table,
- * the report's macros and the report's table rows.
+ * on the training and testing blocks for BP, Elman-LM and NARX-R, twice:
+ *   principled: choices made on the training block (select-hyperparameters),
+ *               the canonical single run and the spread over the seeds;
+ *   calibrated: the settings calibrate-to-paper chose by looking at the testing
+ *               block of seeds 1-5 (labelled so everywhere), over all seeds;
+ * each against the paper's values and the per-entry tolerances of
+ * paper-table1.tsv; plus extra rows, the paper's qualitative claims on both
+ * columns, and paired comparisons over the seeds (sign test, paired t).
+ * Writes the table, the report's macros and the report's table rows.
  * usage: table1-model-comparison PAPER.tsv OUT.tsv MACROS.tex ROWS.tex CANON SEEDS
- *          MODEL=TEMPLATE...
- *   SEEDS: comma-separated list; TEMPLATE: metrics path with '@' for the seed. */
-#include "pc_protocol.h"
+ *          MODEL=TEMPLATE... [cal:MODEL=TEMPLATE...] [pair:MODEL_A:MODEL_B...]
+ *   SEEDS: comma-separated list; TEMPLATE: metrics path with '@' for the seed;
+ *   cal: the calibrated run of one of the paper's models;
+ *   pair: paired differences A - B of the testing metrics over the seeds. */
 #include "pc_cli.h"
 #include "pc_err.h"
 #include "pc_io.h"
+#include "pc_protocol.h"
+#include "pc_stats.h"
 #include <ctype.h>
 #include <math.h>
-#include <string.h>
-#include <stdlib.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
-#define MAX_MODELS 8
+#define MAX_MODELS 16
 #define MAX_SEEDS 1000
 #define MAX_ENTRIES 64
+#define MAX_PAIRS 16
 
 static const char *const METRICS[] = {"train_rmse", "test_rmse", "train_r", "test_r"};
-static const char *const METRIC_TEX[] = {"Training RMSE", "Testing RMSE", "Training $R$",
-                                         "Testing $R$"};
+static const char *const METRIC_TEX[] = {"Train.\\ RMSE", "Test.\\ RMSE", "Train.\\ $R$", "Test.\\ $R$"};
+static const char *const METRIC_STEM[] = {"TrainRmse", "TestRmse", "TrainR", "TestR"};
 
 typedef struct {
-    char model[32], metric[32], expected[8], reason[512];
+    char model[32], metric[32], expected[8], reason[512], cal_expected[8], cal_reason[512];
     double paper, tol;
 } entry;
 
 static entry E[MAX_ENTRIES];
 static size_t nE;
 
+static size_t split_tabs(char *line, char **f, size_t n)
+{
+    size_t k = 0;
+    line[strcspn(line, "\r\n")] = '\0';
+    for (char *p = line; k < n;) {
+        f[k++] = p;
+        char *t = strchr(p, '\t');
+        if (!t) break;
+        *t = '\0';
+        p = t + 1;
+    }
+    return k;
+}
+
 static void read_paper(const char *path)
 {
     FILE *fp = fopen(path, "r");
     if (!fp) pc_cli_die("%s: cannot open", path);
-    char line[1024];
+    char line[2048];
     size_t lineno = 0;
     while (fgets(line, sizeof line, fp)) {
         lineno++;
         if (line[0] == '#' || line[0] == '\n') continue;
         if (nE == MAX_ENTRIES) pc_cli_die("%s: more than %d entries", path, MAX_ENTRIES);
         entry *e = &E[nE];
-        char paper[32], tol[32];
-        line[strcspn(line, "\n")] = '\0';
-        char *f[6];
-        int nf = 0;
-        for (char *s = line; nf < 6;) {
-            f[nf++] = s;
-            char *t = strchr(s, '\t');
-            if (!t) break;
-            *t = '\0';
-            s = t + 1;
-        }
-        if (nf != 6) pc_cli_die("%s: line %zu: expected 6 tab-separated fields", path, lineno);
+        char *f[10];
+        if (split_tabs(line, f, 10) != 8)
+            pc_cli_die("%s: line %zu: expected 8 tab-separated fields", path, lineno);
         snprintf(e->model, sizeof e->model, "%s", f[0]);
         snprintf(e->metric, sizeof e->metric, "%s", f[1]);
-        snprintf(paper, sizeof paper, "%s", f[2]);
-        snprintf(tol, sizeof tol, "%s", f[3]);
+        e->paper = strcmp(f[2], "NA") ? pc_cli_double("paper value", f[2]) : NAN;
+        e->tol = strcmp(f[3], "NA") ? pc_cli_double("tolerance", f[3]) : NAN;
         snprintf(e->expected, sizeof e->expected, "%s", f[4]);
         snprintf(e->reason, sizeof e->reason, "%s", f[5]);
-        e->paper = strcmp(paper, "NA") ? pc_cli_double("paper value", paper) : NAN;
-        e->tol = strcmp(tol, "NA") ? pc_cli_double("tolerance", tol) : NAN;
+        snprintf(e->cal_expected, sizeof e->cal_expected, "%s", f[6]);
+        snprintf(e->cal_reason, sizeof e->cal_reason, "%s", f[7]);
         if (strcmp(e->expected, "yes") && strcmp(e->expected, "no"))
             pc_cli_die("%s: line %zu: expected must be yes or no", path, lineno);
+        if (strcmp(e->cal_expected, "yes") && strcmp(e->cal_expected, "no") && strcmp(e->cal_expected, "NA"))
+            pc_cli_die("%s: line %zu: calibrated_expected must be yes, no or NA", path, lineno);
         nE++;
     }
     fclose(fp);
@@ -84,20 +99,20 @@ static void stem(const char *model, char *out, size_t n)
     static const struct { const char *m, *s; } map[] = {
         {"BP", "Bp"}, {"Elman-LM", "Elman"}, {"NARX-R", "Narx"},
         {"Elman-LM-exact", "ElmanExact"}, {"NARX-R-freerun", "NarxFreerun"},
-        {"ARX-linear", "Arx"}, {"NARX-R-independent-u", "NarxIndep"}, {"Figure-4", "FigFour"}};
+        {"ARX-linear", "Arx"}, {"NARX-R-independent-u", "NarxIndep"}, {"Figure-4", "FigFour"},
+        {"harmonic-time", "Harmonic"}, {"Elman-oscillator", "ElmanOsc"},
+        {"Elman-oscillator-zero-input", "ElmanOscZero"}};
     for (size_t i = 0; i < sizeof map / sizeof map[0]; i++)
         if (!strcmp(model, map[i].m)) { snprintf(out, n, "%s", map[i].s); return; }
     size_t k = 0; /* fallback: letters of the name, first of each word upper-case */
     int up = 1;
     for (const char *s = model; *s && k + 1 < n; s++) {
         if (!isalpha((unsigned char)*s)) { up = 1; continue; }
-        out[k++] = up ? toupper((unsigned char)*s) : tolower((unsigned char)*s);
+        out[k++] = (char)(up ? toupper((unsigned char)*s) : tolower((unsigned char)*s));
         up = 0;
     }
     out[k] = '\0';
 }
-
-static const char *const METRIC_STEM[] = {"TrainRmse", "TestRmse", "TrainR", "TestR"};
 
 /* A number for a LaTeX table cell, with a true minus sign. */
 static void tex_num(char *buf, size_t n, double v)
@@ -106,148 +121,211 @@ static void tex_num(char *buf, size_t n, double v)
     else snprintf(buf, n, "%.4f", v);
 }
 
+typedef struct {
+    char name[32];
+    double val[4][MAX_SEEDS];
+    double single[4], mean[4], sd[4], lo[4], hi[4];
+} model;
+
+static model M[MAX_MODELS], C[3]; /* principled/extra rows; calibrated BP, Elman-LM, NARX-R */
+static int have_cal[3];
+static const char *const PAPER_MODELS[3] = {"BP", "Elman-LM", "NARX-R"};
+
+static void read_model(model *m, const char *name, const char *tmpl, const uint64_t *seeds,
+                       size_t ns, uint64_t canon)
+{
+    snprintf(m->name, sizeof m->name, "%s", name);
+    for (size_t s = 0; s < ns; s++) {
+        char path[1024], err[512];
+        pc_cli_template(tmpl, seeds[s], path, sizeof path);
+        pc_scores sc;
+        if (pc_scores_read(path, &sc, err, sizeof err)) pc_cli_die("%s", err);
+        double v[4] = {sc.train_rmse, sc.test_rmse, sc.train_r, sc.test_r};
+        for (int k = 0; k < 4; k++) {
+            m->val[k][s] = v[k];
+            if (seeds[s] == canon) m->single[k] = v[k];
+        }
+    }
+    for (int k = 0; k < 4; k++) {
+        pc_stats_mean_sd(m->val[k], ns, &m->mean[k], &m->sd[k]);
+        m->lo[k] = INFINITY, m->hi[k] = -INFINITY;
+        for (size_t s = 0; s < ns; s++) m->lo[k] = fmin(m->lo[k], m->val[k][s]), m->hi[k] = fmax(m->hi[k], m->val[k][s]);
+    }
+}
+
+static int within(const entry *e, double mean) { return fabs(mean - e->paper) <= e->tol; }
+
 int main(int argc, char **argv)
 {
     pc_cli_init("table1-model-comparison");
     if (argc < 8)
         pc_cli_die("usage: table1-model-comparison PAPER.tsv OUT.tsv MACROS.tex ROWS.tex CANON "
-                   "SEEDS MODEL=TEMPLATE...");
+                   "SEEDS MODEL=TEMPLATE... [cal:MODEL=TEMPLATE...] [pair:A:B...]");
     read_paper(argv[1]);
     uint64_t canon = pc_cli_u64("CANON", argv[5]);
-    uint64_t seeds[MAX_SEEDS];
-    size_t ns = 0;
-    char seedbuf[8192];
-    snprintf(seedbuf, sizeof seedbuf, "%s", argv[6]);
-    for (char *t = strtok(seedbuf, ","); t; t = strtok(NULL, ",")) {
-        if (ns == MAX_SEEDS) pc_cli_die("SEEDS: more than %d seeds", MAX_SEEDS);
-        seeds[ns++] = pc_cli_u64("SEEDS", t);
-    }
+    static uint64_t seeds[MAX_SEEDS];
+    size_t ns = pc_cli_seed_list("SEEDS", argv[6], seeds, MAX_SEEDS);
     int have_canon = 0;
     for (size_t i = 0; i < ns; i++) have_canon |= seeds[i] == canon;
     if (!have_canon) pc_cli_die("SEEDS must contain the canonical seed %llu", (unsigned long long)canon);
 
-    size_t nm = 0;
-    char models[MAX_MODELS][32];
-    double val[MAX_MODELS][4][MAX_SEEDS], single[MAX_MODELS][4];
+    size_t nm = 0, np = 0;
+    char pairs[MAX_PAIRS][2][32];
     for (int a = 7; a < argc; a++) {
-        char *eq = strchr(argv[a], '=');
-        if (!eq || nm == MAX_MODELS) pc_cli_die("'%s' is not MODEL=TEMPLATE", argv[a]);
-        snprintf(models[nm], sizeof models[nm], "%.*s", (int)(eq - argv[a]), argv[a]);
-        const char *tmpl = eq + 1, *at = strchr(tmpl, '@');
-        if (!at) pc_cli_die("template '%s' has no '@' for the seed", tmpl);
-        for (size_t s = 0; s < ns; s++) {
-            char path[1024], err[512];
-            snprintf(path, sizeof path, "%.*s%llu%s", (int)(at - tmpl), tmpl,
-                     (unsigned long long)seeds[s], at + 1);
-            pc_scores sc;
-            if (pc_scores_read(path, &sc, err, sizeof err)) pc_cli_die("%s", err);
-            double v[4] = {sc.train_rmse, sc.test_rmse, sc.train_r, sc.test_r};
-            for (int k = 0; k < 4; k++) {
-                val[nm][k][s] = v[k];
-                if (seeds[s] == canon) single[nm][k] = v[k];
-            }
+        if (!strncmp(argv[a], "pair:", 5)) {
+            const char *p = argv[a] + 5, *c = strchr(p, ':');
+            if (!c || np == MAX_PAIRS) pc_cli_die("'%s' is not pair:MODEL_A:MODEL_B", argv[a]);
+            snprintf(pairs[np][0], 32, "%.*s", (int)(c - p), p);
+            snprintf(pairs[np][1], 32, "%s", c + 1);
+            np++;
+            continue;
         }
-        nm++;
+        int cal = !strncmp(argv[a], "cal:", 4);
+        const char *spec = cal ? argv[a] + 4 : argv[a];
+        char *eq = strchr(spec, '=');
+        if (!eq) pc_cli_die("'%s' is not MODEL=TEMPLATE", argv[a]);
+        char name[32];
+        snprintf(name, sizeof name, "%.*s", (int)(eq - spec), spec);
+        if (cal) {
+            int k = -1;
+            for (int i = 0; i < 3; i++)
+                if (!strcmp(name, PAPER_MODELS[i])) k = i;
+            if (k < 0) pc_cli_die("cal:%s: only BP, Elman-LM and NARX-R have a calibrated run", name);
+            read_model(&C[k], name, eq + 1, seeds, ns, canon);
+            have_cal[k] = 1;
+        } else {
+            if (nm == MAX_MODELS) pc_cli_die("more than %d models", MAX_MODELS);
+            read_model(&M[nm++], name, eq + 1, seeds, ns, canon);
+        }
     }
 
-    FILE *fp, *om_fp, *orow_fp;
-    fp = pc_cli_create(argv[2]);
-    om_fp = pc_cli_create(argv[3]);
-    orow_fp = pc_cli_create(argv[4]);
-    pc_io_provenance(fp, "table1-model-comparison");
-    fprintf(fp, "# paper values and tolerances: %s (tolerance applied to the seed mean)\n", argv[1]);
-    fprintf(fp, "# canonical seed: %llu; seeds: %s\n", (unsigned long long)canon, argv[6]);
-    fprintf(fp, "# metrics on the normalised scale; seed_sd is the sample standard deviation\n");
-    fprintf(fp, "model\tmetric\tpaper\tsingle_run\tseed_mean\tseed_sd\tseed_min\tseed_max\tn_seeds\tstatus\n");
-    fprintf(om_fp, "%% generated by experiments/table1-model-comparison\n");
-    fprintf(orow_fp, "%% generated by experiments/table1-model-comparison: rows of the report's Table 1\n");
-    double mean[MAX_MODELS][4];
-    int nrepro = 0, nnot = 0;
+    FILE *o = pc_cli_create(argv[2]), *om = pc_cli_create(argv[3]), *orow = pc_cli_create(argv[4]);
+    pc_io_provenance(o, "table1-model-comparison");
+    fprintf(o, "# paper values and tolerances: %s (tolerance applied to the seed mean)\n", argv[1]);
+    fprintf(o, "# canonical seed: %llu; seeds: %s\n", (unsigned long long)canon, argv[6]);
+    fprintf(o, "# metrics on the normalised scale; *_sd is the sample standard deviation\n");
+    fprintf(o, "# calibrated_*: the CALIBRATED reading (settings chosen on the testing block of seeds 1-5\n"
+               "# by experiments/calibrate-to-paper), over all the seeds above\n");
+    fprintf(o, "model\tmetric\tpaper\tsingle_run\tseed_mean\tseed_sd\tseed_min\tseed_max\tn_seeds\tstatus\t"
+               "calibrated_mean\tcalibrated_sd\tcalibrated_n_seeds\tcalibrated_status\n");
+    fprintf(om, "%% generated by experiments/table1-model-comparison\n");
+    fprintf(orow, "%% generated by experiments/table1-model-comparison: rows of the report's Table 1\n");
+    int nrepro = 0, nnot = 0, ncal = 0, ncal_not = 0;
     for (size_t m = 0; m < nm; m++) {
         char st[32];
-        stem(models[m], st, sizeof st);
+        stem(M[m].name, st, sizeof st);
+        int pk = -1;
+        for (int i = 0; i < 3; i++)
+            if (!strcmp(M[m].name, PAPER_MODELS[i])) pk = i;
         for (int k = 0; k < 4; k++) {
-            double s = 0, q = 0, lo = INFINITY, hi = -INFINITY;
-            for (size_t i = 0; i < ns; i++) {
-                double x = val[m][k][i];
-                s += x;
-                lo = fmin(lo, x), hi = fmax(hi, x);
-            }
-            double mu = s / ns;
-            for (size_t i = 0; i < ns; i++) q += (val[m][k][i] - mu) * (val[m][k][i] - mu);
-            double sd = ns > 1 ? sqrt(q / (ns - 1)) : NAN;
-            mean[m][k] = mu;
-            const entry *e = find(models[m], METRICS[k]);
-            char status[600];
-            int within = 0;
-            if (!e) {
-                snprintf(status, sizeof status, "extra: no paper value");
-            } else {
-                within = fabs(mu - e->paper) <= e->tol;
-                if (within) snprintf(status, sizeof status, "reproduced");
+            const entry *e = find(M[m].name, METRICS[k]);
+            if (e && isnan(e->tol)) e = NULL;
+            char status[600] = "extra: no paper value", cstatus[600] = "NA";
+            int in = 0, cin = 0, has_cal = e && pk >= 0 && have_cal[pk];
+            if (e) {
+                in = within(e, M[m].mean[k]);
+                if (in) snprintf(status, sizeof status, "reproduced");
                 else snprintf(status, sizeof status, "not reproduced: %s",
                               strcmp(e->expected, "yes") ? "seed mean outside the tolerance" : e->reason);
-                within ? nrepro++ : nnot++;
+                in ? nrepro++ : nnot++;
             }
-            fprintf(fp, "%s\t%s\t", models[m], METRICS[k]);
-            if (e) fprintf(fp, "%.4f", e->paper); else fprintf(fp, "NA");
-            fprintf(fp, "\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%zu\t%s\n", single[m][k], mu, sd, lo,
-                    hi, ns, status);
+            if (has_cal) {
+                cin = within(e, C[pk].mean[k]);
+                if (cin) snprintf(cstatus, sizeof cstatus, "reproduced");
+                else snprintf(cstatus, sizeof cstatus, "not reproduced: %s",
+                              strcmp(e->cal_expected, "yes") ? "seed mean outside the tolerance" : e->cal_reason);
+                cin ? ncal++ : ncal_not++;
+            }
+            fprintf(o, "%s\t%s\t", M[m].name, METRICS[k]);
+            if (e) fprintf(o, "%.4f", e->paper); else fprintf(o, "NA");
+            fprintf(o, "\t%.6f\t%.6f\t%.6f\t%.6f\t%.6f\t%zu\t%s", M[m].single[k], M[m].mean[k], M[m].sd[k],
+                    M[m].lo[k], M[m].hi[k], ns, status);
+            if (has_cal) fprintf(o, "\t%.6f\t%.6f\t%zu\t%s\n", C[pk].mean[k], C[pk].sd[k], ns, cstatus);
+            else fprintf(o, "\tNA\tNA\tNA\tNA\n");
             char name[96];
 #define MAC(suffix, ...) (snprintf(name, sizeof name, "TabOne%s%s%s", st, METRIC_STEM[k], suffix), \
-                          pc_io_macrof(om_fp, name, __VA_ARGS__))
-            MAC("Single", "%.4f", single[m][k]);
-            MAC("Mean", "%.4f", mu);
-            MAC("Sd", "%.4f", sd);
-            MAC("Min", "%.4f", lo);
-            MAC("Max", "%.4f", hi);
+                          pc_io_macrof(om, name, __VA_ARGS__))
+            MAC("Single", "%.4f", M[m].single[k]);
+            MAC("Mean", "%.4f", M[m].mean[k]);
+            MAC("Sd", "%.4f", M[m].sd[k]);
+            MAC("Min", "%.4f", M[m].lo[k]);
+            MAC("Max", "%.4f", M[m].hi[k]);
             MAC("N", "%zu", ns);
             if (e) {
                 MAC("Paper", "%.4f", e->paper);
                 MAC("Tol", "%.2f", e->tol);
-                MAC("Status", "%s", within ? "reproduced" : "not reproduced");
+                MAC("Status", "%s", in ? "reproduced" : "not reproduced");
+            }
+            if (has_cal) {
+                MAC("CalMean", "%.4f", C[pk].mean[k]);
+                MAC("CalSd", "%.4f", C[pk].sd[k]);
+                MAC("CalMin", "%.4f", C[pk].lo[k]);
+                MAC("CalMax", "%.4f", C[pk].hi[k]);
+                MAC("CalStatus", "%s", cin ? "reproduced" : "not reproduced");
             }
 #undef MAC
-            char paper_s[32] = "--", tol_s[32] = "--";
+            char paper_s[32] = "--", tol_s[32] = "--", single_s[32], mean_s[32], cal_s[64] = "--";
             if (e) {
                 snprintf(paper_s, sizeof paper_s, "%.4f", e->paper);
                 snprintf(tol_s, sizeof tol_s, "$\\pm$%.2f", e->tol);
             }
-            char single_s[32], mean_s[32];
-            tex_num(single_s, sizeof single_s, single[m][k]);
-            tex_num(mean_s, sizeof mean_s, mu);
-            fprintf(orow_fp, "%s & %s & %s & %s & %s $\\pm$ %.4f & %s & %s \\\\\n",
-                    k == 0 ? models[m] : "", METRIC_TEX[k], paper_s, single_s, mean_s, sd, tol_s,
-                    e ? (within ? "reproduced" : "\\textbf{not reproduced}") : "extra");
+            tex_num(single_s, sizeof single_s, M[m].single[k]);
+            tex_num(mean_s, sizeof mean_s, M[m].mean[k]);
+            if (has_cal) {
+                char cm[32];
+                tex_num(cm, sizeof cm, C[pk].mean[k]);
+                snprintf(cal_s, sizeof cal_s, "%s $\\pm$ %.4f", cm, C[pk].sd[k]);
+            }
+            fprintf(orow, "%s & %s & %s & %s & %s $\\pm$ %.4f & %s & %s & %s & %s \\\\\n",
+                    k == 0 ? M[m].name : "", METRIC_TEX[k], paper_s, single_s, mean_s, M[m].sd[k],
+                    e ? (in ? "yes" : "\\textbf{no}") : "", cal_s,
+                    has_cal ? (cin ? "yes" : "\\textbf{no}") : "", tol_s);
         }
         /* The closing rule is written here, not after \input in the report:
          * a rule right after an \input inside a tabular is a misplaced
          * \noalign. */
-        fprintf(orow_fp, m + 1 < nm ? "\\midrule\n" : "\\bottomrule\n");
+        fprintf(orow, m + 1 < nm ? "\\midrule\n" : "\\bottomrule\n");
     }
-    /* The paper's qualitative claims on the testing block, across seed means. */
+    /* The paper's qualitative claims on the testing block, across seed means,
+     * on both readings. */
     int ib = -1, ie = -1, in = -1;
     for (size_t m = 0; m < nm; m++) {
-        if (!strcmp(models[m], "BP")) ib = (int)m;
-        if (!strcmp(models[m], "Elman-LM")) ie = (int)m;
-        if (!strcmp(models[m], "NARX-R")) in = (int)m;
+        if (!strcmp(M[m].name, "BP")) ib = (int)m;
+        if (!strcmp(M[m].name, "Elman-LM")) ie = (int)m;
+        if (!strcmp(M[m].name, "NARX-R")) in = (int)m;
     }
     if (ib >= 0 && ie >= 0 && in >= 0) {
-        struct { const char *name; int holds; } c[] = {
-            {"test_r_narx_gt_elman", mean[in][3] > mean[ie][3]},
-            {"test_r_elman_gt_bp", mean[ie][3] > mean[ib][3]},
-            {"test_rmse_narx_lt_elman", mean[in][1] < mean[ie][1]},
-            {"test_rmse_elman_lt_bp", mean[ie][1] < mean[ib][1]}};
+        static const char *const cname[] = {"test_r_narx_gt_elman", "test_r_elman_gt_bp",
+                                            "test_rmse_narx_lt_elman", "test_rmse_elman_lt_bp"};
         static const char *const cstem[] = {"RNarxElman", "RElmanBp", "RmseNarxElman", "RmseElmanBp"};
+        const double *pm[3] = {M[ib].mean, M[ie].mean, M[in].mean};
+        const double *cm[3] = {C[0].mean, C[1].mean, C[2].mean};
+        int all_cal = have_cal[0] && have_cal[1] && have_cal[2];
         for (int i = 0; i < 4; i++) {
-            const entry *e = find("claim", c[i].name);
-            fprintf(fp, "claim\t%s\tNA\tNA\tNA\tNA\tNA\tNA\t%zu\t%s\n", c[i].name, ns,
-                    c[i].holds ? "reproduced"
-                               : (e && !strcmp(e->expected, "yes") ? "not reproduced: expected deviation"
-                                                                   : "not reproduced: ordering reversed"));
+            const double *const *v = pm;
+            int holds[2];
+            for (int r = 0; r < 2; r++) {
+                v = r ? cm : pm;
+                holds[r] = i == 0 ? v[2][3] > v[1][3] : i == 1 ? v[1][3] > v[0][3]
+                         : i == 2 ? v[2][1] < v[1][1] : v[1][1] < v[0][1];
+            }
+            const entry *e = find("claim", cname[i]);
+            const char *exp_p = e ? e->expected : "no", *exp_c = e ? e->cal_expected : "no";
+            fprintf(o, "claim\t%s\tNA\tNA\tNA\tNA\tNA\tNA\t%zu\t%s", cname[i], ns,
+                    holds[0] ? "reproduced"
+                             : (!strcmp(exp_p, "yes") ? "not reproduced: expected deviation" : "not reproduced: ordering reversed"));
+            if (all_cal)
+                fprintf(o, "\tNA\tNA\t%zu\t%s\n", ns,
+                        holds[1] ? "reproduced"
+                                 : (!strcmp(exp_c, "yes") ? "not reproduced: expected deviation" : "not reproduced: ordering reversed"));
+            else fprintf(o, "\tNA\tNA\tNA\tNA\n");
             char name[64];
             snprintf(name, sizeof name, "TabOneClaim%s", cstem[i]);
-            pc_io_macro(om_fp, name, c[i].holds ? "holds" : "does not hold");
+            pc_io_macro(om, name, holds[0] ? "holds" : "does not hold");
+            if (all_cal) {
+                snprintf(name, sizeof name, "TabOneCalClaim%s", cstem[i]);
+                pc_io_macro(om, name, holds[1] ? "holds" : "does not hold");
+            }
         }
     }
     /* The paper's other published values (regression-line annotations of
@@ -256,56 +334,57 @@ int main(int argc, char **argv)
      * metric in camel case ("train_fit_r" -> "TrainFitR"). */
     for (size_t i = 0; i < nE; i++) {
         if (!isnan(E[i].tol) || !strcmp(E[i].model, "claim")) continue;
-        char st[32], cm[64], name[128];
+        char st[32], cmc[64], name[128];
         stem(E[i].model, st, sizeof st);
         size_t k = 0;
         int up = 1;
-        for (const char *s = E[i].metric; *s && k + 1 < sizeof cm; s++) {
+        for (const char *s = E[i].metric; *s && k + 1 < sizeof cmc; s++) {
             if (*s == '_') { up = 1; continue; }
-            cm[k++] = up ? toupper((unsigned char)*s) : *s;
+            cmc[k++] = (char)(up ? toupper((unsigned char)*s) : *s);
             up = 0;
         }
-        cm[k] = '\0';
-        snprintf(name, sizeof name, "Paper%s%s", st, cm);
-        pc_io_macrof(om_fp, name, "%g", E[i].paper);
+        cmc[k] = '\0';
+        snprintf(name, sizeof name, "Paper%s%s", st, cmc);
+        pc_io_macrof(om, name, "%g", E[i].paper);
     }
-    /* Paired by seed: NARX-R minus the linear ARX and minus NARX-R on an
-     * independent input, on the testing block (mean, sd, and the number of
-     * seeds in which NARX-R is the better of the two). */
-    static const struct { const char *model, *stem; } pairs[] = {
-        {"ARX-linear", "Arx"}, {"NARX-R-independent-u", "Indep"}};
-    for (size_t q = 0; in >= 0 && q < sizeof pairs / sizeof pairs[0]; q++) {
-        int jm = -1;
-        for (size_t m = 0; m < nm; m++)
-            if (!strcmp(models[m], pairs[q].model)) jm = (int)m;
-        if (jm < 0) continue;
+    /* Paired by seed: A minus B on the testing block, with the number of seeds
+     * in which A is the better of the two (lower RMSE, higher R), the two-sided
+     * sign test and the two-sided paired t test. */
+    for (size_t q = 0; q < np; q++) {
+        int ja = -1, jb = -1;
+        for (size_t m = 0; m < nm; m++) {
+            if (!strcmp(M[m].name, pairs[q][0])) ja = (int)m;
+            if (!strcmp(M[m].name, pairs[q][1])) jb = (int)m;
+        }
+        if (ja < 0 || jb < 0) pc_cli_die("pair:%s:%s: no such model", pairs[q][0], pairs[q][1]);
+        char sa[32], sb[32];
+        stem(pairs[q][0], sa, sizeof sa);
+        stem(pairs[q][1], sb, sizeof sb);
         for (int k = 1; k <= 3; k += 2) { /* 1 = test_rmse, 3 = test_r */
-            double s = 0, s2 = 0;
-            int wins = 0;
-            for (size_t i = 0; i < ns; i++) {
-                double dlt = val[in][k][i] - val[jm][k][i];
-                s += dlt;
-                wins += k == 1 ? dlt < 0 : dlt > 0;
-            }
-            double mu = s / ns;
-            for (size_t i = 0; i < ns; i++) {
-                double dlt = val[in][k][i] - val[jm][k][i] - mu;
-                s2 += dlt * dlt;
-            }
-            char name[96];
-            snprintf(name, sizeof name, "TabOnePair%s%sMean", pairs[q].stem, METRIC_STEM[k]);
-            pc_io_macrof(om_fp, name, "$%+.4f$", mu); /* math mode: a true minus sign */
-            snprintf(name, sizeof name, "TabOnePair%s%sSd", pairs[q].stem, METRIC_STEM[k]);
-            pc_io_macrof(om_fp, name, "%.4f", ns > 1 ? sqrt(s2 / (ns - 1)) : NAN);
-            snprintf(name, sizeof name, "TabOnePair%s%sWins", pairs[q].stem, METRIC_STEM[k]);
-            pc_io_macrof(om_fp, name, "%d", wins);
+            static double d[MAX_SEEDS];
+            for (size_t i = 0; i < ns; i++) d[i] = M[ja].val[k][i] - M[jb].val[k][i];
+            pc_stats_paired ps;
+            if (pc_stats_paired_test(d, ns, &ps)) pc_cli_die("pair:%s:%s: paired test failed", pairs[q][0], pairs[q][1]);
+            size_t wins = k == 1 ? ps.n_neg : ps.n_pos;
+            char name[128];
+#define PMAC(suffix, ...) (snprintf(name, sizeof name, "TabOnePair%s%s%s%s", sa, sb, METRIC_STEM[k], suffix), \
+                           pc_io_macrof(om, name, __VA_ARGS__))
+            PMAC("Mean", "$%+.4f$", ps.mean); /* math mode: a true minus sign */
+            PMAC("Sd", "%.4f", ps.sd);
+            PMAC("Wins", "%zu", wins);
+            PMAC("PSign", "%.2g", ps.p_sign);
+            PMAC("PT", "%.2g", ps.p_t);
+            PMAC("T", "%.2f", ps.t);
+#undef PMAC
         }
     }
-    pc_io_macrof(om_fp, "TabOneNEntries", "%d", nrepro + nnot);
-    pc_io_macrof(om_fp, "TabOneNReproduced", "%d", nrepro);
-    pc_io_macrof(om_fp, "TabOneNNotReproduced", "%d", nnot);
-    pc_io_macrof(om_fp, "TabOneNSeeds", "%zu", ns);
-    pc_io_macrof(om_fp, "TabOneCanonicalSeed", "%llu", (unsigned long long)canon);
+    pc_io_macrof(om, "TabOneNEntries", "%d", nrepro + nnot);
+    pc_io_macrof(om, "TabOneNReproduced", "%d", nrepro);
+    pc_io_macrof(om, "TabOneNNotReproduced", "%d", nnot);
+    pc_io_macrof(om, "TabOneNCalReproduced", "%d", ncal);
+    pc_io_macrof(om, "TabOneNCalNotReproduced", "%d", ncal_not);
+    pc_io_macrof(om, "TabOneNSeeds", "%zu", ns);
+    pc_io_macrof(om, "TabOneCanonicalSeed", "%llu", (unsigned long long)canon);
     pc_cli_finish();
     return 0;
 }

@@ -1,0 +1,90 @@
+# CALIBRATION (looks at the testing block; never feeds the principled column).
+# `make calibrate` reruns the search in results/calibrate/ and copies the
+# chosen settings and the search table into this directory, where they are
+# committed; `make paper` only reads them (no rule here rebuilds them, so a
+# fresh checkout never reruns the search).
+CAL := calibrate-to-paper
+CAL_EXP := experiments/$(CAL)
+CAL_CHOSEN := $(CAL_EXP)/chosen.tsv
+CAL_SEARCH := $(CAL_EXP)/search.tsv
+CAL_W := results/calibrate
+CAL_SEEDS := 1 2 3 4 5
+CAL_SEEDLIST := $(subst $(space),$(comma),$(strip $(CAL_SEEDS)))
+CAL_LEVELS := 0.03 0.035 0.04 0.045 0.05
+CAL_FORMS := relative mean
+CAL_ADOPTED := 0.05-relative
+CAL_READINGS := $(foreach f,$(CAL_FORMS),$(foreach l,$(CAL_LEVELS),$(l)-$(f)))
+CAL_RECORDS := $(foreach r,$(CAL_READINGS),$(CAL_SEEDS:%=$(CAL_W)/records/$(r)-seed-%.tsv))
+
+# A record of the search: LEVEL-FORM-seed-S.
+$(CAL_W)/records/%.tsv: $(PCSIM)
+	$(call msg,RUN,pcsim $*)
+	$(Q)mkdir -p $(@D)
+	$(Q)set -- $(subst -, ,$*); $(PCSIM) --noise $$1 --noise-form $$2 --seed $$4 -o $@
+
+# Stage 1: NARX-R's small grid at every reading.
+define cal_screen
+$(CAL_W)/screen-$(1).tsv: $(B)/exp/$(CAL) $(CAL_SEEDS:%=$(CAL_W)/records/$(1)-seed-%.tsv)
+	$$(call msg,CALIB,screen NARX-R $(1))
+	$$(Q)set -- $(subst -, ,$(1)); $(B)/exp/$(CAL) run narx screen $$$$1 $$$$2 $(CAL_SEEDLIST) $(CAL_W)/records/$(1)-seed-@.tsv $$@
+endef
+$(foreach r,$(CAL_READINGS),$(eval $(call cal_screen,$(r))))
+CAL_SCREENS := $(CAL_READINGS:%=$(CAL_W)/screen-%.tsv)
+
+# The readings ranked by NARX-R's best distance.
+$(CAL_W)/readings.tsv: $(B)/exp/$(CAL) $(TAB1_PAPER) $(CAL_SCREENS)
+	$(call msg,CALIB,rank readings)
+	$(Q)$(B)/exp/$(CAL) rank $(TAB1_PAPER) $(CAL_SCREENS) > $@.tmp && mv $@.tmp $@
+
+# Stage 2: the full grids at the best readings (slots 1-3; Elman at slot 1)
+# and at the adopted reading.  Each job looks its reading up in readings.tsv.
+cal_reading = $(if $(filter adopted,$(1)),echo $(subst -, ,$(CAL_ADOPTED)),sed -n '$(1)p' $(CAL_W)/readings.tsv | cut -f1,2)
+define cal_full
+$(CAL_W)/full-$(1)-$(2).tsv: $(B)/exp/$(CAL) $(CAL_W)/readings.tsv $(CAL_RECORDS)
+	$$(call msg,CALIB,$(1) at reading $(2))
+	$$(Q)set -- $$$$($(call cal_reading,$(2))); $(B)/exp/$(CAL) run $(1) full $$$$1 $$$$2 $(CAL_SEEDLIST) $(CAL_W)/records/$$$$1-$$$$2-seed-@.tsv $$@
+endef
+CAL_FULL :=
+$(foreach m,narx bp,$(foreach s,1 2 3 adopted,$(eval $(call cal_full,$(m),$(s)))$(eval CAL_FULL += $(CAL_W)/full-$(m)-$(s).tsv)))
+$(foreach s,1 adopted,$(eval $(call cal_full,elman,$(s)))$(eval CAL_FULL += $(CAL_W)/full-elman-$(s).tsv))
+
+$(CAL_W)/chosen.tsv $(CAL_W)/search.tsv &: $(B)/exp/$(CAL) $(TAB1_PAPER) $(CAL_SCREENS) $(CAL_FULL)
+	$(call msg,CALIB,choose)
+	$(Q)$(B)/exp/$(CAL) choose $(TAB1_PAPER) $(CAL_W)/chosen.tsv $(CAL_W)/search.tsv $(CAL_SCREENS) $(CAL_FULL)
+
+# make calibrate: the search and the Elman start counts, then the committed
+# copies; the wall time of the whole run goes into its provenance.
+calibrate:
+	$(Q)start=$$(date +%s); \
+	$(MAKE) --no-print-directory $(CAL_W)/chosen.tsv $(CAL_W)/search.tsv $(ES_W)/runs.tsv && \
+	end=$$(date +%s) && \
+	{ cat $(CAL_W)/chosen.tsv; echo "# make calibrate wall time: $$((end - start)) s (make $(filter -j%,$(MAKEFLAGS)))"; } > $(CAL_CHOSEN).tmp && \
+	mv $(CAL_CHOSEN).tmp $(CAL_CHOSEN) && cp $(CAL_W)/search.tsv $(CAL_SEARCH) && \
+	cp $(ES_W)/runs.tsv $(ES_RUNS) && \
+	echo "  calibrate: wrote $(CAL_CHOSEN), $(CAL_SEARCH), $(ES_RUNS) in $$((end - start)) s"
+.PHONY: calibrate
+
+# ---- make paper: the calibrated column, confirmed on all the seeds ----------
+# For each seed, pcsim makes the record with the chosen data reading (shared by
+# the three models) and pcfit fits each model with its chosen options.
+CAL_RUN := results/calibrated
+cal_opts = $(shell awk -F'\t' -v m='$(1)' '$$1 == m { print $$$(2) }' $(CAL_CHOSEN) 2>/dev/null)
+CAL_SIM_OPTS := $(call cal_opts,NARX-R,2)
+$(CAL_RUN)/records/seed-%.tsv: $(PCSIM) $(CAL_CHOSEN)
+	$(call msg,RUN,pcsim calibrated seed $*)
+	$(Q)mkdir -p $(@D)
+	$(Q)$(PCSIM) $(CAL_SIM_OPTS) --seed $* -o $@
+define cal_model
+$(CAL_RUN)/$(1)/seed-%-metrics.tsv: $(PCFIT) $(CAL_CHOSEN) $(CAL_RUN)/records/seed-%.tsv
+	$$(call msg,FIT,calibrated $(1) seed $$*)
+	$$(Q)mkdir -p $$(@D)
+	$$(Q)$(PCFIT) $(call cal_opts,$(1),3) --seed $$* $(CAL_RUN)/records/seed-$$*.tsv > $$@.tmp && mv $$@.tmp $$@
+endef
+$(foreach m,BP Elman-LM NARX-R,$(eval $(call cal_model,$(m))))
+CAL_METRICS := $(foreach m,BP Elman-LM NARX-R,$(SEEDS:%=$(CAL_RUN)/$(m)/seed-%-metrics.tsv))
+
+results/macros/$(CAL).tex: $(B)/exp/$(CAL) $(TAB1_PAPER) $(CAL_CHOSEN) $(CAL_SEARCH)
+	$(call msg,RUN,$(CAL) report)
+	$(Q)mkdir -p $(@D)
+	$(Q)$(B)/exp/$(CAL) report $(TAB1_PAPER) $(CAL_CHOSEN) $(CAL_SEARCH) $@
+MACROS += results/macros/$(CAL).tex

@@ -1,0 +1,249 @@
+/* elman-starts -- beyond the paper: can an Elman network learn the
+ * stiffness-periodic force at all, and from which start?  The force is mostly a
+ * periodic function of time that the irregularity does not explain; a
+ * recurrent network started at h(0) = 0 could generate it as an oscillation.
+ * Over the 20 seeds of the principled records, Elman-LM (20 tansig hidden,
+ * trainlm, 300 epochs) is trained from several starts -- Nguyen-Widrow with the
+ * static Jacobian (the paper's Elman-LM as the package reads it) and with the
+ * exact one, a random W_ctx of spectral radius 1, and oscillator starts (pairs
+ * of context units as rotations at the harmonics of the span period L/v, see
+ * pc_elman_init_oscillator; their gain, kick and output scales are the three
+ * of calibrate-to-paper's grid) -- each with the input u and with u replaced by
+ * zeros.  A run "learns the force" when its training and testing R both exceed
+ * R_LEARNED; the counts answer how often.  Too slow for make paper: make
+ * calibrate runs it and the per-run rows are committed (runs.tsv); make paper
+ * turns them into per-seed metrics files and macros, make check re-runs a
+ * sample and compares.
+ * usage:
+ *   elman-starts run START INPUT SEEDS RECORD_TEMPLATE OUT.tsv
+ *       START an index into STARTS below, INPUT u|zero
+ *   elman-starts report RUNS.tsv OUTDIR MACROS.tex
+ *       OUTDIR/START-INPUT-seed-N-metrics.tsv per run (pc_scores format) */
+#define _POSIX_C_SOURCE 200809L
+#include "pc_cli.h"
+#include "pc_elman.h"
+#include "pc_err.h"
+#include "pc_fit.h"
+#include "pc_io.h"
+#include "pc_lm.h"
+#include "pc_protocol.h"
+#include "pc_rng.h"
+#include "pc_sim.h"
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* The threshold of "learned": a little below the paper's Elman R (0.70). */
+#define R_LEARNED 0.65
+enum { N_HID = 20, EPOCHS = 300 };
+
+typedef struct {
+    const char *name; /* file-name stem and row label */
+    const char *init; /* nw, spectral, oscillator */
+    double a, b, c;   /* spectral: radius, in, out; oscillator: gain, kick, out */
+    int exact;        /* 0 static Jacobian, 1 exact */
+} start;
+
+static const start STARTS[] = {
+    {"nw-static", "nw", 0, 0, 0, 0},
+    {"nw-exact", "nw", 0, 0, 0, 1},
+    {"spectral-exact", "spectral", 1.0, 0.01, 0.1, 1},
+    {"oscillator-a", "oscillator", 1.0, 0.003, 0.3, 1},
+    {"oscillator-b", "oscillator", 1.0, 0.03, 0.01, 1},
+    {"oscillator-c", "oscillator", 1.005, 0.03, 0.01, 1},
+};
+#define N_STARTS (sizeof STARTS / sizeof STARTS[0])
+
+static double span_period_samples(void)
+{
+    pc_sim_params p;
+    pc_sim_params_default(&p);
+    return p.L / (p.v_kmh / 3.6) * 100.0; /* the records are sampled at 100 Hz */
+}
+
+/* The pcfit options that reproduce a run (the seed added by the caller). */
+static void options(const start *st, int zero, char *buf, size_t n)
+{
+    char init[96];
+    if (!strcmp(st->init, "spectral")) snprintf(init, sizeof init, "spectral:%g:%g:%g", st->a, st->b, st->c);
+    else if (!strcmp(st->init, "oscillator"))
+        snprintf(init, sizeof init, "oscillator:%.10g:%g:%g:%g", span_period_samples(), st->a, st->b, st->c);
+    else snprintf(init, sizeof init, "nw");
+    snprintf(buf, n, "--model elman --scale whole-record --jacobian %s --init %s --epochs %d%s",
+             st->exact ? "exact" : "static", init, EPOCHS, zero ? " --zero-input" : "");
+}
+
+static int cmd_run(int argc, char **argv)
+{
+    if (argc != 7) pc_cli_die("usage: elman-starts run START INPUT SEEDS RECORD_TEMPLATE OUT.tsv");
+    uint64_t si = pc_cli_u64("START", argv[2]);
+    if (si >= N_STARTS) pc_cli_die("START: %llu is not below %zu", (unsigned long long)si, N_STARTS);
+    const start *st = &STARTS[si];
+    int zero = !strcmp(argv[3], "zero");
+    if (!zero && strcmp(argv[3], "u")) pc_cli_die("INPUT: '%s' is neither u nor zero", argv[3]);
+    uint64_t seeds[64];
+    size_t ns = pc_cli_seed_list("SEEDS", argv[4], seeds, 64);
+    char opts[256];
+    options(st, zero, opts, sizeof opts);
+    FILE *out = pc_cli_create(argv[6]);
+    pc_io_provenance(out, "elman-starts");
+    fprintf(out, "# run: start %s, input %s; Elman %d hidden, trainlm %d epochs; records %s\n", st->name,
+            argv[3], N_HID, EPOCHS, argv[5]);
+    fprintf(out, "# start\tinput\tseed\tpcfit_options\tepochs_run\tstop\ttrain_rmse\ttest_rmse\t"
+                 "train_r\ttest_r\ttrain_a\ttrain_b\ttest_a\ttest_b\n");
+    pc_elman net;
+    pc_elman_init(&net, N_HID, PC_NN_LAMBDA_TANSIG);
+    const size_t P = pc_elman_nparam(&net);
+    for (size_t i = 0; i < ns; i++) {
+        char path[1024], err[512];
+        pc_cli_template(argv[5], seeds[i], path, sizeof path);
+        pc_dataset ds;
+        if (pc_dataset_load(path, "u_mm", "fc_noisy_N", PC_PROTOCOL_NTRAIN, &ds, err, sizeof err))
+            pc_cli_die("%s", err);
+        if (zero) memset(ds.u, 0, ds.n * sizeof *ds.u);
+        double *w = malloc(P * sizeof *w), *y = malloc(ds.n * sizeof *y);
+        pc_elman_workspace *ws = pc_elman_workspace_alloc(N_HID, ds.n);
+        if (!w || !y || !ws) pc_cli_die("out of memory");
+        pc_rng rng;
+        pc_rng_seed_stream(&rng, seeds[i], PC_STREAM_ELMAN_INIT);
+        int rc;
+        if (!strcmp(st->init, "spectral")) rc = pc_elman_init_spectral(&net, w, st->a, st->b, st->c, &rng);
+        else if (!strcmp(st->init, "oscillator"))
+            rc = pc_elman_init_oscillator(&net, w, span_period_samples(), st->a, st->b, st->c, &rng);
+        else rc = pc_elman_init_nw(&net, w, 0.0, 1.0, &rng);
+        if (rc) pc_cli_die("initialisation failed: %s", pc_strerror(rc));
+        pc_lm_param lp;
+        pc_lm_param_default(&lp);
+        lp.epochs = EPOCHS;
+        pc_lm_record lr = {0};
+        rc = pc_fit_elman_lm(&net, ds.u, ds.y, ds.n_train,
+                             st->exact ? PC_ELMAN_JAC_EXACT : PC_ELMAN_JAC_STATIC, &lp, w, &lr);
+        if (rc) pc_cli_die("seed %llu: training failed: %s", (unsigned long long)seeds[i], pc_strerror(rc));
+        pc_elman_forward(&net, w, ds.u, ds.n, NULL, ws, y, NULL);
+        pc_scores s;
+        if (pc_scores_compute(ds.y, y, ds.n_train, ds.n - ds.n_train, &s))
+            pc_cli_die("seed %llu: the trained network's output is constant", (unsigned long long)seeds[i]);
+        fprintf(out, "%s\t%s\t%llu\t%s\t%zu\t%s\t%.10g\t%.10g\t%.10g\t%.10g\t%.10g\t%.10g\t%.10g\t%.10g\n",
+                st->name, argv[3], (unsigned long long)seeds[i], opts, lr.n_epochs,
+                pc_gn_stop_name(lr.stop), s.train_rmse, s.test_rmse, s.train_r, s.test_r, s.train_a,
+                s.train_b, s.test_a, s.test_b);
+        fflush(out);
+        pc_elman_workspace_free(ws);
+        free(w), free(y);
+        pc_dataset_free(&ds);
+    }
+    pc_cli_finish();
+    return 0;
+}
+
+/* One row of runs.tsv. */
+typedef struct {
+    char start[32], input[8];
+    uint64_t seed;
+    size_t epochs;
+    pc_scores s;
+} run_row;
+
+/* Split a tab-separated line in place into at most n fields; returns the count. */
+static size_t tabs(char *line, char **f, size_t n)
+{
+    size_t k = 0;
+    line[strcspn(line, "\r\n")] = '\0';
+    for (char *p = line; k < n;) {
+        f[k++] = p;
+        char *t = strchr(p, '\t');
+        if (!t) break;
+        *t = '\0';
+        p = t + 1;
+    }
+    return k;
+}
+
+static int cmd_report(int argc, char **argv)
+{
+    if (argc != 5) pc_cli_die("usage: elman-starts report RUNS.tsv OUTDIR MACROS.tex");
+    FILE *in = fopen(argv[2], "r");
+    if (!in) pc_cli_die("%s: cannot open", argv[2]);
+    run_row *rows = NULL;
+    size_t nr = 0, cap = 0, lineno = 0;
+    char *line = NULL;
+    size_t lcap = 0;
+    while (getline(&line, &lcap, in) != -1) {
+        lineno++;
+        if (line[0] == '#' || line[0] == '\n') continue;
+        char *f[16];
+        if (tabs(line, f, 16) != 14) pc_cli_die("%s: line %zu: expected 14 tab-separated fields", argv[2], lineno);
+        if (nr == cap) {
+            cap = cap ? 2 * cap : 256;
+            rows = realloc(rows, cap * sizeof *rows);
+            if (!rows) pc_cli_die("out of memory");
+        }
+        run_row *r = &rows[nr++];
+        snprintf(r->start, sizeof r->start, "%s", f[0]);
+        snprintf(r->input, sizeof r->input, "%s", f[1]);
+        r->seed = pc_cli_u64("seed", f[2]);
+        r->epochs = (size_t)pc_cli_u64("epochs_run", f[4]);
+        double *v[8] = {&r->s.train_rmse, &r->s.test_rmse, &r->s.train_r, &r->s.test_r,
+                        &r->s.train_a, &r->s.train_b, &r->s.test_a, &r->s.test_b};
+        for (int k = 0; k < 8; k++) *v[k] = pc_cli_double("metric", f[6 + k]);
+    }
+    free(line);
+    fclose(in);
+    for (size_t i = 0; i < nr; i++) {
+        char path[1024];
+        snprintf(path, sizeof path, "%s/%s-%s-seed-%llu-metrics.tsv", argv[3], rows[i].start,
+                 rows[i].input, (unsigned long long)rows[i].seed);
+        FILE *fp = pc_cli_create(path);
+        fprintf(fp, "# from %s (committed; written by make calibrate): start %s, input %s, seed %llu\n",
+                argv[2], rows[i].start, rows[i].input, (unsigned long long)rows[i].seed);
+        pc_scores_write(fp, &rows[i].s);
+    }
+    FILE *mac = pc_cli_create(argv[4]);
+    fprintf(mac, "%% generated by elman-starts report from %s\n", argv[2]);
+    pc_io_macrof(mac, "ElmanStartsRLearned", "%.2f", R_LEARNED);
+    pc_io_macrof(mac, "ElmanStartsEpochs", "%d", EPOCHS);
+    static const char *const INPUTS[2] = {"u", "zero"};
+    for (size_t s = 0; s < N_STARTS; s++)
+        for (int in_ = 0; in_ < 2; in_++) {
+            size_t n = 0, learned = 0;
+            double mtr = 0, mte = 0, best_te = -1;
+            for (size_t i = 0; i < nr; i++) {
+                if (strcmp(rows[i].start, STARTS[s].name) || strcmp(rows[i].input, INPUTS[in_])) continue;
+                n++;
+                learned += rows[i].s.train_r > R_LEARNED && rows[i].s.test_r > R_LEARNED;
+                mtr += rows[i].s.train_r, mte += rows[i].s.test_r;
+                best_te = fmax(best_te, rows[i].s.test_r);
+            }
+            if (!n) continue;
+            char stem[64], name[128];
+            size_t k = 0;
+            int up = 1;
+            for (const char *c = STARTS[s].name; *c && k + 1 < sizeof stem; c++) {
+                if (*c == '-') { up = 1; continue; }
+                stem[k++] = up ? (char)(*c - 32 * (*c >= 'a' && *c <= 'z')) : *c;
+                up = 0;
+            }
+            stem[k] = '\0';
+            const char *IN = in_ ? "Zero" : "U";
+#define M(what, ...) (snprintf(name, sizeof name, "ElmanStarts%s%s%s", stem, IN, what), \
+                      pc_io_macrof(mac, name, __VA_ARGS__))
+            M("N", "%zu", n);
+            M("Learned", "%zu", learned);
+            M("TrainR", "%.2f", mtr / (double)n);
+            M("TestR", "%.2f", mte / (double)n);
+            M("BestTestR", "%.2f", best_te);
+#undef M
+        }
+    pc_cli_finish();
+    free(rows);
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    pc_cli_init("elman-starts");
+    if (argc >= 2 && !strcmp(argv[1], "run")) return cmd_run(argc, argv);
+    if (argc >= 2 && !strcmp(argv[1], "report")) return cmd_report(argc, argv);
+    pc_cli_die("usage: elman-starts run|report ...");
+}

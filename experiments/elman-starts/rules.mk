@@ -1,0 +1,27 @@
+# Beyond the paper: Elman-LM from several starts, with u and with zeros, over
+# the principled records.  Too slow for make paper: `make calibrate` runs it
+# (results/elman-starts/) and copies the runs into this directory, where they
+# are committed; make paper turns them into per-seed metrics and macros.
+ES := elman-starts
+ES_RUNS := experiments/$(ES)/runs.tsv
+ES_W := results/elman-starts
+ES_STARTS := 0 1 2 3 4 5
+ES_SEEDLIST := $(subst $(space),$(comma),$(strip $(SEEDS)))
+define es_run
+$(ES_W)/run-$(1)-$(2).tsv: $(B)/exp/$(ES) $(RECORDS)
+	$$(call msg,RUN,elman-starts start $(1) input $(2))
+	$$(Q)mkdir -p $$(@D)
+	$$(Q)$(B)/exp/$(ES) run $(1) $(2) $(ES_SEEDLIST) results/records/seed-@.tsv $$@
+endef
+ES_RUN_FILES :=
+$(foreach s,$(ES_STARTS),$(foreach i,u zero,$(eval $(call es_run,$(s),$(i)))$(eval ES_RUN_FILES += $(ES_W)/run-$(s)-$(i).tsv)))
+$(ES_W)/runs.tsv: $(ES_RUN_FILES)
+	$(Q){ head -n 3 $<; echo "# Elman-LM from several starts (experiments/elman-starts), all runs"; grep -h "^# start" $<; grep -hv "^#" $^; } > $@.tmp && mv $@.tmp $@
+
+# make paper: per-seed metrics files and macros from the committed runs.
+ES_DIR := results/models/elman-starts
+$(ES_DIR)/done.stamp results/macros/$(ES).tex &: $(B)/exp/$(ES) $(ES_RUNS)
+	$(call msg,RUN,$(ES) report)
+	$(Q)mkdir -p $(ES_DIR) results/macros
+	$(Q)$(B)/exp/$(ES) report $(ES_RUNS) $(ES_DIR) results/macros/$(ES).tex && touch $(ES_DIR)/done.stamp
+MACROS += results/macros/$(ES).tex
