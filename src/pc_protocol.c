@@ -1,5 +1,6 @@
 /* pc_protocol.c -- record loading, normalisation and split of the paper's
  * section 4.1 and eq. (13), and the metrics files of section 4.2. */
+#define _POSIX_C_SOURCE 200809L
 #include "pc_protocol.h"
 #include "pc_err.h"
 #include "pc_io.h"
@@ -116,30 +117,63 @@ void pc_scores_write(FILE *fp, const pc_scores *s)
 
 int pc_scores_read(const char *path, pc_scores *s, char *err, size_t errlen)
 {
-    /* The file mixes a name column with numbers, so read it by hand. */
+    /* The file mixes a name column with numbers: read it line by line, every
+     * non-comment line exactly "NAME<blanks>NUMBER" (pc_parse_double). */
     FILE *fp = fopen(path, "r");
     if (!fp) {
         snprintf(err, errlen, "%s: cannot open", path);
         return PC_EIO;
     }
     memset(s, 0, sizeof *s);
-    int seen = 0;
-    char name[64], line[256];
-    double v;
-    while (fgets(line, sizeof line, fp)) {
-        if (line[0] == '#' || line[0] == '\n') continue;
-        if (sscanf(line, "%63s %lf", name, &v) != 2) {
-            snprintf(err, errlen, "%s: malformed line '%.40s'", path, line);
-            fclose(fp);
-            return PC_EPARSE;
+    int seen = 0, rc = PC_OK;
+    char *line = NULL;
+    size_t cap = 0, lineno = 0;
+    ssize_t len;
+    while ((len = getline(&line, &cap, fp)) != -1) {
+        lineno++;
+        if (memchr(line, '\0', (size_t)len)) {
+            snprintf(err, errlen, "%s: line %zu: contains a NUL byte", path, lineno);
+            rc = PC_EPARSE;
+            break;
+        }
+        line[strcspn(line, "\r\n")] = '\0';
+        char *p = line;
+        while (*p == ' ' || *p == '\t') p++;
+        if (*p == '#' || *p == '\0') continue;
+        char *name = p;
+        p += strcspn(p, " \t");
+        if (*p == '\0') {
+            snprintf(err, errlen, "%s: line %zu: expected 'NAME VALUE'", path, lineno);
+            rc = PC_EPARSE;
+            break;
+        }
+        *p++ = '\0';
+        while (*p == ' ' || *p == '\t') p++;
+        char *val = p, *end = p + strlen(p);
+        while (end > val && (end[-1] == ' ' || end[-1] == '\t')) *--end = '\0';
+        double v;
+        if (pc_parse_double(val, &v) != PC_OK) {
+            snprintf(err, errlen, "%s: line %zu: value of '%.40s' is not a finite number: '%.40s'",
+                     path, lineno, name, val);
+            rc = PC_EPARSE;
+            break;
         }
         for (int i = 0; i < 8; i++)
             if (strcmp(name, NAMES[i]) == 0) *field(s, i) = v, seen |= 1 << i;
     }
-    fclose(fp);
-    if (seen != 0xff) {
-        snprintf(err, errlen, "%s: a metric is missing", path);
-        return PC_EINVAL;
+    if (rc == PC_OK && ferror(fp)) {
+        snprintf(err, errlen, "%s: read error", path);
+        rc = PC_EIO;
     }
-    return PC_OK;
+    free(line);
+    fclose(fp);
+    if (rc == PC_OK && seen != 0xff) {
+        for (int i = 0; i < 8; i++)
+            if (!(seen & 1 << i)) {
+                snprintf(err, errlen, "%s: metric '%s' is missing", path, NAMES[i]);
+                break;
+            }
+        rc = PC_EINVAL;
+    }
+    return rc;
 }

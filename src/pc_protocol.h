@@ -80,9 +80,12 @@ int pc_scores_compute(const double *t, const double *out, size_t n_tr, size_t n_
 /* Write scores as "metric<TAB>value" rows under a "# metric value" header. */
 void pc_scores_write(FILE *fp, const pc_scores *s);
 
-/* Read a metrics file written by pc_scores_write (after any '#' lines).
- * Returns 0, or a pc_table error with one line in err; PC_EINVAL when a metric
- * is missing. */
+/* Read a metrics file written by pc_scores_write: '#' and blank lines are
+ * skipped, every other line is "NAME VALUE" (blanks between; VALUE a finite
+ * decimal as pc_parse_double takes it; lines of any length; names other than
+ * the eight metrics are ignored).  Returns 0; PC_EIO (cannot open or read),
+ * PC_EPARSE (a malformed line, a NUL byte, nan, inf, trailing junk) or
+ * PC_EINVAL (a metric missing), with one line in err. */
 int pc_scores_read(const char *path, pc_scores *s, char *err, size_t errlen);
 
 #endif

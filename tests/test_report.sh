@@ -5,7 +5,7 @@
 # citations, and the README's status table agrees with the results.
 set -u
 M=results/macros/table1-model-comparison.tex
-LOG=build/paper/report.log
+LOG=${B:-build}/paper/report.log
 for f in "$M" "$LOG" paper/report.pdf; do
     [ -f "$f" ] || { echo "FAIL report_file_exists $f"; exit 1; }
 done
