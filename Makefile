@@ -165,9 +165,20 @@ figures/$(1).tex figures/$(1).pdf &: experiments/$(1)/$(1).gp figures/style.gp $
 	$$(Q)cd $(B)/gp/$(1) && TOP=$$(CURDIR) gnuplot -e "top='$$(CURDIR)'; canon='$(CANONICAL_SEED)'; seeds='$(strip $(SEEDS))'" $$(CURDIR)/experiments/$(1)/$(1).gp
 	$$(Q)perl -pi -e 's{/CreationDate \(D:\d{14}Z\)}{/CreationDate (D:19700101000000Z)}' $(B)/gp/$(1)/$(1).pdf
 	$$(Q)mv $(B)/gp/$(1)/$(1).pdf figures/$(1).pdf && mv $(B)/gp/$(1)/$(1).tex figures/$(1).tex
+
+# The same figure alone, its labels typeset by LaTeX as in the report, on a
+# page cut to the figure (figures/standalone.tex; pdflatex sets the page size).
+figures/$(1)-standalone.pdf: figures/$(1).tex figures/$(1).pdf figures/standalone.tex | $(B)/deps-paper.ok
+	$$(call msg,TEX,$$@)
+	$$(Q)rm -rf $(B)/standalone/$(1) && mkdir -p $(B)/standalone/$(1)
+	$$(Q)cp figures/$(1).tex figures/$(1).pdf $(B)/standalone/$(1)/ && \
+	  sed 's/FIGURE/$(1)/' figures/standalone.tex > $(B)/standalone/$(1)/standalone.tex && \
+	  cd $(B)/standalone/$(1) && SOURCE_DATE_EPOCH=0 pdflatex -interaction=nonstopmode -halt-on-error standalone.tex > log.txt 2>&1 || { tail -n 20 log.txt; exit 1; }
+	$$(Q)cp $(B)/standalone/$(1)/standalone.pdf $$@.tmp && mv $$@.tmp $$@
 endef
 
 FIGURES :=
+STANDALONE :=
 MACROS  :=
 TABLES  :=
 # Files that several experiments share, named here because rule prerequisites
@@ -179,7 +190,7 @@ empty :=
 space := $(empty) $(empty)
 SEL_CHOSEN := results/select-hyperparameters-chosen.txt
 include $(wildcard experiments/*/rules.mk)
-$(foreach e,$(EXPS),$(if $(wildcard experiments/$(e)/$(e).gp),$(eval $(call exp_fig,$(e)))$(eval FIGURES += figures/$(e).tex)))
+$(foreach e,$(EXPS),$(if $(wildcard experiments/$(e)/$(e).gp),$(eval $(call exp_fig,$(e)))$(eval FIGURES += figures/$(e).tex)$(eval STANDALONE += figures/$(e)-standalone.pdf)))
 
 results:
 	$(Q)mkdir -p results
@@ -217,7 +228,7 @@ paper/report.pdf: $(PAPER_SRC) $(FIGURES) $(MACROS) $(TABLES) results/macros/all
 	$(Q)cd paper && latexmk -pdf -halt-on-error -interaction=nonstopmode -outdir=../$(B)/paper report.tex > ../$(B)/paper/latexmk.log 2>&1 || { tail -n 40 ../$(B)/paper/latexmk.log; grep -A3 '^!' ../$(B)/paper/report.log | head -20; exit 1; }
 	$(Q)cp $(B)/paper/report.pdf $@.tmp && mv $@.tmp $@
 
-paper: paper/report.pdf
+paper: paper/report.pdf $(STANDALONE)
 
 # ---- check, bench, clean --------------------------------------------------------
 CHECK_DEPS += paper/report.pdf
@@ -232,7 +243,8 @@ deps:
 	$(Q)sh tools/deps.sh install
 
 clean:
-	rm -rf build build-san results/* figures/*.pdf figures/*.tex paper/report.pdf
+	rm -rf build build-san results/* figures/fig*.pdf figures/fig*.tex paper/report.pdf \
+	  $(filter-out figures/style.gp figures/standalone.tex,$(wildcard figures/*))
 
 FORCE:
 .PHONY: all check bench paper deps clean FORCE

@@ -13,7 +13,7 @@ results/$(FIG04)-summary.tsv results/macros/$(FIG04).tex &: $(B)/exp/$(FIG04) $(
 
 $(FIG04)_DATA := $(FIG04_REC)
 MACROS += results/macros/$(FIG04).tex
-fig04: figures/$(FIG04).pdf results/macros/$(FIG04).tex
+fig04: figures/$(FIG04).pdf figures/$(FIG04)-standalone.pdf results/macros/$(FIG04).tex
 .PHONY: fig04
 
 # One record per seed of the spread (seed CANONICAL_SEED gives the same bytes

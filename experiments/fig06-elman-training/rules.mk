@@ -26,5 +26,5 @@ results/macros/fig06-elman-stops.tex: $(ELMAN_METRICS) $(ELMAN_EXACT_METRICS)
 	    awk -v V=$$V '{e[NR]=$$1; if ($$2 ~ /mu/) m++} END {med = NR % 2 ? e[(NR+1)/2] : (e[NR/2] + e[NR/2+1]) / 2; printf "\\newcommand{\\Elman%sNMuMax}{%d}\n\\newcommand{\\Elman%sNRuns}{%d}\n\\newcommand{\\Elman%sMedianEpochs}{%g}\n", V, m, V, NR, V, med}'; \
 	  done; } > $@.tmp && mv $@.tmp $@
 MACROS += results/macros/fig06-elman-stops.tex
-fig06: figures/fig06-elman-training.pdf
+fig06: figures/fig06-elman-training.pdf figures/fig06-elman-training-standalone.pdf
 .PHONY: fig06

@@ -7,5 +7,5 @@ $(NARX_DIR)/seed-%-curve.tsv $(NARX_DIR)/seed-%-outputs.tsv $(NARX_DIR)/seed-%-m
 NARX_METRICS := $(SEEDS:%=$(NARX_DIR)/seed-%-metrics.tsv) $(SEEDS:%=$(NARX_DIR)/seed-%-freerun-metrics.tsv)
 fig07-narx-training_DATA := $(SEEDS:%=$(NARX_DIR)/seed-%-curve.tsv)
 MACROS += $(NARX_DIR)/seed-$(CANONICAL_SEED)-macros.tex
-fig07: figures/fig07-narx-training.pdf
+fig07: figures/fig07-narx-training.pdf figures/fig07-narx-training-standalone.pdf
 .PHONY: fig07

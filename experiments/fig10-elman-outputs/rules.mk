@@ -6,5 +6,5 @@ results/fig10-elman-outputs.tsv results/macros/fig10-elman-outputs.tex &: $(B)/e
 	$(Q)$(B)/exp/fig10-elman-outputs $(ELMAN_DIR)/static-seed-$(CANONICAL_SEED)-outputs.tsv results/fig10-elman-outputs.tsv results/macros/fig10-elman-outputs.tex
 fig10-elman-outputs_DATA := results/fig10-elman-outputs.tsv $(ELMAN_DIR)/static-seed-$(CANONICAL_SEED)-outputs.tsv
 MACROS += results/macros/fig10-elman-outputs.tex
-fig10: figures/fig10-elman-outputs.pdf
+fig10: figures/fig10-elman-outputs.pdf figures/fig10-elman-outputs-standalone.pdf
 .PHONY: fig10

@@ -6,5 +6,5 @@ results/fig11-narx-outputs.tsv results/macros/fig11-narx-outputs.tex &: $(B)/exp
 	$(Q)$(B)/exp/fig11-narx-outputs $(NARX_DIR)/seed-$(CANONICAL_SEED)-outputs.tsv results/fig11-narx-outputs.tsv results/macros/fig11-narx-outputs.tex
 fig11-narx-outputs_DATA := results/fig11-narx-outputs.tsv $(NARX_DIR)/seed-$(CANONICAL_SEED)-outputs.tsv
 MACROS += results/macros/fig11-narx-outputs.tex
-fig11: figures/fig11-narx-outputs.pdf
+fig11: figures/fig11-narx-outputs.pdf figures/fig11-narx-outputs-standalone.pdf
 .PHONY: fig11

@@ -25,5 +25,5 @@ results/$(NS).tsv results/macros/$(NS).tex &: $(B)/exp/$(NS) $(NS_INPUTS)
 	  $(foreach l,$(NS_LEVELS),$(l)=$(NS_DIR)/narx-$(l)-seed-@-metrics.tsv=$(NS_DIR)/ceiling-$(l).tsv)
 $(NS)_DATA := results/$(NS).tsv experiments/table1-model-comparison/paper-table1.tsv
 MACROS += results/macros/$(NS).tex
-noise: figures/$(NS).pdf
+noise: figures/$(NS).pdf figures/$(NS)-standalone.pdf
 .PHONY: noise

@@ -10,5 +10,5 @@ results/$(SPREAD).tsv results/$(SPREAD).gp &: $(B)/exp/$(SPREAD) results/noise-c
 	$(Q)$(B)/exp/$(SPREAD) results/noise-ceiling.tsv results/$(SPREAD).tsv \
 	  $(subst $(space),$(comma),$(strip $(SEEDS))) $(SPREAD_MODELS)
 $(SPREAD)_DATA := results/$(SPREAD).tsv results/$(SPREAD).gp
-spread: figures/$(SPREAD).pdf
+spread: figures/$(SPREAD).pdf figures/$(SPREAD)-standalone.pdf
 .PHONY: spread
