@@ -2,13 +2,27 @@
 # deps.sh -- find (and, as root on Debian, install) what the package needs.
 #   deps.sh check build   compiler + OpenBLAS headers and library
 #   deps.sh check paper   gnuplot with cairolatex, pdflatex, latexmk, TikZ
+#   deps.sh check fuzz    clang with libFuzzer and the sanitizer runtimes
 #   deps.sh install       apt-get update + install everything (root only)
-# A failed check prints one line naming the Debian packages to install.
+# A check that finds something missing installs it when run as root on a
+# Debian machine (saying what it installs: the README's `make paper` and
+# `make check` call these checks, so they set themselves up); otherwise it
+# prints one line naming the Debian packages to install.
 set -u
 BUILD_PKGS="gcc make libopenblas-dev"
 PAPER_PKGS="gnuplot-nox texlive-latex-base texlive-latex-recommended texlive-pictures texlive-fonts-recommended latexmk"
 EXTRA_PKGS="libfann-dev poppler-utils"
+FUZZ_PKGS="clang libclang-rt-14-dev"
 CC=${CC:-cc}
+
+# Install the packages $1 (root on Debian only); returns 1 if that is not
+# possible here.
+try_install() {
+    [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1 || return 1
+    echo "deps: installing the Debian packages $1" >&2
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update -qq >/dev/null && apt-get install -y -qq --no-install-recommends $1 >/dev/null
+}
 
 check_build() {
     tmp=$(mktemp -d) || exit 1
@@ -22,6 +36,7 @@ check_build() {
     fi
     rm -rf "$tmp"
     if [ -n "$missing" ]; then
+        [ "${1:-}" != retry ] && try_install "$BUILD_PKGS" && { check_build retry; return; }
         echo "deps: missing $missing; install the Debian packages: $BUILD_PKGS (as root: make deps)" >&2
         exit 1
     fi
@@ -39,23 +54,38 @@ check_paper() {
         done
     fi
     if [ -n "$missing" ]; then
+        [ "${1:-}" != retry ] && try_install "$PAPER_PKGS" && { check_paper retry; return; }
         echo "deps: missing$missing; install the Debian packages: $PAPER_PKGS (as root: make deps)" >&2
         exit 1
     fi
 }
 
+check_fuzz() {
+    tmp=$(mktemp -d) || exit 1
+    printf '#include <stdint.h>\n#include <stddef.h>\nint LLVMFuzzerTestOneInput(const uint8_t *d, size_t n){(void)d;(void)n;return 0;}\n' > "$tmp/f.c"
+    if ! command -v clang >/dev/null 2>&1 ||
+       ! clang -fsanitize=fuzzer,address,undefined "$tmp/f.c" -o "$tmp/f" >/dev/null 2>&1; then
+        rm -rf "$tmp"
+        [ "${1:-}" != retry ] && try_install "$FUZZ_PKGS" && { check_fuzz retry; return; }
+        echo "deps: missing clang with libFuzzer; install the Debian packages: $FUZZ_PKGS" >&2
+        exit 1
+    fi
+    rm -rf "$tmp"
+}
+
 case "${1:-}/${2:-}" in
 check/build) check_build ;;
 check/paper) check_paper ;;
+check/fuzz) check_fuzz ;;
 install/*)
     if [ "$(id -u)" != 0 ] || ! command -v apt-get >/dev/null 2>&1; then
-        echo "deps: run as root on Debian, or install: $BUILD_PKGS $PAPER_PKGS $EXTRA_PKGS" >&2
+        echo "deps: run as root on Debian, or install: $BUILD_PKGS $PAPER_PKGS $EXTRA_PKGS $FUZZ_PKGS" >&2
         exit 1
     fi
     export DEBIAN_FRONTEND=noninteractive
     apt-get update -qq && apt-get install -y -qq --no-install-recommends \
-        $BUILD_PKGS $PAPER_PKGS $EXTRA_PKGS >/dev/null || exit 1
-    echo "deps: installed $BUILD_PKGS $PAPER_PKGS $EXTRA_PKGS"
+        $BUILD_PKGS $PAPER_PKGS $EXTRA_PKGS $FUZZ_PKGS >/dev/null || exit 1
+    echo "deps: installed $BUILD_PKGS $PAPER_PKGS $EXTRA_PKGS $FUZZ_PKGS"
     ;;
 *) echo "usage: deps.sh check build|paper, or deps.sh install" >&2; exit 2 ;;
 esac
