@@ -20,6 +20,8 @@ $(ES_W)/runs.tsv: $(ES_RUN_FILES)
 
 # make paper: per-seed metrics files and macros from the committed runs.
 ES_DIR := results/models/elman-starts
+# The start whose runs are Table 1's and the spread figure's Elman oscillator rows.
+ES_TABLE_START := oscillator-a
 $(ES_DIR)/done.stamp results/macros/$(ES).tex &: $(B)/exp/$(ES) $(ES_RUNS)
 	$(call msg,RUN,$(ES) report)
 	$(Q)mkdir -p $(ES_DIR) results/macros

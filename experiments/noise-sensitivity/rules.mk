@@ -1,7 +1,7 @@
 # Beyond the paper: NARX-R and the noise ceiling at several force-noise levels
 # (the reading of "amplitude 5 %" the results depend on most); a few seeds each.
 NS := noise-sensitivity
-NS_LEVELS := 0 0.01 0.02 0.05 0.1
+NS_LEVELS := 0 0.01 0.02 0.03 0.035 0.04 0.045 0.05 0.1
 NS_SEEDS := 1 2 3 4 5
 NS_DIR := results/noise-levels
 $(NS_DIR)/level-%.tsv: $(PCSIM) experiments/$(NS)/rules.mk
@@ -18,10 +18,10 @@ $(NS_DIR)/ceiling-$(1).tsv $(NS_DIR)/ceiling-$(1).tex &: $(B)/exp/noise-ceiling 
 endef
 $(foreach l,$(NS_LEVELS),$(eval $(call ns_level,$(l))))
 NS_INPUTS := $(foreach l,$(NS_LEVELS),$(NS_DIR)/ceiling-$(l).tsv $(NS_SEEDS:%=$(NS_DIR)/narx-$(l)-seed-%-metrics.tsv))
-results/$(NS).tsv results/macros/$(NS).tex &: $(B)/exp/$(NS) $(NS_INPUTS)
+results/$(NS).tsv results/macros/$(NS).tex &: $(B)/exp/$(NS) $(TAB1_PAPER) $(NS_INPUTS)
 	$(call msg,RUN,$(NS))
 	$(Q)mkdir -p results/macros
-	$(Q)$(B)/exp/$(NS) results/$(NS).tsv results/macros/$(NS).tex $(subst $(space),$(comma),$(strip $(NS_SEEDS))) \
+	$(Q)$(B)/exp/$(NS) $(TAB1_PAPER) results/$(NS).tsv results/macros/$(NS).tex $(subst $(space),$(comma),$(strip $(NS_SEEDS))) \
 	  $(foreach l,$(NS_LEVELS),$(l)=$(NS_DIR)/narx-$(l)-seed-@-metrics.tsv=$(NS_DIR)/ceiling-$(l).tsv)
 $(NS)_DATA := results/$(NS).tsv experiments/table1-model-comparison/paper-table1.tsv
 MACROS += results/macros/$(NS).tex

@@ -4,8 +4,10 @@
  * input window and hidden size.  Each candidate is fitted on the first 80 % of
  * the training targets and scored on the remaining 20 % (the validation tail),
  * with the scaling of eq. (13) re-fitted on the training block alone so that
- * not even the range of the testing block is seen.  The grids are fixed here,
- * before any result was looked at; ties go to the earlier grid entry.
+ * not even the range of the testing block is seen.  The grids are fixed here;
+ * the NARX-R grid was widened once, after a review noted that the first choice
+ * sat on its edge (that choice, too, looked only at the validation tail).
+ * Ties go to the earlier grid entry.
  * usage: select-hyperparameters RECORD TABLE.tsv CHOSEN.txt MACROS.tex */
 #include "pc_fit.h"
 #include "pc_metrics.h"
@@ -186,6 +188,34 @@ int main(int argc, char **argv)
     pc_io_macrof(fp, "SelBpValMin", "%.4f", bpmin);
     pc_io_macrof(fp, "SelBpValMax", "%.4f", bpmax);
     pc_io_macrof(fp, "SelNarxNearBest", "%zu", near);
+    /* The gap between validation and fit RMSE (the paper's NARX-R testing over
+     * training RMSE is about 2): the largest over the grid and its candidate,
+     * the largest among the unregularised (gamma = 0) ones; how far the best
+     * Nguyen-Widrow candidate is behind the best; the per-sample weight decay
+     * eta 2 gamma / N_w of the chosen setting (eqs. 9-10). */
+    double gmax = 0, gzero = 0, nw_best = INFINITY;
+    size_t garg = 0;
+    c = 0;
+    for (size_t ia = 0; ia < N_ELEM(INIT_A); ia++)
+        for (size_t ig = 0; ig < N_ELEM(GAMMAS); ig++)
+            for (size_t ie = 0; ie < N_ELEM(ETAS); ie++, c++) {
+                if (!isfinite(vr[c]) || !(fr[c] > 0)) continue;
+                double ratio = vr[c] / fr[c];
+                if (ratio > gmax) gmax = ratio, garg = c;
+                if (GAMMAS[ig] == 0.0 && ratio > gzero) gzero = ratio;
+                if (INIT_A[ia] == 0.0 && vr[c] < nw_best) nw_best = vr[c];
+            }
+    size_t gi = garg / (N_ELEM(GAMMAS) * N_ELEM(ETAS)), gg = garg / N_ELEM(ETAS) % N_ELEM(GAMMAS),
+           ge = garg % N_ELEM(ETAS);
+    pc_io_macrof(fp, "SelMaxGapRatio", "%.2f", gmax);
+    pc_io_macrof(fp, "SelMaxGapGamma", "%g", GAMMAS[gg]);
+    pc_io_macrof(fp, "SelMaxGapEta", "%g", ETAS[ge]);
+    pc_io_macro(fp, "SelMaxGapInit", INIT_A[gi] > 0 ? "uniform" : "Nguyen--Widrow");
+    pc_io_macrof(fp, "SelGammaZeroMaxGap", "%.2f", gzero);
+    pc_io_macrof(fp, "SelNwBestPctWorse", "%.0f", 100 * (nw_best - narx_best) / narx_best);
+    double decay = be * 2 * bg / (double)pc_nn_nweight(&net);
+    int dexp = decay > 0 ? (int)floor(log10(decay)) : 0;
+    pc_io_macrof(fp, "SelDecayPerSample", "$%.1f\\times10^{%d}$", decay > 0 ? decay / pow(10, dexp) : 0.0, dexp);
     pc_io_macrof(fp, "SelGammaGrid", "%g--%g", GAMMAS[0], GAMMAS[N_ELEM(GAMMAS) - 1]);
     pc_io_macrof(fp, "SelEtaGrid", "%g--%g", ETAS[0], ETAS[N_ELEM(ETAS) - 1]);
     pc_io_macrof(fp, "ProtoTrainLast", "%zu", ds.n_train);

@@ -2,16 +2,16 @@
 # seed (points, jittered), with the noise ceiling (dashed) and the ceiling of a
 # model of the irregularity alone (dotted).
 load top.'/figures/style.gp'
-eval set_size_2h
+eval set_size_2v_tall
 set output 'spread-over-seeds.tex'
 load top.'/results/spread-over-seeds.gp'
 f = top.'/results/spread-over-seeds.tsv'
-set multiplot layout 1,2
+set multiplot layout 2,1
 set xrange [0.4:nmodels+0.6]
 set xtics rotate by 45 right nomirror
 set xtics () 
-set for [i=1:nmodels] xtics add (word("BP Elman-LM Elman-exact NARX-R NARX-free-run linear-ARX NARX-indep.-u", i) i)
-set key at graph 0.98, graph 0.62 right samplen 1.5
+set for [i=1:nmodels] xtics add (word(labels, i) i)
+set key top left samplen 1.5
 jit(s) = 0.3 * ((s * 0.618034) - floor(s * 0.618034) - 0.5)
 set ylabel 'Testing $R$'
 set yrange [-0.2:1]
@@ -23,7 +23,7 @@ set ylabel 'Testing RMSE'
 set logscale y
 set yrange [0.05:2.5]
 set title '(b) RMSE (normalised, log scale)'
-set key top right
+set key top left
 plot f using ($1 + jit($3)):4 with points ls 5 ps 0.4 notitle, \
      ceil_rmse with lines ls 3 title 'noise floor', \
      uonly_rmse with lines ls 4 title '$u$-only floor'

@@ -1,7 +1,5 @@
 # Table 1: every model's metrics over all seeds against the paper's values.
 TAB1 := table1-model-comparison
-# The Elman oscillator rows come from the committed elman-starts runs.
-ES_TABLE_START := oscillator-a
 results/$(TAB1).tsv results/macros/$(TAB1).tex results/macros/$(TAB1)-rows.tex &: $(B)/exp/$(TAB1) $(TAB1_PAPER) $(BP_METRICS) $(ELMAN_METRICS) $(NARX_METRICS) $(ELMAN_EXACT_METRICS) $(ARX_METRICS) $(ABL_METRICS) $(HARM_METRICS) $(ES_DIR)/done.stamp $(CAL_METRICS)
 	$(call msg,RUN,$(TAB1))
 	$(Q)mkdir -p results/macros

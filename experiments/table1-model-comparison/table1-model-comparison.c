@@ -378,6 +378,8 @@ int main(int argc, char **argv)
 #undef PMAC
         }
     }
+    const entry *ptr = find("NARX-R", "train_rmse"), *pte = find("NARX-R", "test_rmse");
+    if (ptr && pte) pc_io_macrof(om, "PaperNarxRmseRatio", "%.2f", pte->paper / ptr->paper);
     pc_io_macrof(om, "TabOneNEntries", "%d", nrepro + nnot);
     pc_io_macrof(om, "TabOneNReproduced", "%d", nrepro);
     pc_io_macrof(om, "TabOneNNotReproduced", "%d", nnot);
