@@ -14,11 +14,12 @@ BEGIN {
         if (line ~ /^#/ || line == "") continue
         split(line, f, "\t")
         key = f[1] SUBSEP f[2]
-        P[key] = f[3]; T[key] = f[4]; X[key] = f[5]; order[++n] = key
+        P[key] = f[3]; T[key] = f[4]; X[key] = f[5]; CX[key] = f[7]; order[++n] = key
     }
 }
 /^#/ || $1 == "model" { next }
-{ key = $1 SUBSEP $2; seen[key] = 1; mean[key] = $5; nseeds[key] = $9; status[key] = $10 }
+{ key = $1 SUBSEP $2; seen[key] = 1; mean[key] = $5; nseeds[key] = $9; status[key] = $10
+  cmean[key] = $11; cn[key] = $13; cstatus[key] = $14 }
 END {
     for (i = 1; i <= n; i++) {
         key = order[i]; split(key, k, SUBSEP)
@@ -31,6 +32,11 @@ END {
                 print (holds ? "PASS " : "FAIL ") name " claim holds on the seed means"
             else
                 print (!holds ? "PASS " : "FAIL ") name " expected deviation: claim does not hold (mark stale if FAIL)"
+            choldsc = (cstatus[key] == "reproduced")
+            if (CX[key] == "no")
+                print (choldsc ? "PASS " : "FAIL ") name "_calibrated claim holds on the calibrated seed means"
+            else
+                print (!choldsc ? "PASS " : "FAIL ") name "_calibrated expected deviation: claim does not hold (mark stale if FAIL)"
             continue
         }
         d = mean[key] - P[key]; if (d < 0) d = -d
@@ -43,10 +49,20 @@ END {
         print (st_ok ? "PASS " : "FAIL ") name "_status_column " status[key]
         if (k[1] != "claim")
             printf "%s %s_n_seeds got=%d want>=20\n", (nseeds[key] >= 20 ? "PASS" : "FAIL"), name, nseeds[key]
+        # The calibrated reading of the same entry.
+        cd = cmean[key] - P[key]; if (cd < 0) cd = -cd
+        cwithin = (cd <= T[key] + 0)
+        if (CX[key] == "no")
+            printf "%s %s_calibrated got=%.4f want=%.4f tol=%s\n", (cwithin ? "PASS" : "FAIL"), name, cmean[key], P[key], T[key]
+        else
+            printf "%s %s_calibrated expected_deviation got=%.4f paper=%.4f tol=%s (outside; FAIL means the mark is stale)\n", (!cwithin ? "PASS" : "FAIL"), name, cmean[key], P[key], T[key]
+        cst_ok = cwithin ? (cstatus[key] == "reproduced") : (cstatus[key] ~ /^not reproduced/)
+        print (cst_ok ? "PASS " : "FAIL ") name "_calibrated_status_column " cstatus[key]
+        printf "%s %s_calibrated_n_seeds got=%d want>=20\n", (cn[key] >= 20 ? "PASS" : "FAIL"), name, cn[key]
     }
 }' "$TAB"
 # Extra rows are present for every metric.
-for m in Elman-LM-exact NARX-R-freerun; do
+for m in Elman-LM-exact NARX-R-freerun harmonic-time Elman-oscillator Elman-oscillator-zero-input; do
     c=$(awk -F'\t' -v m=$m '$1 == m' "$TAB" | wc -l)
     if [ "$c" -eq 4 ]; then echo "PASS table1_extra_row_$m"; else echo "FAIL table1_extra_row_$m got=$c want=4"; fi
 done
