@@ -83,7 +83,7 @@ bad bad_noise_form "neither 'relative' nor 'mean'" --noise-form loud
 bad too_small_record "gives no sample" --duration 0.001
 bad stiffness_nonpositive "k(t) non-positive" --a3 -2
 bad missing_irregularity_file "cannot open" --irregularity-file "$T/nope.txt"
-bad malformed_irregularity_file "line 3: 'abc' is not a number" --irregularity-file "$T/malformed.txt"
+bad malformed_irregularity_file "line 3, column 1: 'abc' is not a number" --irregularity-file "$T/malformed.txt"
 bad short_irregularity_file "has 3 values, the record needs 2000" --irregularity-file "$T/short.txt"
 bad two_column_irregularity_file "one value per line" --irregularity-file "$T/twocol.txt"
 bad params_unknown "line 2: unknown parameter 'mq'" --params "$T/unknown.par"

@@ -83,8 +83,13 @@ static void read_params(config *c, const char *path)
         while (e > name && (e[-1] == ' ' || e[-1] == '\t')) *--e = '\0';
         double v;
         while (*val == ' ' || *val == '\t') val++;
+        /* the strict parser takes the number alone: drop the blanks and the
+         * line end (LF or CRLF) after it */
+        size_t vl = strlen(val);
+        while (vl > 0 && (val[vl - 1] == ' ' || val[vl - 1] == '\t' || val[vl - 1] == '\r' ||
+                          val[vl - 1] == '\n'))
+            val[--vl] = '\0';
         if (pc_parse_double(val, &v) != PC_OK) {
-            val[strcspn(val, "\r\n")] = '\0';
             pc_cli_die("%s: line %zu: '%s' is not a number", path, lineno, val);
         }
         if (strcmp(name, "speed_kmh") == 0) name = "v";
