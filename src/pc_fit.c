@@ -1,22 +1,70 @@
-/* pc_fit.c -- one-call fitting of the NARX-R, BP and Elman-LM models (see
- * pc_fit.h); a thin layer over pc_tdl, pc_sgdreg, pc_lm and pc_elman. */
+/* pc_fit.c -- one-call fitting of the NARX-R, BP and Elman-LM models, the
+ * linear ARX baseline and free-run training (see pc_fit.h); a thin layer over
+ * pc_tdl, pc_narx, pc_sgdreg, pc_lm and pc_elman. */
 #include "pc_fit.h"
 #include "pc_err.h"
 #include "pc_lapack.h"
 #include <cblas.h>
+#include <limits.h>
+#include <stdint.h>
 #include <stdlib.h>
 
 
-int pc_fit_narx_sgdreg(const pc_nn *net, const pc_tdl *tdl, const double *u,
-                       const double *y, size_t n_series, size_t t0, size_t n_rows,
-                       const pc_sgdreg_param *sp, pc_rng *rng, double *w, double *curve)
+/* n * m * size doubles would fit in a size_t. */
+static int fits(size_t n, size_t m)
 {
-    size_t ncol = pc_tdl_ncols(tdl);
-    if (ncol != net->n_in || n_rows == 0) return PC_EINVAL;
+    return m == 0 || n <= SIZE_MAX / sizeof(double) / m;
+}
+
+size_t pc_fit_segments_total(const pc_narx_segment *seg, size_t n_seg)
+{
+    size_t N = 0;
+    for (size_t s = 0; s < n_seg; s++) {
+        if (seg[s].n > SIZE_MAX - N) return 0;
+        N += seg[s].n;
+    }
+    return N;
+}
+
+/* Series-parallel rows X (N x ncols) and targets d of every segment, in order. */
+static int build_rows(const pc_tdl *tdl, const pc_narx_segment *seg, size_t n_seg,
+                      double *X, double *d)
+{
+    const size_t nc = pc_tdl_ncols(tdl);
+    size_t off = 0;
+    for (size_t s = 0; s < n_seg; s++) {
+        int rc = pc_tdl_build(tdl, seg[s].u, seg[s].y, seg[s].n_series, seg[s].t0, seg[s].n,
+                              X + off * nc, d + off);
+        if (rc) return rc;
+        off += seg[s].n;
+    }
+    return PC_OK;
+}
+
+/* The segments are usable: at least one, each with targets; total N > 0. */
+static int check_segments(const pc_narx_segment *seg, size_t n_seg, size_t *N)
+{
+    if (!seg || n_seg == 0) return PC_EINVAL;
+    for (size_t s = 0; s < n_seg; s++)
+        if (seg[s].n == 0 || !seg[s].u || !seg[s].y) return PC_EINVAL;
+    *N = pc_fit_segments_total(seg, n_seg);
+    return *N ? PC_OK : PC_ENOMEM;
+}
+
+int pc_fit_narx_sgdreg_segments(const pc_nn *net, const pc_tdl *tdl,
+                                const pc_narx_segment *seg, size_t n_seg,
+                                const pc_sgdreg_param *sp, pc_rng *rng, double *w,
+                                double *curve)
+{
+    size_t ncol = pc_tdl_ncols(tdl), n_rows;
+    if (ncol != net->n_in) return PC_EINVAL;
+    int rc = check_segments(seg, n_seg, &n_rows);
+    if (rc) return rc;
+    if (!fits(n_rows, ncol)) return PC_ENOMEM;
     double *X = malloc(n_rows * ncol * sizeof *X), *d = malloc(n_rows * sizeof *d);
     pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(net->n_hid, n_rows);
-    int rc = (!X || !d || !ws) ? PC_ENOMEM : PC_OK;
-    if (rc == PC_OK) rc = pc_tdl_build(tdl, u, y, n_series, t0, n_rows, X, d);
+    rc = (!X || !d || !ws) ? PC_ENOMEM : PC_OK;
+    if (rc == PC_OK) rc = build_rows(tdl, seg, n_seg, X, d);
     if (rc == PC_OK) rc = pc_sgdreg_train(net, w, X, d, n_rows, sp, rng, ws, curve);
     pc_sgdreg_workspace_free(ws);
     free(X);
@@ -24,17 +72,30 @@ int pc_fit_narx_sgdreg(const pc_nn *net, const pc_tdl *tdl, const double *u,
     return rc;
 }
 
-int pc_fit_ff_lm(const pc_nn *net, const pc_tdl *tdl, const double *u, const double *y,
-                 size_t n_series, size_t t0, size_t n_fit, size_t n_val,
-                 const pc_lm_param *lp, double *w, pc_lm_record *rec)
+int pc_fit_narx_sgdreg(const pc_nn *net, const pc_tdl *tdl, const double *u,
+                       const double *y, size_t n_series, size_t t0, size_t n_rows,
+                       const pc_sgdreg_param *sp, pc_rng *rng, double *w, double *curve)
 {
-    size_t ncol = pc_tdl_ncols(tdl), n = n_fit + n_val, P = pc_nn_nparam(net);
-    if (ncol != net->n_in || n_fit == 0) return PC_EINVAL;
+    pc_narx_segment s = {u, y, n_series, t0, n_rows};
+    return pc_fit_narx_sgdreg_segments(net, tdl, &s, 1, sp, rng, w, curve);
+}
+
+int pc_fit_ff_lm_segments(const pc_nn *net, const pc_tdl *tdl, const pc_narx_segment *seg,
+                          size_t n_seg, size_t n_val, const pc_lm_param *lp, double *w,
+                          pc_lm_record *rec)
+{
+    size_t ncol = pc_tdl_ncols(tdl), n, P = pc_nn_nparam(net);
+    if (ncol != net->n_in) return PC_EINVAL;
+    int rc = check_segments(seg, n_seg, &n);
+    if (rc) return rc;
+    if (n_val >= n) return PC_EINVAL;
+    if (!fits(n, ncol)) return PC_ENOMEM;
+    const size_t n_fit = n - n_val;
     double *X = malloc(n * ncol * sizeof *X), *d = malloc(n * sizeof *d);
     double *h1 = malloc(net->n_hid * sizeof *h1), *h2 = malloc(net->n_hid * sizeof *h2);
     pc_lm_workspace *ws = pc_lm_workspace_alloc(n_fit, P, n_val);
-    int rc = (!X || !d || !h1 || !h2 || !ws) ? PC_ENOMEM : PC_OK;
-    if (rc == PC_OK) rc = pc_tdl_build(tdl, u, y, n_series, t0, n, X, d);
+    rc = (!X || !d || !h1 || !h2 || !ws) ? PC_ENOMEM : PC_OK;
+    if (rc == PC_OK) rc = build_rows(tdl, seg, n_seg, X, d);
     if (rc == PC_OK) {
         pc_nn_lm_ctx fit = {net, X, d, n_fit, h1};
         pc_nn_lm_ctx val = {net, X + n_fit * ncol, d + n_fit, n_val, h2};
@@ -46,31 +107,81 @@ int pc_fit_ff_lm(const pc_nn *net, const pc_tdl *tdl, const double *u, const dou
     return rc;
 }
 
-int pc_fit_elman_lm(const pc_elman *net, const double *u, const double *y, size_t n,
-                    int mode, const pc_lm_param *lp, double *w, pc_lm_record *rec)
+int pc_fit_ff_lm(const pc_nn *net, const pc_tdl *tdl, const double *u, const double *y,
+                 size_t n_series, size_t t0, size_t n_fit, size_t n_val,
+                 const pc_lm_param *lp, double *w, pc_lm_record *rec)
 {
-    size_t P = pc_elman_nparam(net);
-    pc_elman_workspace *ews = pc_elman_workspace_alloc(net->n_hid, n);
+    if (n_fit == 0) return PC_EINVAL;
+    pc_narx_segment s = {u, y, n_series, t0, n_fit + n_val};
+    return pc_fit_ff_lm_segments(net, tdl, &s, 1, n_val, lp, w, rec);
+}
+
+/* Several Elman sequences, each from h = 0, residuals concatenated. */
+typedef struct {
+    const pc_elman *net;
+    const pc_narx_segment *seg;
+    size_t n_seg;
+    int mode;
+    pc_elman_workspace *ws;
+} elman_multi;
+
+static int elman_multi_fn(void *ctx, const double *w, double *r, double *J)
+{
+    const elman_multi *c = ctx;
+    const size_t P = pc_elman_nparam(c->net);
+    size_t off = 0;
+    for (size_t s = 0; s < c->n_seg; s++) {
+        const pc_narx_segment *g = &c->seg[s];
+        int rc = pc_elman_residual_jacobian(c->net, w, g->u + g->t0, g->y + g->t0, g->n, NULL,
+                                            c->mode, c->ws, r + off, J ? J + off * P : NULL);
+        if (rc) return rc;
+        off += g->n;
+    }
+    return PC_OK;
+}
+
+int pc_fit_elman_lm_segments(const pc_elman *net, const pc_narx_segment *seg, size_t n_seg,
+                             int mode, const pc_lm_param *lp, double *w, pc_lm_record *rec)
+{
+    size_t n, nmax = 0, P = pc_elman_nparam(net);
+    int rc = check_segments(seg, n_seg, &n);
+    if (rc) return rc;
+    for (size_t s = 0; s < n_seg; s++) {
+        if (seg[s].t0 > seg[s].n_series || seg[s].n > seg[s].n_series - seg[s].t0)
+            return PC_ESHORT;
+        if (seg[s].n > nmax) nmax = seg[s].n;
+    }
+    pc_elman_workspace *ews = pc_elman_workspace_alloc(net->n_hid, nmax);
     pc_lm_workspace *lws = pc_lm_workspace_alloc(n, P, 0);
-    int rc = (!ews || !lws) ? PC_ENOMEM : PC_OK;
+    rc = (!ews || !lws) ? PC_ENOMEM : PC_OK;
     if (rc == PC_OK) {
-        pc_elman_lm_ctx ctx = {net, u, y, n, NULL, mode, ews};
-        rc = pc_lm_train(pc_elman_lm_fn, &ctx, n, P, w, lp, NULL, NULL, 0, lws, rec);
+        elman_multi ctx = {net, seg, n_seg, mode, ews};
+        rc = pc_lm_train(elman_multi_fn, &ctx, n, P, w, lp, NULL, NULL, 0, lws, rec);
     }
     pc_lm_workspace_free(lws);
     pc_elman_workspace_free(ews);
     return rc;
 }
 
-int pc_fit_arx_ls(const pc_tdl *tdl, const double *u, const double *y, size_t n_series,
-                  size_t t0, size_t n_rows, double *beta)
+int pc_fit_elman_lm(const pc_elman *net, const double *u, const double *y, size_t n,
+                    int mode, const pc_lm_param *lp, double *w, pc_lm_record *rec)
 {
-    size_t nc = pc_tdl_ncols(tdl), p = nc + 1;
+    pc_narx_segment s = {u, y, n, 0, n};
+    return pc_fit_elman_lm_segments(net, &s, 1, mode, lp, w, rec);
+}
+
+int pc_fit_arx_ls_segments(const pc_tdl *tdl, const pc_narx_segment *seg, size_t n_seg,
+                           double *beta)
+{
+    size_t nc = pc_tdl_ncols(tdl), p = nc + 1, n_rows;
+    int rc = check_segments(seg, n_seg, &n_rows);
+    if (rc) return rc;
     if (n_rows < p) return PC_ESHORT;
+    if (!fits(n_rows, p) || p > (size_t)INT_MAX || n_rows > (size_t)INT_MAX) return PC_ENOMEM;
     double *X = malloc(n_rows * nc * sizeof *X), *d = malloc(n_rows * sizeof *d),
            *A = malloc(p * p * sizeof *A), *Xi = malloc(n_rows * p * sizeof *Xi);
-    int rc = (!X || !d || !A || !Xi) ? PC_ENOMEM : PC_OK;
-    if (rc == PC_OK) rc = pc_tdl_build(tdl, u, y, n_series, t0, n_rows, X, d);
+    rc = (!X || !d || !A || !Xi) ? PC_ENOMEM : PC_OK;
+    if (rc == PC_OK) rc = build_rows(tdl, seg, n_seg, X, d);
     if (rc == PC_OK) {
         for (size_t k = 0; k < n_rows; k++) { /* append the intercept column */
             for (size_t j = 0; j < nc; j++) Xi[k * p + j] = X[k * nc + j];
@@ -86,6 +197,61 @@ int pc_fit_arx_ls(const pc_tdl *tdl, const double *u, const double *y, size_t n_
         if (info != 0) rc = PC_ENUMERIC;
     }
     free(X), free(d), free(A), free(Xi);
+    return rc;
+}
+
+int pc_fit_arx_ls(const pc_tdl *tdl, const double *u, const double *y, size_t n_series,
+                  size_t t0, size_t n_rows, double *beta)
+{
+    if (n_rows == 0) return PC_ESHORT;
+    pc_narx_segment s = {u, y, n_series, t0, n_rows};
+    return pc_fit_arx_ls_segments(tdl, &s, 1, beta);
+}
+
+int pc_fit_segments_split(const pc_narx_segment *seg, size_t n_seg, double fit_fraction,
+                          pc_narx_segment *fit, pc_narx_segment *val)
+{
+    if (!seg || !fit || !val || !(fit_fraction > 0.0 && fit_fraction < 1.0)) return PC_EINVAL;
+    for (size_t s = 0; s < n_seg; s++) {
+        const size_t nf = (size_t)(fit_fraction * (double)seg[s].n);
+        if (nf == 0 || nf >= seg[s].n) return PC_ESHORT;
+        fit[s] = seg[s];
+        fit[s].n = nf;
+        val[s] = seg[s];
+        val[s].t0 = seg[s].t0 + nf;
+        val[s].n = seg[s].n - nf;
+    }
+    return PC_OK;
+}
+
+int pc_fit_freerun_lm(const pc_narx_predictor *pred, const pc_tdl *tdl,
+                      const pc_narx_segment *seg, size_t n_seg, const pc_narx_segment *val,
+                      size_t n_val, const pc_lm_param *lp, double *w, pc_lm_record *rec)
+{
+    size_t n, nv = 0, nmax = 0;
+    if (!pred || !tdl || !lp || !w || pred->n_in != pc_tdl_ncols(tdl)) return PC_EINVAL;
+    int rc = check_segments(seg, n_seg, &n);
+    if (rc == PC_OK && n_val) rc = check_segments(val, n_val, &nv);
+    if (rc) return rc;
+    for (size_t s = 0; s < n_seg; s++)
+        if (seg[s].n > nmax) nmax = seg[s].n;
+    for (size_t s = 0; s < n_val; s++)
+        if (val[s].n > nmax) nmax = val[s].n;
+    const size_t P = pred->n_param;
+    double *work = malloc(pc_narx_jac_worklen(pred) * sizeof *work);
+    double *out = malloc(nmax * sizeof *out);
+    pc_lm_workspace *ws = pc_lm_workspace_alloc(n, P, nv);
+    rc = (!work || !out || !ws) ? PC_ENOMEM : PC_OK;
+    if (rc == PC_OK) {
+        /* The two contexts share the scratch: LM calls them one at a time. */
+        pc_narx_freerun_ctx ctx = {pred, tdl, seg, n_seg, work, out};
+        pc_narx_freerun_ctx vctx = {pred, tdl, val, n_val, work, out};
+        rc = pc_lm_train(pc_narx_freerun_lm_fn, &ctx, n, P, w, lp,
+                         n_val ? pc_narx_freerun_lm_fn : NULL, n_val ? &vctx : NULL, nv, ws, rec);
+    }
+    pc_lm_workspace_free(ws);
+    free(work);
+    free(out);
     return rc;
 }
 

@@ -3,7 +3,11 @@
  * a user's own data go through exactly the same code:
  *   NARX-R  : pc_nn on pc_tdl rows (input 0..R, feedback 1..Q), eqs. (9)-(12);
  *   BP      : pc_nn on an input window, Levenberg-Marquardt with early stopping;
- *   Elman-LM: pc_elman, Levenberg-Marquardt, static or exact Jacobian.
+ *   Elman-LM: pc_elman, Levenberg-Marquardt, static or exact Jacobian;
+ * the linear ARX baseline; and free-run (simulation-error) training of a NARX
+ * or ARX predictor by Levenberg-Marquardt.  Every model has a form on one
+ * series and one on several records (pc_narx_segment: delay lines never cross
+ * a record boundary); on one segment the two are the same arithmetic.
  * Each routine allocates its scratch once, before training, and frees it. */
 #ifndef PC_FIT_H
 #define PC_FIT_H
@@ -11,6 +15,7 @@
 #include <stddef.h>
 #include "pc_elman.h"
 #include "pc_lm.h"
+#include "pc_narx.h"
 #include "pc_nn.h"
 #include "pc_sgdreg.h"
 #include "pc_tdl.h"
@@ -52,5 +57,59 @@ int pc_fit_arx_ls(const pc_tdl *tdl, const double *u, const double *y, size_t n_
 /* One-step-ahead outputs of that ARX model for targets t0 .. t0+n-1. */
 int pc_fit_arx_predict(const pc_tdl *tdl, const double *beta, const double *u,
                        const double *y, size_t n_series, size_t t0, size_t n, double *out);
+
+/* ---- several records ---- */
+
+/* Total number of targets of the segments, or 0 if it overflows. */
+size_t pc_fit_segments_total(const pc_narx_segment *seg, size_t n_seg);
+
+/* pc_fit_narx_sgdreg on the series-parallel rows of every segment, in order.
+ * PC_EINVAL for no segments or a segment of no targets; PC_ESHORT if a
+ * segment's targets do not fit its series or its delay lines. */
+int pc_fit_narx_sgdreg_segments(const pc_nn *net, const pc_tdl *tdl,
+                                const pc_narx_segment *seg, size_t n_seg,
+                                const pc_sgdreg_param *sp, pc_rng *rng, double *w,
+                                double *curve);
+
+/* pc_fit_ff_lm on the rows of every segment in order, the last n_val rows of
+ * the concatenation being the early-stopping validation tail (0: none). */
+int pc_fit_ff_lm_segments(const pc_nn *net, const pc_tdl *tdl, const pc_narx_segment *seg,
+                          size_t n_seg, size_t n_val, const pc_lm_param *lp, double *w,
+                          pc_lm_record *rec);
+
+/* pc_fit_arx_ls on the rows of every segment. */
+int pc_fit_arx_ls_segments(const pc_tdl *tdl, const pc_narx_segment *seg, size_t n_seg,
+                           double *beta);
+
+/* pc_fit_elman_lm on several sequences: segment s is the sequence
+ * u[t0 .. t0+n-1] -> y[t0 .. t0+n-1], run from h = 0 at t0 (an Elman network
+ * has no delay lines; samples before t0 are not used), the residuals
+ * concatenated. */
+int pc_fit_elman_lm_segments(const pc_elman *net, const pc_narx_segment *seg, size_t n_seg,
+                             int mode, const pc_lm_param *lp, double *w, pc_lm_record *rec);
+
+/* Split every segment's targets in time order: the first floor(fit_fraction n)
+ * into fit[s], the rest into val[s] (whose free run starts from the measured
+ * history, i.e. the targets of fit[s] before it).  PC_EINVAL unless
+ * 0 < fit_fraction < 1; PC_ESHORT if a part would be empty. */
+int pc_fit_segments_split(const pc_narx_segment *seg, size_t n_seg, double fit_fraction,
+                          pc_narx_segment *fit, pc_narx_segment *val);
+
+/* Free-run training: minimise the sum over the segments `seg` of the squared
+ * free-run errors (each segment simulated from its own measured history,
+ * outputs fed back from its t0) by Levenberg-Marquardt (pc_lm_train), with
+ * the exact Jacobian through the fed-back outputs (pc_narx_freerun_lm_fn).
+ * With n_val > 0 validation segments `val`, trainlm's early stopping on their
+ * free-run error (lp->max_fail) and the weights of the best validation epoch
+ * are returned; without, the last accepted ones.  w holds the starting
+ * parameters (e.g. a series-parallel fit).  LM accepts only steps that lower
+ * the error and epoch 0 is a candidate for the best validation epoch, so the
+ * result's free-run error on `seg` (and on `val`) is never above the start's.
+ * rec as pc_lm_train (may be NULL; its observe callback sees each epoch).
+ * Returns 0; PC_EINVAL; PC_ENOMEM; PC_ENUMERIC if the starting free run is not
+ * finite (w unchanged); an error of pc_narx_simulate or pc_lm_train. */
+int pc_fit_freerun_lm(const pc_narx_predictor *pred, const pc_tdl *tdl,
+                      const pc_narx_segment *seg, size_t n_seg, const pc_narx_segment *val,
+                      size_t n_val, const pc_lm_param *lp, double *w, pc_lm_record *rec);
 
 #endif

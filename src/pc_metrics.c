@@ -1,5 +1,6 @@
-/* pc_metrics.c -- RMSE (eq. 14), R (eq. 15) and the regression line of the
- * paper's Figs. 8-9, with two-pass (mean first) sums for accuracy. */
+/* pc_metrics.c -- RMSE (eq. 14), R (eq. 15), the regression line of the
+ * paper's Figs. 8-9 and the fit percentage, with two-pass (mean first) sums
+ * for accuracy. */
 #include "pc_metrics.h"
 #include "pc_err.h"
 #include <math.h>
@@ -52,5 +53,34 @@ int pc_metrics_linfit(const double *t, const double *y, size_t n, double *a, dou
     if (!(stt > 0.0)) return PC_ENUMERIC;
     *a = sty / stt;
     *b = my - *a * mt;
+    return PC_OK;
+}
+
+int pc_metrics_fit_pct(const double *t, const double *y, size_t n, double *fit)
+{
+    if (!t || !y || !fit || n == 0) return PC_EINVAL;
+    double m = 0.0;
+    for (size_t l = 0; l < n; l++) m += t[l];
+    m /= (double)n;
+    double se = 0.0, st = 0.0;
+    for (size_t l = 0; l < n; l++) {
+        double e = t[l] - y[l], d = t[l] - m;
+        se += e * e;
+        st += d * d;
+    }
+    if (!(st > 0.0)) return PC_ENUMERIC;
+    *fit = 100.0 * (1.0 - sqrt(se) / sqrt(st));
+    return PC_OK;
+}
+
+int pc_metrics_summarise(const double *t, const double *y, size_t n, double range,
+                         pc_metrics_summary *s)
+{
+    if (!t || !y || !s || n == 0) return PC_EINVAL;
+    s->n = n;
+    pc_metrics_rmse(t, y, n, &s->nrmse);
+    s->rmse = s->nrmse * range;
+    if (n < 2 || pc_metrics_r(t, y, n, &s->r) != PC_OK) s->r = NAN;
+    if (pc_metrics_fit_pct(t, y, n, &s->fit_pct) != PC_OK) s->fit_pct = NAN;
     return PC_OK;
 }

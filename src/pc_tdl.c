@@ -30,6 +30,15 @@ void pc_tdl_row(const pc_tdl *tdl, const double *u, const double *y, size_t t,
     for (size_t q = 1; q <= tdl->fb_last; q++) x[c++] = y[t - q];
 }
 
+void pc_tdl_row_fed(const pc_tdl *tdl, const double *u, const double *y,
+                    const double *y_fed, size_t t_fed, size_t t, double *x)
+{
+    size_t c = 0;
+    for (size_t r = tdl->in_first; r <= tdl->in_last; r++) x[c++] = u[t - r];
+    for (size_t q = 1; q <= tdl->fb_last; q++)
+        x[c++] = q + t_fed <= t ? y_fed[t - q - t_fed] : y[t - q];
+}
+
 int pc_tdl_build(const pc_tdl *tdl, const double *u, const double *y,
                  size_t n_series, size_t t0, size_t n_rows, double *X, double *d)
 {

@@ -33,6 +33,14 @@ size_t pc_tdl_maxdelay(const pc_tdl *tdl);
 void pc_tdl_row(const pc_tdl *tdl, const double *u, const double *y, size_t t,
                 double *x);
 
+/* Regressor row x[ncols] for target t whose feedback taps read the model's
+ * own outputs from time t_fed on: y(t-q) is y_fed[t-q-t_fed] when t-q >= t_fed
+ * and the measured y[t-q] before (the chains of k-step and free-run
+ * prediction).  The input taps read u as pc_tdl_row does.  No checks: the
+ * caller guarantees t >= maxdelay and t_fed <= t. */
+void pc_tdl_row_fed(const pc_tdl *tdl, const double *u, const double *y,
+                    const double *y_fed, size_t t_fed, size_t t, double *x);
+
 /* Rows for the n_rows targets t = t0 .. t0+n_rows-1 of series of length n_series:
  * X (row-major n_rows x ncols) and, if d is not NULL, targets d[k] = y(t0+k).
  * PC_EINVAL on NULL u, on NULL y when fb_last > 0 or d != NULL, or n_rows = 0;

@@ -14,17 +14,17 @@ s=2
 if [ -f "$C" ] && [ -f results/models/narx-r/seed-$s-metrics.tsv ]; then
     ia=$(val narx_init_a)
     init=""; [ "$(awk -v a="$ia" 'BEGIN{print (a > 0)}')" = 1 ] && init="--init-uniform $ia"
-    $PCFIT --model narx --gamma "$(val narx_gamma)" --eta "$(val narx_eta)" $init --seed $s \
+    $PCFIT --scale whole-record --model narx --gamma "$(val narx_gamma)" --eta "$(val narx_eta)" $init --seed $s \
         results/records/seed-$s.tsv > "$T/narx.txt"
     metrics "$T/narx.txt" > "$T/a"; metrics results/models/narx-r/seed-$s-metrics.tsv > "$T/b"
     if cmp -s "$T/a" "$T/b"; then echo "PASS pcfit_narx_equals_experiment seed=$s"; else echo "FAIL pcfit_narx_equals_experiment seed=$s"; fi
-    $PCFIT --model arx --seed $s results/records/seed-$s.tsv > "$T/arx.txt"
+    $PCFIT --scale whole-record --model arx --seed $s results/records/seed-$s.tsv > "$T/arx.txt"
     metrics "$T/arx.txt" > "$T/a"; metrics results/models/linear-arx/seed-$s-metrics.tsv > "$T/b"
     if cmp -s "$T/a" "$T/b"; then echo "PASS pcfit_arx_equals_experiment seed=$s"; else echo "FAIL pcfit_arx_equals_experiment seed=$s"; fi
-    $PCFIT --model elman --seed $s results/records/seed-$s.tsv > "$T/el.txt"
+    $PCFIT --scale whole-record --model elman --seed $s results/records/seed-$s.tsv > "$T/el.txt"
     metrics "$T/el.txt" > "$T/a"; metrics results/models/elman/static-seed-$s-metrics.tsv > "$T/b"
     if cmp -s "$T/a" "$T/b"; then echo "PASS pcfit_elman_equals_experiment seed=$s"; else echo "FAIL pcfit_elman_equals_experiment seed=$s"; fi
-    $PCFIT --model bp --in-delays "$(val bp_window)" --hidden "$(val bp_hidden)" --first-target 46 --seed $s \
+    $PCFIT --scale whole-record --model bp --in-delays "$(val bp_window)" --hidden "$(val bp_hidden)" --first-target 46 --seed $s \
         results/records/seed-$s.tsv > "$T/bp.txt"
     metrics "$T/bp.txt" > "$T/a"; metrics results/models/bp/seed-$s-metrics.tsv > "$T/b"
     if cmp -s "$T/a" "$T/b"; then echo "PASS pcfit_bp_equals_experiment seed=$s"; else echo "FAIL pcfit_bp_equals_experiment seed=$s"; fi
@@ -49,7 +49,7 @@ printf '# a\tb\n1\t2\n2\tx\n' > "$T/malformed.tsv"
 printf '# u_mm\tfc_noisy_N\n1\t2\n2\t3\n' > "$T/short.tsv"
 bad unknown_model "is not narx" --model svm "$R"
 bad missing_file "cannot open" "$T/none.tsv"
-bad malformed_file "line 3: 'x' is not a number" "$T/malformed.tsv"
+bad malformed_file "line 3, column 2: 'x' is not a number" "$T/malformed.tsv"
 bad missing_column "no column named 'force'" --output force "$R"
 bad gamma_range "must lie in \[0, 1\]" --gamma 1.5 "$R"
 bad eta_negative "must be positive" --eta -0.1 "$R"

@@ -1,0 +1,54 @@
+/* pc_progress.c -- the progress line of pc_progress.h. */
+#define _POSIX_C_SOURCE 200809L
+#include "pc_progress.h"
+#include "pc_cli.h"
+#include <math.h>
+#include <stdio.h>
+#include <time.h>
+#include <unistd.h>
+
+/* A fit shorter than this shows nothing; a shown line is refreshed at most
+ * this often (seconds). */
+#define PC_PROGRESS_DELAY 1.0
+#define PC_PROGRESS_PERIOD 0.2
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+void pc_progress_start(pc_progress *p, const char *what)
+{
+    p->what = what;
+    p->tty = isatty(STDERR_FILENO);
+    p->shown = 0;
+    p->t_start = p->t_last = now();
+}
+
+void pc_progress_update(pc_progress *p, size_t epoch, double mse)
+{
+    if (!p->tty) return;
+    double t = now();
+    if (t - p->t_start < PC_PROGRESS_DELAY || (p->shown && t - p->t_last < PC_PROGRESS_PERIOD))
+        return;
+    fprintf(stderr, "\r%s: %s: epoch %zu, rmse %.6g (%.0f s)\033[K", pc_cli_prog(), p->what, epoch,
+            sqrt(mse), t - p->t_start);
+    fflush(stderr);
+    p->shown = 1;
+    p->t_last = t;
+}
+
+int pc_progress_lm_observe(void *ctx, size_t epoch, const double *w, double mse)
+{
+    (void)w;
+    pc_progress_update(ctx, epoch, mse);
+    return 0;
+}
+
+void pc_progress_end(pc_progress *p)
+{
+    if (p->shown) fputc('\n', stderr);
+    p->shown = 0;
+}
