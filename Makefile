@@ -138,6 +138,8 @@ $(B)/bench/%: bench/%.c $(LIB)
 # BENCH_SCRIPTS: shell benchmarks that rules.mk files add (wall-clock of whole
 # pipelines); each prints its own "bench" lines.
 BENCH_SCRIPTS := bench/bench_pipeline.sh
+# pcfit on the measured-data test system (issue 9).
+BENCH_SCRIPTS += bench/bench_pcfit.sh
 
 # ---- experiments ---------------------------------------------------------------
 # Every experiments/NAME/ holds NAME.c (writes results/), NAME.gp (draws

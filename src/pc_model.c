@@ -85,7 +85,7 @@ int pc_model_check(const pc_model *m, char *err, size_t errlen)
     }
     size_t P = pc_model_nparam(m->kind, &m->tdl, m->n_hid);
     if (P == 0) {
-        seterr(err, errlen, "taps %zu..%zu, feedback %zu and %zu hidden nodes are not a %s model",
+        seterr(err, errlen, "taps %zu..%zu, feedback %zu and %zu hidden nodes do not fit a model of kind %s",
                m->tdl.in_first, m->tdl.in_last, m->tdl.fb_last, m->n_hid, k);
         return PC_EINVAL;
     }
@@ -413,7 +413,7 @@ int pc_model_parse(const char *buf, size_t len, const char *name, pc_model *m, c
     LINE("parameters", 1);
     size_t P = pc_model_nparam(m->kind, &m->tdl, m->n_hid);
     if (!get_u64(tok[0], &m->n_param, SIZE_MAX)) BAD("parameter count '%s' is not a number", tok[0]);
-    if (P == 0) BAD("taps %zu..%zu, feedback %zu and %zu hidden nodes are not a %s model",
+    if (P == 0) BAD("taps %zu..%zu, feedback %zu and %zu hidden nodes do not fit a model of kind %s",
                     m->tdl.in_first, m->tdl.in_last, m->tdl.fb_last, m->n_hid, KINDS[m->kind]);
     if (m->n_param != P) BAD("a %s model of this shape has %zu parameters, not %zu", KINDS[m->kind], P,
                              m->n_param);

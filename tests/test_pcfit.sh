@@ -4,7 +4,7 @@
 # experiments' metrics exactly; and its bad input gets one error line.
 set -u
 export OPENBLAS_NUM_THREADS=1 # the experiments' setting: bit-identical BLAS sums
-PCFIT=${PCFIT:-build/bin/pcfit}
+PCFIT=${PCFIT:-${B:-build}/bin/pcfit}
 T=$(mktemp -d) || exit 1
 trap 'rm -rf "$T"' EXIT
 C=results/select-hyperparameters-chosen.txt
@@ -59,3 +59,20 @@ bad train_too_long "cannot be split" --train 2000 "$R"
 bad too_few_targets "fewer than 2 training targets" --train 40 "$R"
 bad short_record "fewer than 2 training targets" "$T/short.tsv"
 bad no_record "no RECORD" --model arx
+# ---- the two defects of the measured-records issue ----
+# 'pcfit -' reads the record from standard input, once.
+$PCFIT --scale whole-record --model arx --seed $s "$R" | grep -v '^#' > "$T/file.txt"
+$PCFIT --scale whole-record --model arx --seed $s - < "$R" | grep -v '^#' > "$T/stdin.txt"
+if [ -s "$T/stdin.txt" ] && cmp -s "$T/file.txt" "$T/stdin.txt"; then echo "PASS pcfit_stdin_record_equals_file"; else echo "FAIL pcfit_stdin_record_equals_file"; fi
+# --model elman --first-target N: every output is scored against its own
+# target (sample k of the -o file holds the record's output at sample k), and
+# the 1955 targets 46..2000 are all there.
+$PCFIT --model elman --epochs 3 --first-target 46 -o "$T/el.tsv" "$R" > "$T/el.txt"
+got=$(awk 'FNR == 1 { f++ } f == 1 && !/^#/ { y[++n] = $4 } f == 2 && !/^#/ {
+        k++; d = $4 - y[$3]; if (d < 0) d = -d; if (d > 1e-8 * (y[$3] < 0 ? -y[$3] : y[$3])) bad++
+        if (k == 1) first = $3 } END { printf "%d %d %d", k, first, bad }' "$R" "$T/el.tsv")
+if [ "$got" = "1955 46 0" ] && grep -q '1255 training and 700 testing targets' "$T/el.txt"; then
+    echo "PASS pcfit_elman_first_target_aligned got=$got"
+else
+    echo "FAIL pcfit_elman_first_target_aligned got=$got want='1955 46 0'"
+fi

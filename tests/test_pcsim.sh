@@ -3,7 +3,7 @@
 # different records for another, the record layout, and every bad input (exit
 # status, a one-line message naming the problem, no output file left behind).
 set -u
-PCSIM=${PCSIM:-build/bin/pcsim}
+PCSIM=${PCSIM:-${B:-build}/bin/pcsim}
 T=$(mktemp -d) || exit 1
 trap 'rm -rf "$T"' EXIT
 pass() { echo "PASS $*"; }

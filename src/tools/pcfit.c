@@ -71,8 +71,8 @@ static void usage(void)
 "  --output COL           output column (default fc_noisy_N)\n"
 "  --train N              RECORD mode: samples 1..N train, the rest test (default 65 %%\n"
 "                         of the record, 1300 of 2000 as the paper)\n"
-"  --estimation FILE      an estimation record (repeatable, up to %d)\n"
-"  --validation FILE      a validation record (repeatable, up to %d)\n"
+"  --estimation FILE      an estimation record (repeatable, up to %d; default: none)\n"
+"  --validation FILE      a validation record (repeatable, up to %d; default: none)\n"
 "  --first-target N       first target sample of each record, 1-based (default: largest\n"
 "                         delay + 1; elman: 1); the samples before it are the warm-up\n"
 "  --scale S              estimation (default): min-max scaling (eq. 13) fitted on the\n"
@@ -113,7 +113,9 @@ static void usage(void)
 "Evaluation and output\n"
 "  --horizon K            narx, arx: also score K-step-ahead prediction (default: off)\n"
 "  -o FILE                write every target and prediction, in the output's unit\n"
-"  -m FILE                save the model (training) / the model to apply (predict)\n"
+"                         (default: none)\n"
+"  -m FILE                save the model (training) / the model to apply (predict;\n"
+"                         required there); default: none\n"
 "  --help                 this text\n\n"
 "stdout: in RECORD mode first the paper's Table 1 rows (train_rmse, test_rmse, train_r,\n"
 "test_r and the regression lines output = a*target + b, normalised scale), then rows\n"
@@ -122,8 +124,12 @@ static void usage(void)
 "METRIC rmse (output's unit), nrmse (normalised scale), r, fit_pct (100 (1 - |y - yhat|\n"
 "/ |y - mean y|), MATLAB's compare); SETk_MODE_METRIC for record k of a set of several;\n"
 "validation_input_outside_range and validation_output_outside_range count validation\n"
-"samples beyond the estimation range.  Progress goes to stderr only when it is a\n"
-"terminal.  Results are bit-reproducible for a given OPENBLAS_NUM_THREADS (default 1).\n",
+"samples beyond the estimation range.  Progress of the Levenberg-Marquardt fits (bp,\n"
+"elman, free-run training; not NARX-R's gradient descent) goes to stderr only when it\n"
+"is a terminal.  Results are bit-reproducible for a given OPENBLAS_NUM_THREADS\n"
+"(default 1).  pcfit predict prints the validation rows the training run printed for\n"
+"the same records (a RECORD-mode testing block continues the training block, which\n"
+"a new record cannot).\n",
         MAX_RECORDS, MAX_RECORDS, PC_STREAM_NARX_INIT, PC_STREAM_ELMAN_INIT, PC_STREAM_BP_INIT,
         PC_STREAM_NARX_ORDER);
 }
@@ -409,10 +415,10 @@ static void evaluate(const model_t *m, seg_t *seg, size_t n_seg, size_t horizon,
             size_t n = continuous ? seg[n_seg - 1].t0 + seg[n_seg - 1].n - g->t0 : g->n;
             pc_elman_workspace *ws = pc_elman_workspace_alloc(m->elman.n_hid, n);
             double *out = xmalloc(n, sizeof *out);
-            if (!ws) pc_cli_die("out of memory");
-            int rc = pc_elman_forward(&m->elman, m->w, g->r->u + g->t0, n, NULL, ws, out, NULL);
-            if (rc) pc_cli_die("simulation failed: %s", pc_strerror(rc));
+            int rc = ws ? pc_elman_forward(&m->elman, m->w, g->r->u + g->t0, n, NULL, ws, out, NULL)
+                        : PC_ENOMEM;
             pc_elman_workspace_free(ws);
+            if (rc) free(out), pc_cli_die("simulation failed: %s", pc_strerror(rc));
             g->pred[MODE_FREERUN] = out;
             if (continuous)
                 for (size_t j = 1; j < n_seg; j++) {
@@ -431,8 +437,8 @@ static void evaluate(const model_t *m, seg_t *seg, size_t n_seg, size_t horizon,
             double *out = xmalloc(g->n, sizeof *out);
             int rc = pc_narx_simulate(&m->pred, m->w, &m->tdl, g->r->u, g->r->y, g->n_series, g->t0,
                                       g->n, h, work, out);
-            if (rc) pc_cli_die("prediction failed: %s", pc_strerror(rc));
             free(work);
+            if (rc) free(out), pc_cli_die("prediction failed: %s", pc_strerror(rc));
             g->pred[k] = out;
         }
     }
@@ -583,10 +589,10 @@ static double freerun_nrmse(const model_t *m, const pc_narx_segment *es, size_t 
         double *work = xmalloc(pc_narx_sim_worklen(&m->pred, PC_NARX_FREERUN, es[s].n), sizeof *work);
         int rc = pc_narx_simulate(&m->pred, m->w, &m->tdl, es[s].u, es[s].y, es[s].n_series, es[s].t0,
                                   es[s].n, PC_NARX_FREERUN, work, y + off);
-        if (rc) pc_cli_die("simulation failed: %s", pc_strerror(rc));
+        free(work);
+        if (rc) free(t), free(y), pc_cli_die("simulation failed: %s", pc_strerror(rc));
         memcpy(t + off, es[s].y + es[s].t0, es[s].n * sizeof *t);
         off += es[s].n;
-        free(work);
     }
     pc_metrics_rmse(t, y, N, &v);
     free(t), free(y);
@@ -609,24 +615,30 @@ static char *join_args(int argc, char **argv)
 
 /* ---- pcfit predict ---- */
 
+/* The long-lived state of a run is static, so that memory still held when a
+ * fatal error exits (pc_cli_die) stays reachable and LeakSanitizer (SAN=1)
+ * reports only real leaks. */
 static int predict_main(const config *c)
 {
     char err[512];
-    pc_model pm;
+    static pc_model pm;
+    static model_t m;
+    static rec_t *recs;
+    static pc_record *raw;
+    static seg_t *seg;
     if (pc_model_read(c->model_in, &pm, err, sizeof err)) pc_cli_die("%s", err);
     const char *incol = c->incol_given ? c->incol : pm.input_column;
     const char *outcol = c->outcol_given ? c->outcol : pm.output_column;
     if (c->horizon && pm.kind != PC_MODEL_NARX && pm.kind != PC_MODEL_ARX)
         pc_cli_die("--horizon applies to narx and arx (the model in %s is %s)", c->model_in,
                    pc_model_kind_name(pm.kind));
-    model_t m;
     model_shape(&m, pm.kind, &pm.tdl, pm.n_hid, pm.lambda);
     if (m.P != pm.n_param) pc_cli_die("%s: the model's shape does not match its parameters", c->model_in);
     memcpy(m.w, pm.w, m.P * sizeof *m.w);
     m.t0 = pm.first_target;
-    rec_t *recs = xmalloc(c->n_val, sizeof *recs);
-    pc_record *raw = xmalloc(c->n_val, sizeof *raw);
-    seg_t *seg = xmalloc(c->n_val, sizeof *seg);
+    recs = xmalloc(c->n_val, sizeof *recs);
+    raw = xmalloc(c->n_val, sizeof *raw);
+    seg = xmalloc(c->n_val, sizeof *seg);
     for (size_t i = 0; i < c->n_val; i++) {
         load(&recs[i], &raw[i], c->val[i], incol, outcol);
         if (recs[i].rec->n < m.t0 + 2)
@@ -699,8 +711,13 @@ int main(int argc, char **argv)
 
     /* Records: each file read once. */
     const size_t n_rec = single ? 1 : c.n_est + c.n_val;
-    rec_t *recs = xmalloc(n_rec, sizeof *recs);
-    pc_record *raw = xmalloc(n_rec, sizeof *raw);
+    static rec_t *recs; /* static: see predict_main */
+    static pc_record *raw;
+    static seg_t *seg;
+    static pc_narx_segment *es;
+    static model_t m;
+    recs = xmalloc(n_rec, sizeof *recs);
+    raw = xmalloc(n_rec, sizeof *raw);
     if (single) load(&recs[0], &raw[0], c.record, c.incol, c.outcol);
     for (size_t i = 0; i < c.n_est; i++) load(&recs[i], &raw[i], c.est[i], c.incol, c.outcol);
     for (size_t i = 0; i < c.n_val; i++)
@@ -742,7 +759,9 @@ int main(int argc, char **argv)
         }
         int which;
         double value;
-        if (pc_records_scaling(raw, n_use, n_fit, c.zero_input, &su, &sy, &which, &value)) {
+        int rc = pc_records_scaling(raw, n_use, n_fit, c.zero_input, &su, &sy, &which, &value);
+        free(n_use);
+        if (rc) {
             char where[600];
             size_t k;
             if (single)
@@ -757,13 +776,12 @@ int main(int argc, char **argv)
                        "divide by zero", which == PC_RECORDS_INPUT ? c.incol : c.outcol,
                        which == PC_RECORDS_INPUT ? "input" : "output", value, where);
         }
-        free(n_use);
     }
     for (size_t i = 0; i < n_rec; i++) scale(&recs[i], &su, &sy, c.zero_input);
 
     /* Segments. */
     const size_t n_seg = single ? 2 : n_rec;
-    seg_t *seg = xmalloc(n_seg, sizeof *seg);
+    seg = xmalloc(n_seg, sizeof *seg);
     if (single) {
         const size_t n = recs[0].rec->n;
         seg[0] = (seg_t){&recs[0], SET_EST, 1, ntrain, t0, ntrain - t0, {0}};
@@ -776,13 +794,12 @@ int main(int argc, char **argv)
         }
     }
     const size_t n_es = single ? 1 : c.n_est;
-    pc_narx_segment *es = xmalloc(n_es, sizeof *es);
+    es = xmalloc(n_es, sizeof *es);
     for (size_t s = 0; s < n_es; s++)
         es[s] = (pc_narx_segment){seg[s].r->u, seg[s].r->y, seg[s].n_series, seg[s].t0, seg[s].n};
     const size_t n_targets = pc_fit_segments_total(es, n_es);
 
     /* Fit. */
-    model_t m;
     const size_t hidden = c.hidden ? c.hidden : kind == PC_MODEL_NARX ? 17 : kind == PC_MODEL_BP ? 10 : 20;
     pc_tdl shape;
     if (pc_tdl_init(&shape, 0, kind == PC_MODEL_ELMAN ? 0 : R, Q)) pc_cli_die("invalid delays");
@@ -838,8 +855,6 @@ int main(int argc, char **argv)
         if (!isfinite(fr_initial)) {
             fr_stop = "not started: the series-parallel model's free run is not finite";
         } else {
-            double *w0 = xmalloc(m.P, sizeof *w0);
-            memcpy(w0, m.w, m.P * sizeof *w0);
             pc_lm_param lp;
             pc_lm_param_default(&lp);
             lp.epochs = c.fr_epochs;
@@ -849,16 +864,20 @@ int main(int argc, char **argv)
                 fit = xmalloc(n_es, sizeof *fit);
                 tail = xmalloc(n_es, sizeof *tail);
                 n_tail = n_es;
-                if (pc_fit_segments_split(es, n_es, PC_PROTOCOL_FIT_FRACTION, fit, tail))
-                    pc_cli_die("--freerun-early-stopping on: an estimation record has too few targets "
-                               "to keep 20 %% for validation");
+                if (pc_fit_segments_split(es, n_es, PC_PROTOCOL_FIT_FRACTION, fit, tail)) {
+                    free(fit), free(tail);
+                    pc_cli_die("--freerun-early-stopping on: an estimation record has too few "
+                               "targets to keep 20 %% for validation");
+                }
             }
+            double *w0 = xmalloc(m.P, sizeof *w0);
+            memcpy(w0, m.w, m.P * sizeof *w0);
             pc_progress_start(&prog, "free-run training");
             rc = pc_fit_freerun_lm(&m.pred, &m.tdl, fit, n_es, tail, n_tail, &lp, m.w, &lrec);
             pc_progress_end(&prog);
             if (fit != es) free(fit);
             free(tail);
-            if (rc) pc_cli_die("free-run training failed: %s", pc_strerror(rc));
+            if (rc) free(w0), pc_cli_die("free-run training failed: %s", pc_strerror(rc));
             fr_epochs_done = lrec.n_epochs;
             fr_best = lrec.best_epoch;
             fr_stop = pc_gn_stop_name(lrec.stop);
@@ -915,8 +934,9 @@ int main(int argc, char **argv)
                  single ? "the training block" : "the estimation records");
         const char *notes[2] = {n1, n2};
         FILE *fp = pc_cli_create(c.model_out);
-        if (pc_model_write(fp, &pm, "pcfit", notes, 2)) pc_cli_die("-m %s: write failed", c.model_out);
+        int bad = pc_model_write(fp, &pm, "pcfit", notes, 2);
         free(cmd), free(n1);
+        if (bad) pc_cli_die("-m %s: write failed", c.model_out);
     }
 
     /* stdout: the paper's rows first in RECORD mode, then the new ones. */
@@ -926,9 +946,10 @@ int main(int argc, char **argv)
         double *t, *y;
         gather(seg, n_seg, -1, k, NULL, &t, &y);
         pc_scores s;
-        if (pc_scores_compute(t, y, seg[0].n, seg[1].n, &s)) pc_cli_die("metrics failed: constant output");
-        pc_scores_write(stdout, &s);
+        int bad = pc_scores_compute(t, y, seg[0].n, seg[1].n, &s);
         free(t), free(y);
+        if (bad) pc_cli_die("metrics failed: constant output");
+        pc_scores_write(stdout, &s);
     } else {
         for (size_t i = 0; i < n_rec; i++)
             printf("# %s%zu = %s (%zu samples, targets %zu..%zu)\n", SET_NAME[seg[i].set], seg[i].index,

@@ -1,0 +1,199 @@
+#!/bin/sh
+# test_pcfit_sysid.sh -- pcfit as a system-identification user meets it: a known
+# nonlinear system (the Wiener-Hammerstein chain of tests/sysid-system.awk,
+# output-error noise) simulated into separate estimation and validation CSV
+# files with a header row.  Free-run training must beat the series-parallel
+# fit's free-run error on validation, NARX must beat the best linear ARX's, a
+# saved model must reproduce the training run's rows exactly, and every bad
+# input gets one line, a non-zero exit and no output file.
+set -u
+export OPENBLAS_NUM_THREADS=1
+PCFIT=${PCFIT:-${B:-build}/bin/pcfit}
+T=$(mktemp -d) || exit 1
+trap 'rm -rf "$T"' EXIT
+pass() { echo "PASS $*"; }
+fail() { echo "FAIL $*"; }
+check() { name=$1; shift; if "$@"; then pass "$name"; else fail "$name"; fi; }
+row() { sed -n "s/^$1	//p" "$2"; }               # value of row NAME in FILE
+lt() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a + 0 < b + 0) }'; }
+le() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a + 0 <= b + 0) }'; }
+
+awk -v seed=1 -v n=2000 -f tests/sysid-system.awk > "$T/est.csv"
+awk -v seed=2 -v n=1000 -f tests/sysid-system.awk > "$T/val.csv"
+E="--estimation $T/est.csv --validation $T/val.csv"
+C="--input u --output y --in-delays 10 --fb-delays 10 --hidden 10"
+
+# ---- series-parallel, then free-run training ----
+$PCFIT --model narx $C $E > "$T/sp.txt" 2> "$T/sp.err"
+$PCFIT --model narx $C --freerun-epochs 1000 --horizon 5 $E -m "$T/model.txt" -o "$T/fr.tsv" \
+    > "$T/fr.txt" 2> "$T/fr.err"
+sp=$(row validation_freerun_rmse "$T/sp.txt")
+fr=$(row validation_freerun_rmse "$T/fr.txt")
+check "pcfit_freerun_training_beats_series_parallel_on_validation freerun=$fr series_parallel=$sp" lt "$fr" "$sp"
+i0=$(row freerun_training_initial_nrmse "$T/fr.txt")
+i1=$(row freerun_training_final_nrmse "$T/fr.txt")
+ie=$(row estimation_freerun_nrmse "$T/fr.txt")
+check "pcfit_freerun_training_fell_on_estimation initial=$i0 final=$i1" lt "$i1" "$i0"
+check "pcfit_freerun_training_final_is_estimation_freerun got=$i1 want=$ie" [ "$i1" = "$ie" ]
+check pcfit_freerun_training_reported grep -q '^# free-run training .*estimation free-run nrmse .* -> ' "$T/fr.txt"
+# the noise floor: 0.05 on an output range of about 2.4 (nrmse 0.021); the
+# free-run model must come within 40 % of it on validation
+vn=$(row validation_freerun_nrmse "$T/fr.txt")
+check "pcfit_freerun_near_noise_floor nrmse=$vn bound=0.03" lt "$vn" 0.03
+check pcfit_stderr_quiet_when_not_a_terminal test ! -s "$T/fr.err" -a ! -s "$T/sp.err"
+n=$(grep -c '^[a-z_0-9]*	[-0-9.e+]*$' "$T/fr.txt"); nall=$(grep -vc '^#' "$T/fr.txt")
+check "pcfit_every_row_is_name_tab_number rows=$n" [ "$n" -eq "$nall" ]
+for s in estimation validation; do
+    for mo in onestep kstep freerun; do
+        for me in rmse nrmse r fit_pct; do
+            grep -q "^${s}_${mo}_${me}	" "$T/fr.txt" || echo "missing ${s}_${mo}_${me}"
+        done
+    done
+done > "$T/missing"
+check "pcfit_set_mode_metric_rows_complete $(cat "$T/missing")" [ ! -s "$T/missing" ]
+
+# ---- the best linear ARX: taps 1..10, series-parallel or free-run trained ----
+best=
+for k in 1 2 3 5 10; do
+    for e in 0 100; do
+        $PCFIT --model arx --input u --output y --in-delays "$k" --fb-delays "$k" --freerun-epochs $e $E \
+            > "$T/arx.txt" 2>/dev/null
+        v=$(row validation_freerun_rmse "$T/arx.txt")
+        [ -n "$v" ] && { [ -z "$best" ] || lt "$v" "$best"; } && best=$v
+    done
+done
+check "pcfit_narx_beats_best_linear_arx_freerun narx=$fr best_arx=$best" lt "$fr" "$best"
+
+# ---- saved model: pcfit predict reproduces the training run ----
+grep '^validation' "$T/fr.txt" > "$T/a"
+$PCFIT predict -m "$T/model.txt" --horizon 5 -o "$T/pr.tsv" "$T/val.csv" > "$T/pr.txt"
+grep '^validation' "$T/pr.txt" > "$T/b"
+check "pcfit_predict_rows_identical rows=$(wc -l < "$T/a")" cmp -s "$T/a" "$T/b"
+awk '!/^#/ && $1 == 1 { print $3, $4, $5, $6, $7 }' "$T/fr.tsv" > "$T/a"
+awk '!/^#/ { print $3, $4, $5, $6, $7 }' "$T/pr.tsv" > "$T/b"
+check "pcfit_predict_outputs_identical rows=$(wc -l < "$T/b")" cmp -s "$T/a" "$T/b"
+set -- $(tail -n 1 "$T/model.txt")
+check pcfit_model_checksum_is_cksum [ "$(head -n -1 "$T/model.txt" | cksum)" = "$2 $3" ]
+check pcfit_model_has_provenance grep -q '^# command: .*--freerun-epochs 1000' "$T/model.txt"
+awk '/^parameters /{p=1; next} /^checksum /{p=0} p' "$T/model.txt" > "$T/w"
+check "pcfit_model_weights_17_digits n=$(wc -l < "$T/w")" [ "$(wc -l < "$T/w")" -eq 231 ]
+
+# every kind round-trips, on two validation records (per-record rows too)
+head -601 "$T/val.csv" > "$T/v1.csv"; { head -1 "$T/val.csv"; tail -n +602 "$T/val.csv"; } > "$T/v2.csv"
+for k in arx bp elman elman-exact; do
+    $PCFIT --model $k --input u --output y --in-delays 4 --fb-delays 4 --hidden 3 --epochs 4 \
+        --estimation "$T/est.csv" --validation "$T/v1.csv" --validation "$T/v2.csv" -m "$T/$k.model" \
+        | grep '^validation' > "$T/a"
+    $PCFIT predict -m "$T/$k.model" "$T/v1.csv" "$T/v2.csv" | grep '^validation' > "$T/b"
+    check "pcfit_predict_roundtrip_$k rows=$(wc -l < "$T/a")" cmp -s "$T/a" "$T/b"
+done
+check pcfit_per_record_rows grep -q '^validation2_freerun_fit_pct	' "$T/b"
+
+# ---- the same data in other table shapes reads the same ----
+printf '\357\273\277' > "$T/bom.csv"; sed 's/$/\r/' "$T/val.csv" >> "$T/bom.csv"
+$PCFIT predict -m "$T/model.txt" --horizon 5 "$T/bom.csv" | grep '^validation' > "$T/c"
+grep '^validation' "$T/pr.txt" > "$T/b"
+check pcfit_csv_bom_crlf_same_rows cmp -s "$T/b" "$T/c"
+tr ',' ' ' < "$T/val.csv" > "$T/val.txt"
+$PCFIT predict -m "$T/model.txt" --horizon 5 --input 2 --output 3 "$T/val.txt" | grep '^validation' > "$T/c"
+check pcfit_whitespace_columns_by_number_same_rows cmp -s "$T/b" "$T/c"
+
+# ---- single-record mode on a CSV with a header row, and stdin ----
+$PCFIT --model arx --input u --output y --in-delays 5 --fb-delays 5 "$T/est.csv" > "$T/s1.txt"
+$PCFIT --model arx --input u --output y --in-delays 5 --fb-delays 5 - < "$T/est.csv" > "$T/s2.txt"
+check pcfit_single_record_csv grep -q '^test_rmse	' "$T/s1.txt"
+check pcfit_stdin_equals_file cmp -s "$(grep -v '^#' "$T/s1.txt" > "$T/a"; echo "$T/a")" \
+    "$(grep -v '^#' "$T/s2.txt" > "$T/b"; echo "$T/b")"
+
+# ---- validation data outside the estimation range: allowed, counted ----
+awk -F, 'NR == 1 { print; next } { printf "%s,%.10g,%s\n", $1, 1.6 * $2, $3 }' "$T/val.csv" > "$T/wide.csv"
+$PCFIT --model arx $C --estimation "$T/est.csv" --validation "$T/wide.csv" > "$T/wide.txt"
+w=$(row validation_input_outside_range "$T/wide.txt")
+check "pcfit_outside_range_counted got=$w" lt 0 "$w"
+check pcfit_outside_range_commented grep -q '^# validation samples outside the estimation range' "$T/wide.txt"
+
+# ---- --zero-input: a constant input is then no error ----
+awk -F, 'NR == 1 { print; next } { print $1 ",0.25," $3 }' "$T/est.csv" > "$T/cu.csv"
+$PCFIT --model narx $C --epochs 20 --zero-input --estimation "$T/cu.csv" > "$T/z.txt" 2> "$T/z.err"
+check "pcfit_zero_input_constant_input_allowed $(cat "$T/z.err")" grep -q '^estimation_onestep_rmse' "$T/z.txt"
+
+# ---- progress on a terminal (script gives the fit a pseudo-terminal) ----
+if command -v script > /dev/null 2>&1; then
+    script -qec "$PCFIT --model narx $C --freerun-epochs 1000 $E -o /dev/null" /dev/null > "$T/tty.txt" 2>&1
+    check pcfit_progress_on_a_terminal grep -q 'free-run training: epoch [0-9]*, rmse' "$T/tty.txt"
+fi
+
+# ---- --help lists every option with its default ----
+$PCFIT --help > "$T/help"
+for o in --input --output --train --estimation --validation --first-target --scale --zero-input --model \
+    --in-delays --fb-delays --hidden --init --init-uniform --seed --epochs --gamma --eta --sample-order \
+    --early-stopping --jacobian --freerun-epochs --freerun-early-stopping --horizon -o -m; do
+    grep -q -- "^  $o " "$T/help" || echo "$o"
+done > "$T/missing"
+check "pcfit_help_lists_every_option $(cat "$T/missing")" [ ! -s "$T/missing" ]
+check pcfit_help_gives_defaults [ "$(grep -c 'default' "$T/help")" -ge 20 ]
+
+# ---- bad input: exit status, one line, no output file ----
+bad() {
+    name=$1 pat=$2; shift 2
+    rm -f "$T/o.tsv" "$T/o.tsv.tmp" "$T/o.model" "$T/o.model.tmp"
+    "$PCFIT" "$@" > /dev/null 2> "$T/err"; rc=$?
+    if [ $rc -ne 0 ] && [ "$(wc -l < "$T/err")" -eq 1 ] && grep -q -- "$pat" "$T/err" &&
+        [ ! -e "$T/o.tsv" ] && [ ! -e "$T/o.tsv.tmp" ] && [ ! -e "$T/o.model" ] && [ ! -e "$T/o.model.tmp" ]; then
+        pass "pcfit_bad_$name msg=$(cat "$T/err")"
+    else
+        fail "pcfit_bad_$name rc=$rc msg=$(cat "$T/err")"
+    fi
+}
+O="-o $T/o.tsv -m $T/o.model"
+{ head -5 "$T/est.csv"; echo '4,,0.5'; tail -n +6 "$T/est.csv"; } > "$T/missing.csv"
+bad missing_value "missing.csv: line 6, column 2: empty field (missing value)" $C $O --estimation "$T/missing.csv"
+{ head -5 "$T/est.csv"; echo '4,0.1,nan'; tail -n +6 "$T/est.csv"; } > "$T/nan.csv"
+bad nan_value "nan.csv: line 6, column 3: 'nan' is not a number" $C $O --estimation "$T/nan.csv"
+awk -F, 'NR == 1 { print; next } { print $1 "," $2 ",1.5" }' "$T/est.csv" > "$T/cy.csv"
+bad constant_output "column 'y' (output) is constant (1.5) over the estimation data (.*cy.csv)" $C $O \
+    --estimation "$T/cy.csv" --validation "$T/val.csv"
+bad constant_input "column 'u' (input) is constant (0.25)" $C $O --estimation "$T/cu.csv"
+head -9 "$T/est.csv" > "$T/short.csv"
+bad short_record "short.csv: 8 samples: the delay lines' warm-up leaves fewer than 2 targets" $C $O \
+    --estimation "$T/est.csv" --validation "$T/short.csv"
+head -1 "$T/est.csv" > "$T/header.csv"
+bad header_only "header.csv: no data rows" $C $O --estimation "$T/header.csv"
+bad missing_column "no column named 'force' (columns: t, u, y)" --input u --output force $O --estimation "$T/est.csv"
+bad stdin_twice "standard input ('-') can be read only once" $C $O --estimation - --validation -
+bad record_and_estimation "either RECORD" $C $O --estimation "$T/est.csv" "$T/val.csv"
+bad validation_alone "needs at least one --estimation" $C $O --validation "$T/val.csv"
+bad freerun_bp "--freerun-epochs applies to narx and arx" --model bp $C --freerun-epochs 5 $O $E
+bad spectral_narx "--init spectral applies to elman only" $C --init spectral:0.9 $O $E
+bad jacobian_narx "--jacobian applies to elman only" $C --jacobian exact $O $E
+bad jacobian_contradiction "contradict" --model elman-exact --jacobian static $O $E
+bad horizon_elman "--horizon applies to narx and arx" --model elman --input u --output y --horizon 3 $O $E
+bad scale_value "--scale: 'all' is not estimation or whole-record" $C --scale all $O $E
+bad init_value "--init: 'tanh' is not nw" $C --init tanh $O $E
+bad oscillator_period "PERIOD must exceed 2" --model elman --input u --output y --init oscillator:1.5 $O $E
+# model files
+head -n -3 "$T/model.txt" > "$T/trunc.model"
+bad model_truncated "trunc.model: truncated or edited" predict -m "$T/trunc.model" -o "$T/o.tsv" "$T/val.csv"
+awk '/^parameters /{p=NR} p && NR == p + 3 { $0 = $0 "1" } { print }' "$T/model.txt" > "$T/edit.model"
+bad model_edited "edit.model: checksum mismatch" predict -m "$T/edit.model" -o "$T/o.tsv" "$T/val.csv"
+# a deliberate edit with its checksum recomputed reaches the field checks
+rechk() {
+    f=$T/$2
+    sed "$1" "$T/model.txt" | head -n -1 > "$f"
+    echo "checksum $(cksum < "$f")" >> "$f"
+}
+rechk 's/^kind narx$/kind svm/' kind.model
+bad model_wrong_kind "kind.model: line [0-9]*: unknown model kind 'svm'" predict -m "$T/kind.model" -o "$T/o.tsv" "$T/val.csv"
+rechk 's/^pcmodel 1$/pcmodel 2/' version.model
+bad model_wrong_version "version.model: line [0-9]*: model format version 2; this program reads version 1" \
+    predict -m "$T/version.model" -o "$T/o.tsv" "$T/val.csv"
+rechk 's/^kind narx$/kind arx/' arx.model
+bad model_kind_shape "arx.model: line [0-9]*: taps 0..10, feedback 10 and 10 hidden nodes do not fit a model of kind arx" \
+    predict -m "$T/arx.model" -o "$T/o.tsv" "$T/val.csv"
+bad model_not_a_model "val.csv: line 1: not a pcfit model file" predict -m "$T/val.csv" -o "$T/o.tsv" "$T/val.csv"
+bad model_missing "none.model: cannot open" predict -m "$T/none.model" -o "$T/o.tsv" "$T/val.csv"
+tail -n +2 "$T/val.csv" | tr ',' ' ' > "$T/header-less.txt"
+bad predict_column "no column named 'u': the columns are unnamed" predict -m "$T/model.txt" -o "$T/o.tsv" "$T/header-less.txt"
+bad predict_short "short.csv: 8 samples: the model's first target is sample 11" predict -m "$T/model.txt" -o "$T/o.tsv" "$T/short.csv"
+bad predict_training_option "--freerun-epochs is a training option" predict -m "$T/model.txt" --freerun-epochs 3 "$T/val.csv"
+bad predict_no_model "predict needs -m MODEL" predict "$T/val.csv"
