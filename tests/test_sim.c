@@ -237,6 +237,8 @@ static void test_against_dopri(void)
     /* RK4 at h = 0.1 ms has a local error ~ (omega h)^5 ~ 1e-12 relative; 1e-6 N
      * is 10^-8 of the force and far below the 5 % noise (~4.5 N). */
     pc_test_abs(maxdiff, 0.0, 1e-6, "rk4_vs_dopri_tight_max_force_diff_N");
+    free(u);
+    free(fc);
 }
 
 /* ---- data protocol -------------------------------------------------------- */
