@@ -3,8 +3,11 @@
  * allocation is bounded by the input's size) and the POSIX cksum checksum. */
 #define _POSIX_C_SOURCE 200809L
 #include "pc_model.h"
+#include "pc_elman.h"
 #include "pc_err.h"
 #include "pc_io.h"
+#include "pc_narx.h"
+#include "pc_nn.h"
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -499,6 +502,47 @@ int pc_model_read(const char *path, pc_model *m, char *err, size_t errlen)
     if (!use_stdin) fclose(fp);
     if (rc == PC_OK) rc = pc_model_parse(buf ? buf : "", len, path, m, err, errlen);
     free(buf);
+    return rc;
+}
+
+void pc_model_scale(const pc_model *m, const double *u, const double *y, size_t n,
+                    double *u_out, double *y_out)
+{
+    pc_minmax_apply(&m->su, u, n, u_out);
+    pc_minmax_apply(&m->sy, y, n, y_out);
+    if (m->zero_input)
+        for (size_t i = 0; i < n; i++) u_out[i] = 0.0;
+}
+
+int pc_model_predict(const pc_model *m, const double *u, const double *y, size_t n_series,
+                     size_t t0, size_t n, size_t horizon, double *out)
+{
+    if (!m || !m->w || !u || !out || n == 0) return PC_EINVAL;
+    if (pc_model_nparam(m->kind, &m->tdl, m->n_hid) != m->n_param || m->n_param == 0)
+        return PC_EINVAL;
+    if (t0 > n_series || n > n_series - t0) return PC_ESHORT;
+    if (m->kind == PC_MODEL_ELMAN) {
+        pc_elman net;
+        if (pc_elman_init(&net, m->n_hid, m->lambda)) return PC_EINVAL;
+        pc_elman_workspace *ws = pc_elman_workspace_alloc(m->n_hid, n);
+        if (!ws) return PC_ENOMEM;
+        int rc = pc_elman_forward(&net, m->w, u + t0, n, NULL, ws, out, NULL);
+        pc_elman_workspace_free(ws);
+        return rc;
+    }
+    pc_nn net;
+    pc_narx_predictor p;
+    if (m->kind == PC_MODEL_ARX) {
+        pc_narx_predictor_arx(&p, &m->tdl);
+    } else {
+        if (pc_nn_init(&net, pc_tdl_ncols(&m->tdl), m->n_hid, m->lambda)) return PC_EINVAL;
+        pc_narx_predictor_nn(&p, &net);
+        if (m->kind == PC_MODEL_BP) horizon = 1; /* no feedback: every horizon is the same */
+    }
+    double *work = malloc(pc_narx_sim_worklen(&p, horizon, n) * sizeof *work);
+    if (!work) return PC_ENOMEM;
+    int rc = pc_narx_simulate(&p, m->w, &m->tdl, u, y, n_series, t0, n, horizon, work, out);
+    free(work);
     return rc;
 }
 

@@ -110,6 +110,27 @@ int pc_model_parse(const char *buf, size_t len, const char *name, pc_model *m, c
  * error of pc_model_parse, with one line in err. */
 int pc_model_read(const char *path, pc_model *m, char *err, size_t errlen);
 
+/* Scale a record's raw columns u, y (n samples, the file's units) with the
+ * model's scalings (eq. 13), the input replaced by zeros when m->zero_input:
+ * u_out, y_out (may alias u, y). */
+void pc_model_scale(const pc_model *m, const double *u, const double *y, size_t n,
+                    double *u_out, double *y_out);
+
+/* Predictions out[k] of the scaled output at targets t0+k, k < n, from the
+ * scaled series u, y of length n_series (pc_model_scale):
+ *   narx, arx: pc_narx_simulate with `horizon` (1 one-step-ahead, K > 1
+ *              K-step-ahead, PC_NARX_FREERUN the free run);
+ *   bp:        its output on the input window (one-step = simulation);
+ *   elman:     its simulation over u[t0 .. t0+n-1] from h = 0 (horizon and y
+ *              unused).
+ * The same code as the fitting tool's evaluation, so a saved model predicts
+ * exactly what it predicted when it was trained.  Allocates its scratch once.
+ * Returns 0; PC_EINVAL (NULL pointers, n = 0, a model whose fields do not fit
+ * each other); PC_ESHORT (t0 below the largest delay, or past the series);
+ * PC_ENOMEM. */
+int pc_model_predict(const pc_model *m, const double *u, const double *y, size_t n_series,
+                     size_t t0, size_t n, size_t horizon, double *out);
+
 /* Release the parameters and zero *m; a zeroed model is fine. */
 void pc_model_free(pc_model *m);
 

@@ -4,8 +4,10 @@
  * sizes that do not fit, NUL, trailing lines) is one message naming the
  * problem; and the measured-record helpers of pc_records.h. */
 #define _POSIX_C_SOURCE 200809L
+#include "pc_elman.h"
 #include "pc_err.h"
 #include "pc_model.h"
+#include "pc_narx.h"
 #include "pc_records.h"
 #include "pc_rng.h"
 #include "pc_test.h"
@@ -296,9 +298,51 @@ static void test_mutations(void)
     free(buf);
 }
 
+/* pc_model_predict is pc_narx_simulate / pc_elman_forward on the model's shape. */
+static void test_predict(void)
+{
+    enum { N = 30 };
+    double u[N], y[N], a[N], b[N], w[64], work[64];
+    pc_rng rng;
+    pc_rng_seed(&rng, 31);
+    for (int i = 0; i < N; i++) u[i] = pc_rng_uniform(&rng), y[i] = pc_rng_uniform(&rng);
+    pc_model m;
+    make(&m, PC_MODEL_NARX, w);
+    for (size_t p = 0; p < m.n_param; p++) w[p] = pc_rng_uniform_range(&rng, -0.8, 0.8);
+    pc_nn net;
+    pc_nn_init(&net, pc_tdl_ncols(&m.tdl), m.n_hid, m.lambda);
+    pc_narx_predictor p;
+    pc_narx_predictor_nn(&p, &net);
+    int ok = 1;
+    const size_t hs[3] = {1, 4, PC_NARX_FREERUN};
+    for (int i = 0; i < 3; i++) {
+        ok &= pc_model_predict(&m, u, y, N, 3, N - 3, hs[i], a) == PC_OK;
+        pc_narx_simulate(&p, w, &m.tdl, u, y, N, 3, N - 3, hs[i], work, b);
+        ok &= memcmp(a, b, (N - 3) * sizeof *a) == 0;
+    }
+    pc_test_ok(ok, "model_predict_narx_is_simulate_bitwise");
+    pc_test_ok(pc_model_predict(&m, u, y, N, 2, 5, 1, a) == PC_ESHORT, "model_predict_err_before_delays");
+    pc_test_ok(pc_model_predict(&m, u, y, N, 3, N, 1, a) == PC_ESHORT, "model_predict_err_past_end");
+    make(&m, PC_MODEL_ELMAN, w);
+    for (size_t q = 0; q < m.n_param; q++) w[q] = pc_rng_uniform_range(&rng, -0.8, 0.8);
+    pc_elman el;
+    pc_elman_init(&el, m.n_hid, m.lambda);
+    pc_elman_workspace *ws = pc_elman_workspace_alloc(m.n_hid, N);
+    pc_model_predict(&m, u, NULL, N, 5, N - 5, 0, a);
+    pc_elman_forward(&el, w, u + 5, N - 5, NULL, ws, b, NULL);
+    pc_test_ok(memcmp(a, b, (N - 5) * sizeof *a) == 0, "model_predict_elman_is_forward_from_t0_bitwise");
+    pc_elman_workspace_free(ws);
+    double us[N], ys[N];
+    m.zero_input = 1;
+    pc_model_scale(&m, u, y, N, us, ys);
+    pc_test_ok(us[7] == 0.0 && ys[7] == (y[7] - m.sy.min) * (1.0 / (m.sy.max - m.sy.min)),
+               "model_scale_zero_input_and_eq13");
+}
+
 int main(void)
 {
     test_roundtrip();
+    test_predict();
     test_refusals();
     test_mutations();
     test_records();

@@ -347,16 +347,13 @@ static void load(rec_t *r, pc_record *raw, const char *path, const char *incol, 
     if (pc_record_read(path, incol, outcol, raw, err, sizeof err)) pc_cli_die("%s", err);
 }
 
-static void scale(rec_t *r, const pc_minmax *su, const pc_minmax *sy, int zero_input)
+static void scale(rec_t *r, const pc_model *pm)
 {
     const size_t n = r->rec->n;
     r->u = malloc(n * sizeof *r->u);
     r->y = malloc(n * sizeof *r->y);
     if (!r->u || !r->y) pc_cli_die("out of memory");
-    pc_minmax_apply(su, r->rec->u, n, r->u);
-    pc_minmax_apply(sy, r->rec->y, n, r->y);
-    if (zero_input)
-        for (size_t i = 0; i < n; i++) r->u[i] = 0.0;
+    pc_model_scale(pm, r->rec->u, r->rec->y, n, r->u, r->y);
 }
 
 static void *xmalloc(size_t n, size_t size)
@@ -401,43 +398,39 @@ static void model_shape(model_t *m, int kind, const pc_tdl *tdl, size_t hidden, 
     m->w = xmalloc(m->P, sizeof *m->w);
 }
 
-/* Predictions of every scored mode for each segment; in RECORD mode an Elman
- * network runs on through the testing block from the training block's state
- * (`continuous`), elsewhere every record starts from h = 0 at its t0. */
-static void evaluate(const model_t *m, seg_t *seg, size_t n_seg, size_t horizon, int continuous)
+/* Predictions of every scored mode for each segment (pc_model_predict, the
+ * code pcfit predict runs too); in RECORD mode an Elman network runs on through
+ * the testing block from the training block's state (`continuous`), elsewhere
+ * every record starts from h = 0 at its t0. */
+static void evaluate(const pc_model *pm, seg_t *seg, size_t n_seg, size_t horizon, int continuous)
 {
     for (size_t s = 0; s < n_seg; s++)
         for (int k = 0; k < N_MODES; k++) seg[s].pred[k] = NULL;
+    const int kind = pm->kind;
     for (size_t s = 0; s < n_seg; s++) {
         seg_t *g = &seg[s];
-        if (m->kind == PC_MODEL_ELMAN) {
-            if (continuous && s > 0) continue; /* filled with segment 0 below */
-            size_t n = continuous ? seg[n_seg - 1].t0 + seg[n_seg - 1].n - g->t0 : g->n;
-            pc_elman_workspace *ws = pc_elman_workspace_alloc(m->elman.n_hid, n);
+        if (kind == PC_MODEL_ELMAN && continuous) {
+            if (s > 0) continue; /* filled with segment 0 below */
+            const size_t n = seg[n_seg - 1].t0 + seg[n_seg - 1].n - g->t0;
             double *out = xmalloc(n, sizeof *out);
-            int rc = ws ? pc_elman_forward(&m->elman, m->w, g->r->u + g->t0, n, NULL, ws, out, NULL)
-                        : PC_ENOMEM;
-            pc_elman_workspace_free(ws);
+            int rc = pc_model_predict(pm, g->r->u, g->r->y, g->r->rec->n, g->t0, n, 0, out);
             if (rc) free(out), pc_cli_die("simulation failed: %s", pc_strerror(rc));
             g->pred[MODE_FREERUN] = out;
-            if (continuous)
-                for (size_t j = 1; j < n_seg; j++) {
-                    seg[j].pred[MODE_FREERUN] = xmalloc(seg[j].n, sizeof(double));
-                    memcpy(seg[j].pred[MODE_FREERUN], out + (seg[j].t0 - g->t0), seg[j].n * sizeof(double));
-                }
+            for (size_t j = 1; j < n_seg; j++) {
+                seg[j].pred[MODE_FREERUN] = xmalloc(seg[j].n, sizeof(double));
+                memcpy(seg[j].pred[MODE_FREERUN], out + (seg[j].t0 - g->t0), seg[j].n * sizeof(double));
+            }
             continue;
         }
-        /* BP has no feedback: its one-step output is its simulation. */
-        const int modes[N_MODES] = {m->kind != PC_MODEL_BP, horizon > 0, 1};
+        /* BP and Elman use no measured output: their simulation is all there
+         * is, reported as the free run. */
+        const int feedback = kind == PC_MODEL_NARX || kind == PC_MODEL_ARX;
+        const int modes[N_MODES] = {feedback, feedback && horizon > 0, 1};
         for (int k = 0; k < N_MODES; k++) {
             if (!modes[k]) continue;
             size_t h = k == MODE_ONESTEP ? 1 : k == MODE_KSTEP ? horizon : PC_NARX_FREERUN;
-            if (m->kind == PC_MODEL_BP) h = 1;
-            double *work = xmalloc(pc_narx_sim_worklen(&m->pred, h, g->n), sizeof *work);
             double *out = xmalloc(g->n, sizeof *out);
-            int rc = pc_narx_simulate(&m->pred, m->w, &m->tdl, g->r->u, g->r->y, g->n_series, g->t0,
-                                      g->n, h, work, out);
-            free(work);
+            int rc = pc_model_predict(pm, g->r->u, g->r->y, g->n_series, g->t0, g->n, h, out);
             if (rc) free(out), pc_cli_die("prediction failed: %s", pc_strerror(rc));
             g->pred[k] = out;
         }
@@ -622,7 +615,6 @@ static int predict_main(const config *c)
 {
     char err[512];
     static pc_model pm;
-    static model_t m;
     static rec_t *recs;
     static pc_record *raw;
     static seg_t *seg;
@@ -632,31 +624,28 @@ static int predict_main(const config *c)
     if (c->horizon && pm.kind != PC_MODEL_NARX && pm.kind != PC_MODEL_ARX)
         pc_cli_die("--horizon applies to narx and arx (the model in %s is %s)", c->model_in,
                    pc_model_kind_name(pm.kind));
-    model_shape(&m, pm.kind, &pm.tdl, pm.n_hid, pm.lambda);
-    if (m.P != pm.n_param) pc_cli_die("%s: the model's shape does not match its parameters", c->model_in);
-    memcpy(m.w, pm.w, m.P * sizeof *m.w);
-    m.t0 = pm.first_target;
+    const size_t t0 = pm.first_target;
     recs = xmalloc(c->n_val, sizeof *recs);
     raw = xmalloc(c->n_val, sizeof *raw);
     seg = xmalloc(c->n_val, sizeof *seg);
     for (size_t i = 0; i < c->n_val; i++) {
         load(&recs[i], &raw[i], c->val[i], incol, outcol);
-        if (recs[i].rec->n < m.t0 + 2)
+        if (recs[i].rec->n < t0 + 2)
             pc_cli_die("%s: %zu samples: the model's first target is sample %zu, which leaves fewer "
-                       "than 2 targets", c->val[i], recs[i].rec->n, m.t0 + 1);
-        scale(&recs[i], &pm.su, &pm.sy, pm.zero_input);
-        seg[i] = (seg_t){&recs[i], SET_VAL, i + 1, recs[i].rec->n, m.t0, recs[i].rec->n - m.t0, {0}};
+                       "than 2 targets", c->val[i], recs[i].rec->n, t0 + 1);
+        scale(&recs[i], &pm);
+        seg[i] = (seg_t){&recs[i], SET_VAL, i + 1, recs[i].rec->n, t0, recs[i].rec->n - t0, {0}};
     }
-    evaluate(&m, seg, c->n_val, c->horizon, 0);
+    evaluate(&pm, seg, c->n_val, c->horizon, 0);
     char what[2048];
     snprintf(what, sizeof what, "pcfit predict: %s model %s (%s -> %s) on %zu record%s, first target "
              "sample %zu", pc_model_kind_name(pm.kind), c->model_in, incol, outcol, c->n_val,
-             c->n_val == 1 ? "" : "s", m.t0 + 1);
+             c->n_val == 1 ? "" : "s", t0 + 1);
     if (c->out) write_outputs(c->out, seg, c->n_val, &pm.sy, what);
     printf("# %s\n", what);
     for (size_t i = 0; i < c->n_val; i++)
         printf("# validation%zu = %s (%zu samples, targets %zu..%zu)\n", i + 1, c->val[i],
-               recs[i].rec->n, m.t0 + 1, recs[i].rec->n);
+               recs[i].rec->n, t0 + 1, recs[i].rec->n);
     print_metrics(seg, c->n_val, pm.sy.max - pm.sy.min, SET_VAL);
     print_outside(seg, c->n_val, &pm.su, &pm.sy, pm.zero_input, 0);
     free_preds(seg, c->n_val);
@@ -664,7 +653,7 @@ static int predict_main(const config *c)
         pc_record_free(recs[i].rec);
         free(recs[i].u), free(recs[i].y);
     }
-    free(recs), free(raw), free(seg), free(m.w);
+    free(recs), free(raw), free(seg);
     pc_model_free(&pm);
     pc_cli_finish();
     return 0;
@@ -777,7 +766,10 @@ int main(int argc, char **argv)
                        which == PC_RECORDS_INPUT ? "input" : "output", value, where);
         }
     }
-    for (size_t i = 0; i < n_rec; i++) scale(&recs[i], &su, &sy, c.zero_input);
+    static pc_model pm; /* the fitted model: its scaling now, the rest after the fit */
+    memset(&pm, 0, sizeof pm);
+    pm.su = su, pm.sy = sy, pm.zero_input = c.zero_input;
+    for (size_t i = 0; i < n_rec; i++) scale(&recs[i], &pm);
 
     /* Segments. */
     const size_t n_seg = single ? 2 : n_rec;
@@ -893,8 +885,18 @@ int main(int argc, char **argv)
         }
     }
 
-    /* Evaluate. */
-    evaluate(&m, seg, n_seg, c.horizon, single && kind == PC_MODEL_ELMAN);
+    /* The fitted model (saved by -m), and its predictions: pc_model_predict,
+     * the code pcfit predict runs. */
+    pm.kind = kind;
+    pm.tdl = m.tdl;
+    pm.n_hid = kind == PC_MODEL_ARX ? 0 : hidden;
+    pm.lambda = kind == PC_MODEL_ARX ? 0.0 : PC_NN_LAMBDA_TANSIG;
+    pm.first_target = t0;
+    snprintf(pm.input_column, sizeof pm.input_column, "%s", c.incol);
+    snprintf(pm.output_column, sizeof pm.output_column, "%s", c.outcol);
+    pm.n_param = m.P;
+    pm.w = m.w; /* not owned: freed as m.w */
+    evaluate(&pm, seg, n_seg, c.horizon, single && kind == PC_MODEL_ELMAN);
     const double range = sy.max - sy.min;
     char what[2048];
     if (single)
@@ -908,21 +910,8 @@ int main(int argc, char **argv)
     /* Outputs: the predictions file and the model. */
     if (c.out) write_outputs(c.out, seg, n_seg, &sy, what);
     if (c.model_out) {
-        pc_model pm;
-        memset(&pm, 0, sizeof pm);
-        pm.kind = kind;
-        pm.tdl = m.tdl;
-        pm.n_hid = kind == PC_MODEL_ARX ? 0 : hidden;
-        pm.lambda = kind == PC_MODEL_ARX ? 0.0 : PC_NN_LAMBDA_TANSIG;
-        pm.first_target = t0;
-        pm.zero_input = c.zero_input;
         if (strlen(c.incol) > PC_MODEL_NAME_MAX || strlen(c.outcol) > PC_MODEL_NAME_MAX)
             pc_cli_die("-m: a column name longer than %d bytes cannot be saved", PC_MODEL_NAME_MAX);
-        strcpy(pm.input_column, c.incol);
-        strcpy(pm.output_column, c.outcol);
-        pm.su = su, pm.sy = sy;
-        pm.n_param = m.P;
-        pm.w = m.w;
         if (pc_model_check(&pm, err, sizeof err)) pc_cli_die("-m: the model cannot be saved: %s", err);
         char *cmd = join_args(argc, argv);
         char *n1 = xmalloc(strlen(cmd) + 32, 1);
