@@ -87,8 +87,9 @@ static void usage(void)
 "  --hidden H             hidden nodes (default narx 17, bp 10, elman 20)\n"
 "  --init I               initial weights: nw (Nguyen-Widrow, default), uniform:A (on\n"
 "                         [-A, A]), spectral:RADIUS[:IN[:OUT]] or\n"
-"                         oscillator:PERIOD[:GAIN[:IN[:OUT]]] (elman only; defaults\n"
-"                         GAIN 1, IN 0.01, OUT 0.1; PERIOD in samples; see pc_elman.h)\n"
+"                         oscillator:PERIOD[:GAIN[:BIAS[:OUT]]] (elman only; defaults\n"
+"                         spectral IN 0.01, OUT 0.1; oscillator GAIN 1, BIAS 0.01,\n"
+"                         OUT 0.1; PERIOD in samples; see pc_elman.h)\n"
 "  --init-uniform A       the same as --init uniform:A\n"
 "  --seed N               seed of the weight initialisation (default 1; sub-streams as\n"
 "                         the experiments: narx %d, elman %d, bp %d)\n"
@@ -164,7 +165,7 @@ static void parse_init(config *c, const char *v)
     for (int i = 0; i < 4; i++)
         if (!strcmp(parts[0], KINDS[i])) k = i;
     if (k < 0) pc_cli_die("--init: '%s' is not nw, uniform:A, spectral:RADIUS[:IN[:OUT]] or "
-                          "oscillator:PERIOD[:GAIN[:IN[:OUT]]]", v);
+                          "oscillator:PERIOD[:GAIN[:BIAS[:OUT]]]", v);
     if (n - 1 < MINV[k] || n - 1 > MAXV[k])
         pc_cli_die("--init %s takes %zu to %zu values after ':', got %zu in '%s'", KINDS[k], MINV[k],
                    MAXV[k], n - 1, v);
