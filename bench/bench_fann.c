@@ -31,7 +31,7 @@ int main(void)
     pc_nn_init(&net, ni, nh, PC_NN_LAMBDA_TANSIG);
     const size_t P = pc_nn_nparam(&net);
     double *w = malloc(P * sizeof *w), *w0 = malloc(P * sizeof *w0);
-    pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(nh, n);
+    pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(ni, nh, n);
     pc_rng rng;
     pc_rng_seed(&rng, 1);
     if (!w || !w0 || !ws || pc_nn_init_nw(&net, w0, 0.0, 1.0, &rng)) return 1;

@@ -23,7 +23,7 @@ static int bench_sgd(const double *X, const double *d, size_t n)
     pc_sgdreg_param p;
     pc_sgdreg_param_default(&p);
     double *rm = malloc(p.epochs * sizeof *rm);
-    pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(17, n);
+    pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(91, 17, n);
     pc_rng rng;
     pc_rng_seed(&rng, 1);
     if (!w || !w0 || !rm || !ws || pc_nn_init_nw(&net, w0, 0.0, 1.0, &rng)) return 1;

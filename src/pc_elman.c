@@ -2,6 +2,7 @@
  * static one of MATLAB's staticderiv, and the exact one by real-time recurrent
  * learning (forward sensitivities), with W_ctx S(t-1) done by cblas_dgemm. */
 #include "pc_elman.h"
+#include "pc_act.h"
 #include "pc_err.h"
 #include "pc_nn.h"
 #include <cblas.h>
@@ -65,7 +66,7 @@ double pc_elman_step(const pc_elman *net, const double *w, double u,
         const double *row = Wc + j * nh;
         double a = w_in[j] * u + b[j];
         for (size_t l = 0; l < nh; l++) a += row[l] * h_prev[l];
-        h[j] = 2.0 / (1.0 + exp(-net->lambda * a)) - 1.0; /* eq. (5), as pc_nn_act */
+        h[j] = pc_act_eval(net->lambda, a); /* eq. (5), the pc_nn_act of pc_act.h */
         y += w_out[j] * h[j];
     }
     return y;

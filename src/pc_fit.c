@@ -17,7 +17,7 @@ int pc_fit_narx_sgdreg(const pc_nn *net, const pc_tdl *tdl, const double *u,
     size_t ncol = pc_tdl_ncols(tdl);
     if (ncol != net->n_in || n_rows == 0) return PC_EINVAL;
     double *X = malloc(n_rows * ncol * sizeof *X), *d = malloc(n_rows * sizeof *d);
-    pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(net->n_hid, n_rows);
+    pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(net->n_in, net->n_hid, n_rows);
     int rc = (!X || !d || !ws) ? PC_ENOMEM : PC_OK;
     if (rc == PC_OK) rc = pc_tdl_build(tdl, u, y, n_series, t0, n_rows, X, d);
     if (rc == PC_OK) rc = pc_sgdreg_train(net, w, X, d, n_rows, sp, NULL, ws, curve);

@@ -2,6 +2,7 @@
  * activation of eq. (5), linear output, back-propagation (the chain rule behind
  * eqs. 9-10) and MATLAB-style initialisation. */
 #include "pc_nn.h"
+#include "pc_act.h"
 #include "pc_err.h"
 #include <math.h>
 
@@ -21,11 +22,11 @@ size_t pc_nn_off_b1(const pc_nn *net) { return net->n_hid * net->n_in; }
 size_t pc_nn_off_w2(const pc_nn *net) { return net->n_hid * net->n_in + net->n_hid; }
 size_t pc_nn_off_b2(const pc_nn *net) { return net->n_hid * net->n_in + 2 * net->n_hid; }
 
-/* Eq. (5) as printed; at lambda = 2 it is tanh up to rounding (one exp is
- * cheaper than glibc's tanh, which the training loop notices). */
+/* Eq. (5) in its accurate expm1 form, shared with pc_elman and pc_sgdreg
+ * (pc_act.h), so every module gets the same bits for the same net input. */
 static inline double act(double lambda, double x)
 {
-    return 2.0 / (1.0 + exp(-lambda * x)) - 1.0;
+    return pc_act_eval(lambda, x);
 }
 
 double pc_nn_act(double lambda, double x) { return act(lambda, x); }

@@ -1,19 +1,73 @@
 /* pc_sgdreg.c -- per-sample regularised gradient descent, eqs. (6)-(12) of the
  * paper.  The update is written as w <- decay*w + step, with
  * decay = 1 - eta*2*gamma/N_w and step = eta*(1-gamma)*(data gradient), which is
- * eqs. (11)-(12) rearranged, so the hot loop is one multiply-add per weight,
- * and the next sample's forward pass is fused into the same sweep. */
+ * eqs. (11)-(12) rearranged, and the next sample's forward pass is fused into
+ * the same sweep over the weights (each weight loaded and stored once a sample).
+ *
+ * Layout.  At entry the weights are copied from the pc_nn layout into the
+ * workspace: W1 transposed, WT[i*nhp + j] = W1[j][i] (n_in x nhp), with the hidden
+ * dimension padded with zeros to nhp, a multiple of VW = 4 doubles (one AVX2
+ * register), and b1, w2 padded the same way; at exit (also on PC_ENUMERIC) they
+ * are copied back.  The sweep runs over blocks of VW hidden nodes, and inside a
+ * block over the inputs, so the loops vectorise over hidden nodes: each vector
+ * operation does the same thing to VW weights of one input.  Padding lanes hold
+ * zero weights and stay zero (their gradient is zero), and are never copied back.
+ *
+ * Where the digits come from.  Each hidden node's net input is accumulated in
+ * four partial sums over inputs i = 0,4,8..., 1,5,9..., 2,..., 3,... (the tail
+ * i >= 4*floor(n_in/4) into the first), combined as ((s0+s1)+(s2+s3)) + b1[j];
+ * the output is b2 + w2[0] h[0] + w2[1] h[1] + ... in node order; the activation
+ * is pc_act_eval (pc_act.h).  That is exactly the arithmetic of pc_nn_forward, so
+ * the trainer's forward passes (the fused one and the per-epoch RMSE pass) give
+ * the same bits as pc_nn_forward on the same weights, and the per-epoch RMSE is
+ * the one pc_nn_forward would give.  The update of a weight is decay*w + g*x
+ * (two products, one sum), the same expression the code had before the layout
+ * change.  Nothing is contracted to FMA (-ffp-contract=off) or reassociated, so
+ * the vectorised code performs, lane by lane, the roundings of the scalar code.
+ *
+ * Variants.  The training loop is compiled twice in this file, for AVX2 and for
+ * baseline x86-64 (SSE2), from one body (train_body, always inlined into two
+ * wrappers with different target attributes), and pc_sgdreg_train picks the
+ * AVX2 one when the CPU has it.  The Makefile builds this file at -O3, whose
+ * vectoriser handles the loops.  Both variants give bit-identical weights and
+ * RMSE records (tests/test_nn.c runs both and compares bit for bit). */
 #include "pc_sgdreg.h"
+#include "pc_act.h"
 #include "pc_err.h"
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
+
+/* Hidden nodes per vector block: one AVX2 register of doubles (two SSE2
+ * registers in the baseline variant). */
+#define VW 4
+
+#if defined(__x86_64__) && defined(__GNUC__) && defined(__gnu_linux__)
+#define PC_SGDREG_HAVE_AVX2_VARIANT 1
+#else
+#define PC_SGDREG_HAVE_AVX2_VARIANT 0
+#endif
+
+/* The hot helpers must be inlined into each variant: a helper left out of line
+ * would be compiled once, for the baseline, and the AVX2 variant would call it. */
+#if defined(__GNUC__)
+#define HOT static inline __attribute__((always_inline))
+#else
+#define HOT static inline
+#endif
 
 struct pc_sgdreg_workspace {
-    size_t n_hid_max; /* capacity of hid */
+    size_t n_in_max;  /* capacity in inputs of WT */
+    size_t nhp_max;   /* capacity in (padded) hidden nodes */
     size_t n_max;     /* capacity of order */
-    double *hid;      /* hidden outputs x_H of the current sample */
+    double *WT;       /* n_in x nhp input weights, transposed and padded */
+    double *b1, *w2;  /* nhp hidden biases and output weights, padded */
+    double *pre;      /* nhp (x 2 rows) net inputs of the hidden nodes */
+    double *hid;      /* nhp (x 2 rows) hidden outputs x_H */
     size_t *order;    /* sample order of the current epoch */
 };
+
+static size_t pad_hid(size_t nh) { return (nh + VW - 1) / VW * VW; }
 
 void pc_sgdreg_param_default(pc_sgdreg_param *p)
 {
@@ -23,18 +77,35 @@ void pc_sgdreg_param_default(pc_sgdreg_param *p)
     p->shuffle = 0;
 }
 
-pc_sgdreg_workspace *pc_sgdreg_workspace_alloc(size_t n_hid, size_t n)
+/* malloc for vector data: 64-byte aligned (a cache line), size rounded up as
+ * aligned_alloc requires. */
+static double *alloc_vec(size_t count)
 {
-    if (n_hid == 0 || n == 0) return NULL;
+    size_t bytes = (count * sizeof(double) + 63) / 64 * 64;
+    return aligned_alloc(64, bytes);
+}
+
+pc_sgdreg_workspace *pc_sgdreg_workspace_alloc(size_t n_in, size_t n_hid, size_t n)
+{
+    if (n_in == 0 || n_hid == 0 || n == 0) return NULL;
+    const size_t nhp = pad_hid(n_hid);
+    if (n_in > SIZE_MAX / sizeof(double) / nhp || n > SIZE_MAX / sizeof(size_t))
+        return NULL;
     pc_sgdreg_workspace *ws = calloc(1, sizeof *ws);
     if (!ws) return NULL;
-    ws->hid = malloc(n_hid * sizeof *ws->hid);
+    ws->WT = alloc_vec(n_in * nhp);
+    ws->b1 = alloc_vec(nhp);
+    ws->w2 = alloc_vec(nhp);
+    ws->pre = alloc_vec(2 * nhp);
+    ws->hid = alloc_vec(2 * nhp);
     ws->order = malloc(n * sizeof *ws->order);
-    if (!ws->hid || !ws->order) {
+    if (!ws->WT || !ws->b1 || !ws->w2 || !ws->pre || !ws->hid ||
+        !ws->order) {
         pc_sgdreg_workspace_free(ws);
         return NULL;
     }
-    ws->n_hid_max = n_hid;
+    ws->n_in_max = n_in;
+    ws->nhp_max = nhp;
     ws->n_max = n;
     return ws;
 }
@@ -42,119 +113,237 @@ pc_sgdreg_workspace *pc_sgdreg_workspace_alloc(size_t n_hid, size_t n)
 void pc_sgdreg_workspace_free(pc_sgdreg_workspace *ws)
 {
     if (!ws) return;
+    free(ws->WT);
+    free(ws->b1);
+    free(ws->w2);
+    free(ws->pre);
     free(ws->hid);
     free(ws->order);
     free(ws);
 }
 
-/* The activation of eq. (5) exactly as the paper writes it (the same
- * expression as pc_nn.c, so results agree bit for bit); one exp per node. */
-static inline double act(double lambda, double a)
+/* The trainer's state: the network in the transposed, padded layout. */
+typedef struct {
+    size_t ni, nh, nhp;
+    double lambda;
+    double *restrict WT, *restrict b1, *restrict w2;
+    double b2;
+} net_t;
+
+/* pc_nn layout -> trainer layout (padding lanes zero). */
+static void to_internal(net_t *t, const double *w)
 {
-    return 2.0 / (1.0 + exp(-lambda * a)) - 1.0;
+    const size_t ni = t->ni, nh = t->nh, nhp = t->nhp;
+    for (size_t i = 0; i < ni; i++) {
+        double *dst = t->WT + i * nhp;
+        for (size_t j = 0; j < nh; j++) dst[j] = w[j * ni + i];
+        for (size_t j = nh; j < nhp; j++) dst[j] = 0.0;
+    }
+    for (size_t j = 0; j < nhp; j++) {
+        t->b1[j] = j < nh ? w[nh * ni + j] : 0.0;
+        t->w2[j] = j < nh ? w[nh * ni + nh + j] : 0.0;
+    }
+    t->b2 = w[nh * ni + 2 * nh];
 }
 
-/* Hidden outputs hid[] and output of row x: the same four-accumulator dot
- * product and summation order as pc_nn_forward, hence identical numbers. */
-static double forward(size_t ni, size_t nh, double lambda, const double *restrict w,
-                      const double *restrict x, double *restrict hid)
+/* Trainer layout -> pc_nn layout. */
+static void to_external(const net_t *t, double *w)
 {
-    const double *b1 = w + nh * ni, *w2 = b1 + nh;
+    const size_t ni = t->ni, nh = t->nh, nhp = t->nhp;
+    for (size_t j = 0; j < nh; j++)
+        for (size_t i = 0; i < ni; i++) w[j * ni + i] = t->WT[i * nhp + j];
     for (size_t j = 0; j < nh; j++) {
-        const double *row = w + j * ni;
-        double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-        size_t i = 0;
-        for (; i + 4 <= ni; i += 4) {
-            s0 += row[i] * x[i];
-            s1 += row[i + 1] * x[i + 1];
-            s2 += row[i + 2] * x[i + 2];
-            s3 += row[i + 3] * x[i + 3];
-        }
-        for (; i < ni; i++) s0 += row[i] * x[i];
-        hid[j] = act(lambda, ((s0 + s1) + (s2 + s3)) + b1[j]);
+        w[nh * ni + j] = t->b1[j];
+        w[nh * ni + nh + j] = t->w2[j];
     }
-    double y = w2[nh];
-    for (size_t j = 0; j < nh; j++) y += w2[j] * hid[j];
+    w[nh * ni + 2 * nh] = t->b2;
+}
+
+/* hid[j] = f(pre[j]) for all nhp lanes: a plain loop over pc_act_eval, which
+ * has no call and no branch, so gcc vectorises it. */
+HOT void act_all(size_t nhp, double lambda, const double *restrict pre,
+                           double *restrict hid)
+{
+    for (size_t j = 0; j < nhp; j++) hid[j] = pc_act_eval(lambda, pre[j]);
+}
+
+/* Output b2 + sum_j w2[j] hid[j] in node order (as pc_nn_forward). */
+HOT double output(const net_t *t, const double *restrict hid)
+{
+    double y = t->b2;
+    for (size_t j = 0; j < t->nh; j++) y += t->w2[j] * hid[j];
     return y;
 }
 
-/* One sample of eqs. (9)-(12) for row x with target d, given its forward pass
- * (output y, hidden outputs in hid).  If xn is not NULL the forward pass of the
- * next row xn through the *updated* weights is fused into the same sweep over
- * the weights (each weight is loaded and stored once per sample): hid then holds
- * its hidden outputs and the return value is its output, with the arithmetic of
- * forward() above, so fusing changes no digit. */
-static inline double update(size_t ni, size_t nh, double lambda, double *restrict w,
-                            const double *restrict x, double d, double y,
-                            double *restrict hid, const double *restrict xn,
-                            double c_data, double decay)
+/* VW doubles, the lanes of one block of hidden nodes (GNU C vector extension:
+ * element-wise IEEE operations, one AVX2 register or two SSE2 registers).
+ * Declared with the alignment of a double, so a load or store may sit anywhere
+ * (WT rows are 32-byte aligned anyway: WT is 64-byte aligned, nhp a multiple of
+ * VW); may_alias, because it reads and writes double arrays. */
+typedef double vec __attribute__((vector_size(VW * sizeof(double)), aligned(sizeof(double)),
+                                  may_alias));
+
+/* The VW-vector at p, and p's VW-vector receiving v. */
+#define VLOAD(p) (*(const vec *)(const void *)(p))
+#define VSTORE(p, v) (*(vec *)(void *)(p) = (v))
+/* Scalar broadcast to all lanes (exact: no arithmetic). */
+#define VDUP(s) ((vec){(s), (s), (s), (s)})
+
+/* Net inputs of the hidden nodes for two rows xa, xb at once (the two rows'
+ * sums are independent, which hides the add latency); the arithmetic per row
+ * is that of pc_nn_forward's four-partial-sum dot product (see the top). */
+HOT void net_input2(const net_t *t, const double *restrict xa, const double *restrict xb,
+                    double *restrict pa, double *restrict pb)
 {
-    double *restrict b1 = w + nh * ni, *restrict w2 = b1 + nh;
-    const double half_l = 0.5 * lambda;
-    const double c = c_data * (d - y); /* eta (1-gamma) (d - y) */
-    for (size_t j = 0; j < nh; j++) {
-        const double h = hid[j];
-        const double g = c * half_l * w2[j] * (1.0 - h * h); /* uses the old w_jk */
-        double *restrict row = w + j * ni;
-        b1[j] += g;
-        w2[j] = decay * w2[j] + c * h;
-        if (!xn) {
-            for (size_t i = 0; i < ni; i++) row[i] = decay * row[i] + g * x[i];
-            continue;
-        }
-        double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    const size_t ni = t->ni, nhp = t->nhp;
+    for (size_t jb = 0; jb < nhp; jb += VW) {
+        const double *col = t->WT + jb;
+        vec a0 = VDUP(0.0), a1 = a0, a2 = a0, a3 = a0, c0 = a0, c1 = a0, c2 = a0, c3 = a0;
         size_t i = 0;
         for (; i + 4 <= ni; i += 4) {
-            const double r0 = decay * row[i] + g * x[i];
-            const double r1 = decay * row[i + 1] + g * x[i + 1];
-            const double r2 = decay * row[i + 2] + g * x[i + 2];
-            const double r3 = decay * row[i + 3] + g * x[i + 3];
-            row[i] = r0;
-            row[i + 1] = r1;
-            row[i + 2] = r2;
-            row[i + 3] = r3;
-            s0 += r0 * xn[i];
-            s1 += r1 * xn[i + 1];
-            s2 += r2 * xn[i + 2];
-            s3 += r3 * xn[i + 3];
+            const double *r = col + i * nhp;
+            const vec w0 = VLOAD(r), w1 = VLOAD(r + nhp), w2 = VLOAD(r + 2 * nhp),
+                      w3 = VLOAD(r + 3 * nhp);
+            a0 += w0 * VDUP(xa[i]);
+            a1 += w1 * VDUP(xa[i + 1]);
+            a2 += w2 * VDUP(xa[i + 2]);
+            a3 += w3 * VDUP(xa[i + 3]);
+            c0 += w0 * VDUP(xb[i]);
+            c1 += w1 * VDUP(xb[i + 1]);
+            c2 += w2 * VDUP(xb[i + 2]);
+            c3 += w3 * VDUP(xb[i + 3]);
         }
         for (; i < ni; i++) {
-            row[i] = decay * row[i] + g * x[i];
-            s0 += row[i] * xn[i];
+            const vec w0 = VLOAD(col + i * nhp);
+            a0 += w0 * VDUP(xa[i]);
+            c0 += w0 * VDUP(xb[i]);
         }
-        hid[j] = act(lambda, ((s0 + s1) + (s2 + s3)) + b1[j]);
+        const vec b = VLOAD(t->b1 + jb);
+        VSTORE(pa + jb, ((a0 + a1) + (a2 + a3)) + b);
+        VSTORE(pb + jb, ((c0 + c1) + (c2 + c3)) + b);
     }
-    w2[nh] += c;
-    if (!xn) return 0.0;
-    double yn = w2[nh];
-    for (size_t j = 0; j < nh; j++) yn += w2[j] * hid[j];
-    return yn;
 }
 
-/* The training loop is compiled twice, for AVX2 and for baseline x86-64, and
- * the variant is picked when the library loads (the Makefile builds this file
- * at -O3, whose vectoriser handles the loops below).  Neither variant contracts
- * to FMA (-ffp-contract=off) or reassociates: the vector code performs the same
- * roundings in the same order as the scalar code, so the choice changes the
- * speed, never a digit (tests/test_nn.c pins the trained weights). */
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__gnu_linux__)
-__attribute__((target_clones("avx2", "default")))
-#endif
-int pc_sgdreg_train(const pc_nn *net, double *w, const double *X, const double *d,
-                    size_t n, const pc_sgdreg_param *p, pc_rng *rng,
-                    pc_sgdreg_workspace *ws, double *rmse_epoch)
+/* Net inputs for one row x (the same arithmetic as net_input2). */
+HOT void net_input1(const net_t *t, const double *restrict x, double *restrict p)
 {
-    if (!net || !w || !X || !d || !p || !ws || n == 0) return PC_EINVAL;
-    if (!(p->gamma >= 0.0 && p->gamma <= 1.0)) return PC_EINVAL;
-    if (!isfinite(p->eta) || !(p->eta > 0.0)) return PC_EINVAL;
-    if (p->shuffle && !rng) return PC_EINVAL;
-    if (ws->n_hid_max < net->n_hid || ws->n_max < n) return PC_EINVAL;
-    const size_t ni = net->n_in, nh = net->n_hid;
-    const double lambda = net->lambda;
+    const size_t ni = t->ni, nhp = t->nhp;
+    for (size_t jb = 0; jb < nhp; jb += VW) {
+        const double *col = t->WT + jb;
+        vec a0 = VDUP(0.0), a1 = a0, a2 = a0, a3 = a0;
+        size_t i = 0;
+        for (; i + 4 <= ni; i += 4) {
+            const double *r = col + i * nhp;
+            a0 += VLOAD(r) * VDUP(x[i]);
+            a1 += VLOAD(r + nhp) * VDUP(x[i + 1]);
+            a2 += VLOAD(r + 2 * nhp) * VDUP(x[i + 2]);
+            a3 += VLOAD(r + 3 * nhp) * VDUP(x[i + 3]);
+        }
+        for (; i < ni; i++) a0 += VLOAD(col + i * nhp) * VDUP(x[i]);
+        VSTORE(p + jb, ((a0 + a1) + (a2 + a3)) + VLOAD(t->b1 + jb));
+    }
+}
+
+/* Training RMSE (eq. 14) over all n rows in time order: forward passes two rows
+ * at a time, errors summed in row order. */
+HOT double rmse_pass(const net_t *t, const double *X, const double *d, size_t n,
+                     double *restrict pre, double *restrict hid)
+{
+    const size_t ni = t->ni, nhp = t->nhp;
+    double s2 = 0.0;
+    size_t k = 0;
+    for (; k + 2 <= n; k += 2) {
+        net_input2(t, X + k * ni, X + (k + 1) * ni, pre, pre + nhp);
+        act_all(2 * nhp, t->lambda, pre, hid);
+        const double e0 = d[k] - output(t, hid), e1 = d[k + 1] - output(t, hid + nhp);
+        s2 += e0 * e0;
+        s2 += e1 * e1;
+    }
+    if (k < n) {
+        net_input1(t, X + k * ni, pre);
+        act_all(nhp, t->lambda, pre, hid);
+        const double e = d[k] - output(t, hid);
+        s2 += e * e;
+    }
+    return sqrt(s2 / (double)n);
+}
+
+/* One sample of eqs. (9)-(12) for row x with target d, given its forward pass
+ * (output y, hidden outputs hid).  Block by block of VW hidden nodes:
+ * g_j = eta (1-gamma) e (lambda/2) w2[j] (1 - h_j^2) with the old w2 (both deltas
+ * use the weights from before the update), b1 += g, w2 <- decay w2 + c h, and
+ * W1 <- decay W1 + g x over all inputs; b2 += c.  If xn is not NULL the next
+ * row's net inputs through the *updated* weights are accumulated in the same
+ * sweep (into pre), hid receives the next row's hidden outputs and the return
+ * value is its output: the arithmetic of net_input1, act_all and output.  The
+ * activations of all blocks run together after the sweep (independent vectors,
+ * so their latency overlaps; one block's at a time measured 25 % slower). */
+HOT double update(net_t *t, const double *restrict x, double d, double y,
+                  double *restrict hid, double *restrict pre, const double *restrict xn,
+                  double c_data, double decay)
+{
+    const size_t ni = t->ni, nhp = t->nhp;
+    double *restrict WT = t->WT, *restrict b1 = t->b1, *restrict w2 = t->w2;
+    const double c = c_data * (d - y); /* eta (1-gamma) (d - y) */
+    const double c_half_l = c * (0.5 * t->lambda);
+    const vec dv = VDUP(decay), cv = VDUP(c), chv = VDUP(c_half_l), one = VDUP(1.0);
+    t->b2 += c;
+    for (size_t jb = 0; jb < nhp; jb += VW) {
+        const vec h = VLOAD(hid + jb), w2o = VLOAD(w2 + jb);
+        const vec gb = chv * w2o * (one - h * h); /* uses the old w_jk */
+        VSTORE(b1 + jb, VLOAD(b1 + jb) + gb);
+        VSTORE(w2 + jb, dv * w2o + cv * h);
+        double *col = WT + jb;
+        if (!xn) {
+            for (size_t i = 0; i < ni; i++)
+                VSTORE(col + i * nhp, dv * VLOAD(col + i * nhp) + gb * VDUP(x[i]));
+            continue;
+        }
+        vec a0 = VDUP(0.0), a1 = a0, a2 = a0, a3 = a0;
+        size_t i = 0;
+        for (; i + 4 <= ni; i += 4) {
+            double *r = col + i * nhp;
+            const vec v0 = dv * VLOAD(r) + gb * VDUP(x[i]);
+            const vec v1 = dv * VLOAD(r + nhp) + gb * VDUP(x[i + 1]);
+            const vec v2 = dv * VLOAD(r + 2 * nhp) + gb * VDUP(x[i + 2]);
+            const vec v3 = dv * VLOAD(r + 3 * nhp) + gb * VDUP(x[i + 3]);
+            VSTORE(r, v0);
+            VSTORE(r + nhp, v1);
+            VSTORE(r + 2 * nhp, v2);
+            VSTORE(r + 3 * nhp, v3);
+            a0 += v0 * VDUP(xn[i]);
+            a1 += v1 * VDUP(xn[i + 1]);
+            a2 += v2 * VDUP(xn[i + 2]);
+            a3 += v3 * VDUP(xn[i + 3]);
+        }
+        for (; i < ni; i++) {
+            const vec v0 = dv * VLOAD(col + i * nhp) + gb * VDUP(x[i]);
+            VSTORE(col + i * nhp, v0);
+            a0 += v0 * VDUP(xn[i]);
+        }
+        VSTORE(pre + jb, ((a0 + a1) + (a2 + a3)) + VLOAD(b1 + jb));
+    }
+    if (!xn) return 0.0;
+    act_all(nhp, t->lambda, pre, hid);
+    return output(t, hid);
+}
+
+/* The whole training, eqs. (9)-(12) over the epochs; inlined into each variant
+ * below so that each is compiled for its own instruction set. */
+HOT int
+train_body(const pc_nn *net, double *w, const double *X, const double *d, size_t n,
+           const pc_sgdreg_param *p, pc_rng *rng, pc_sgdreg_workspace *ws,
+           double *rmse_epoch)
+{
+    net_t t = {net->n_in, net->n_hid, pad_hid(net->n_hid), net->lambda,
+               ws->WT, ws->b1, ws->w2, 0.0};
+    const size_t ni = t.ni;
     const double n_w = (double)pc_nn_nweight(net);
     const double decay = 1.0 - p->eta * 2.0 * p->gamma / n_w;
     const double c_data = p->eta * (1.0 - p->gamma);
     size_t *order = ws->order;
+    int rc = PC_OK;
+    to_internal(&t, w);
     for (size_t k = 0; k < n; k++) order[k] = k;
     for (size_t ep = 0; ep < p->epochs; ep++) {
         if (p->shuffle) { /* Fisher-Yates from the caller's stream */
@@ -165,24 +354,87 @@ int pc_sgdreg_train(const pc_nn *net, double *w, const double *X, const double *
                 order[m] = tmp;
             }
         }
-        double y = forward(ni, nh, lambda, w, X + order[0] * ni, ws->hid);
+        net_input1(&t, X + order[0] * ni, ws->pre);
+        act_all(t.nhp, t.lambda, ws->pre, ws->hid);
+        double y = output(&t, ws->hid);
         for (size_t k = 0; k < n; k++) {
             const size_t s = order[k];
             const double *xn = k + 1 < n ? X + order[k + 1] * ni : NULL;
-            y = update(ni, nh, lambda, w, X + s * ni, d[s], y, ws->hid, xn, c_data, decay);
+            y = update(&t, X + s * ni, d[s], y, ws->hid, ws->pre, xn, c_data, decay);
         }
         if (rmse_epoch) {
-            double s2 = 0.0;
-            for (size_t k = 0; k < n; k++) {
-                double e = d[k] - pc_nn_forward(net, w, X + k * ni, NULL);
-                s2 += e * e;
+            rmse_epoch[ep] = rmse_pass(&t, X, d, n, ws->pre, ws->hid);
+            if (!isfinite(rmse_epoch[ep])) {
+                rc = PC_ENUMERIC;
+                break;
             }
-            rmse_epoch[ep] = sqrt(s2 / (double)n);
-            if (!isfinite(rmse_epoch[ep])) return PC_ENUMERIC;
         }
     }
+    to_external(&t, w);
+    if (rc) return rc;
     const size_t P = pc_nn_nparam(net);
     for (size_t q = 0; q < P; q++)
         if (!isfinite(w[q])) return PC_ENUMERIC;
     return PC_OK;
+}
+
+static int train_baseline(const pc_nn *net, double *w, const double *X, const double *d,
+                          size_t n, const pc_sgdreg_param *p, pc_rng *rng,
+                          pc_sgdreg_workspace *ws, double *rmse_epoch)
+{
+    return train_body(net, w, X, d, n, p, rng, ws, rmse_epoch);
+}
+
+#if PC_SGDREG_HAVE_AVX2_VARIANT
+__attribute__((target("avx2"))) static int
+train_avx2(const pc_nn *net, double *w, const double *X, const double *d, size_t n,
+           const pc_sgdreg_param *p, pc_rng *rng, pc_sgdreg_workspace *ws,
+           double *rmse_epoch)
+{
+    return train_body(net, w, X, d, n, p, rng, ws, rmse_epoch);
+}
+#endif
+
+int pc_sgdreg_variant_available(int variant)
+{
+    switch (variant) {
+    case PC_SGDREG_AUTO:
+    case PC_SGDREG_BASELINE:
+        return 1;
+    case PC_SGDREG_AVX2:
+#if PC_SGDREG_HAVE_AVX2_VARIANT
+        __builtin_cpu_init();
+        return __builtin_cpu_supports("avx2") ? 1 : 0;
+#else
+        return 0;
+#endif
+    default:
+        return 0;
+    }
+}
+
+int pc_sgdreg_train_variant(int variant, const pc_nn *net, double *w, const double *X,
+                            const double *d, size_t n, const pc_sgdreg_param *p,
+                            pc_rng *rng, pc_sgdreg_workspace *ws, double *rmse_epoch)
+{
+    if (!pc_sgdreg_variant_available(variant)) return PC_EINVAL;
+    if (!net || !w || !X || !d || !p || !ws || n == 0) return PC_EINVAL;
+    if (!(p->gamma >= 0.0 && p->gamma <= 1.0)) return PC_EINVAL;
+    if (!isfinite(p->eta) || !(p->eta > 0.0)) return PC_EINVAL;
+    if (p->shuffle && !rng) return PC_EINVAL;
+    if (ws->n_in_max < net->n_in || ws->nhp_max < pad_hid(net->n_hid) || ws->n_max < n)
+        return PC_EINVAL;
+#if PC_SGDREG_HAVE_AVX2_VARIANT
+    if (variant == PC_SGDREG_AVX2 ||
+        (variant == PC_SGDREG_AUTO && pc_sgdreg_variant_available(PC_SGDREG_AVX2)))
+        return train_avx2(net, w, X, d, n, p, rng, ws, rmse_epoch);
+#endif
+    return train_baseline(net, w, X, d, n, p, rng, ws, rmse_epoch);
+}
+
+int pc_sgdreg_train(const pc_nn *net, double *w, const double *X, const double *d,
+                    size_t n, const pc_sgdreg_param *p, pc_rng *rng,
+                    pc_sgdreg_workspace *ws, double *rmse_epoch)
+{
+    return pc_sgdreg_train_variant(PC_SGDREG_AUTO, net, w, X, d, n, p, rng, ws, rmse_epoch);
 }

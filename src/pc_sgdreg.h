@@ -29,24 +29,51 @@ typedef struct {
  * the training block. */
 void pc_sgdreg_param_default(pc_sgdreg_param *p);
 
-/* Scratch for training: hidden outputs and the sample order. */
+/* Scratch for training: the network in the trainer's own layout (input weights
+ * transposed, hidden dimension padded to a multiple of 4; see pc_sgdreg.c),
+ * hidden outputs, gradient factors and the sample order. */
 typedef struct pc_sgdreg_workspace pc_sgdreg_workspace;
 
-/* Workspace for networks of up to n_hid hidden nodes and up to n rows;
- * NULL if out of memory or a size is 0. */
-pc_sgdreg_workspace *pc_sgdreg_workspace_alloc(size_t n_hid, size_t n);
+/* Workspace for networks of up to n_in inputs and up to n_hid hidden nodes (a
+ * network of n_hid' <= n_hid rounded up to the same multiple of 4 fits too) and
+ * up to n rows; NULL if out of memory or a size is 0. */
+pc_sgdreg_workspace *pc_sgdreg_workspace_alloc(size_t n_in, size_t n_hid, size_t n);
 
 /* Release a workspace; NULL is a no-op. */
 void pc_sgdreg_workspace_free(pc_sgdreg_workspace *ws);
 
 /* Train w (pc_nn layout, updated in place) on rows X (n x n_in) with targets d.
  * If rmse_epoch is not NULL, rmse_epoch[e] (e < epochs) receives the training
- * RMSE (eq. 14, one-step-ahead over all n rows) after epoch e.  rng is needed
- * only when p->shuffle is set.  PC_EINVAL on NULL pointers, n = 0, gamma outside
- * [0,1], eta <= 0 or non-finite, a workspace too small, or shuffle without rng;
- * PC_ENUMERIC if the weights become non-finite (the epoch's RMSE shows it). */
+ * RMSE (eq. 14, one-step-ahead over all n rows in time order) after epoch e; its
+ * forward passes are bit for bit those of pc_nn_forward on the same weights.
+ * rng is needed only when p->shuffle is set (n-1 draws per epoch, Fisher-Yates
+ * from the last position down).  PC_EINVAL on NULL pointers, n = 0, gamma
+ * outside [0,1], eta <= 0 or non-finite, a workspace too small, or shuffle
+ * without rng; PC_ENUMERIC if the weights become non-finite (the epoch's RMSE
+ * shows it; training stops there and w holds the weights reached).  The result
+ * is deterministic: the same inputs give the same bits, whichever code variant
+ * runs (below). */
 int pc_sgdreg_train(const pc_nn *net, double *w, const double *X, const double *d,
                     size_t n, const pc_sgdreg_param *p, pc_rng *rng,
                     pc_sgdreg_workspace *ws, double *rmse_epoch);
+
+/* Code variants of the training loop.  They differ in speed only: both perform
+ * the same IEEE operations in the same order and return bit-identical weights
+ * and RMSE records.  AUTO (what pc_sgdreg_train uses) picks AVX2 when the CPU
+ * has it; forcing a variant is for tests and benchmarks. */
+enum {
+    PC_SGDREG_AUTO = 0,     /* AVX2 if available, else baseline */
+    PC_SGDREG_BASELINE = 1, /* baseline x86-64 (SSE2) or the plain C build elsewhere */
+    PC_SGDREG_AVX2 = 2      /* AVX2 (x86-64 with gcc or clang on Linux only) */
+};
+
+/* 1 if `variant` can run on this machine, 0 if not or if it is unknown. */
+int pc_sgdreg_variant_available(int variant);
+
+/* pc_sgdreg_train with the code variant chosen by the caller; PC_EINVAL also
+ * when the variant is unknown or not available here. */
+int pc_sgdreg_train_variant(int variant, const pc_nn *net, double *w, const double *X,
+                            const double *d, size_t n, const pc_sgdreg_param *p,
+                            pc_rng *rng, pc_sgdreg_workspace *ws, double *rmse_epoch);
 
 #endif

@@ -2,6 +2,7 @@
  * agreement of every gradient and Jacobian, one hand-computed update of eqs.
  * (9)-(12), Levenberg-Marquardt recovery and mu schedule, NARX free-run against the
  * recursion written out, metrics on known answers, determinism, error paths. */
+#include "pc_act.h"
 #include "pc_err.h"
 #include "pc_lm.h"
 #include "pc_metrics.h"
@@ -12,6 +13,7 @@
 #include "pc_tdl.h"
 #include "pc_test.h"
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -154,7 +156,7 @@ static void test_sgd_hand(void)
     pc_nn_init(&net, 2, 2, lam);
     pc_test_ok(pc_nn_nweight(&net) == 6, "sgd_Nw_counts_weights_only");
     pc_sgdreg_param p = {gamma, eta, 1, 0};
-    pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(2, 1);
+    pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(2, 2, 1);
     int rc = pc_sgdreg_train(&net, w, X, D, 1, &p, NULL, ws, rm);
     pc_test_ok(rc == PC_OK, "sgd_hand_rc");
     static const char *names[9] = {"w11", "w12", "w21", "w22", "b1", "b2", "w1out",
@@ -175,35 +177,41 @@ static void test_sgd_hand(void)
 }
 
 /* ---- several samples and epochs against eqs. (9)-(12) written as plain loops
- * (the library fuses the next sample's forward pass into the update sweep) ---- */
-static void test_sgd_reference(void)
+ * (the library fuses the next sample's forward pass into the update sweep and
+ * works on its own transposed, padded copy of the weights) ---- */
+/* The plain loops use libm's tanh and sum the net input in one sequential sum;
+ * the library uses pc_act_eval and four partial sums: a few ulps per operation,
+ * amplified a little over the samples, far inside 1e-13 for these sizes. */
+#define SGD_REF_TOL 1e-13
+static double sgd_reference_err(size_t NI, size_t NH, size_t N, size_t EP, uint64_t seed)
 {
-    enum { NI = 3, NH = 2, N = 5, EP = 3 };
     pc_nn net;
     pc_nn_init(&net, NI, NH, 2.0);
-    double w[16], v[16], X[N * NI], d[N];
+    const size_t P = pc_nn_nparam(&net);
+    double *w = malloc(P * sizeof *w), *v = malloc(P * sizeof *v), *old = malloc(P * sizeof *old);
+    double *X = malloc(N * NI * sizeof *X), *d = malloc(N * sizeof *d), *h = malloc(NH * sizeof *h);
     pc_rng rng;
-    pc_rng_seed(&rng, 6021);
+    pc_rng_seed(&rng, seed);
     pc_nn_init_uniform(&net, w, 0.9, &rng);
-    memcpy(v, w, sizeof w);
-    for (int k = 0; k < N * NI; k++) X[k] = pc_rng_uniform(&rng);
-    for (int k = 0; k < N; k++) d[k] = pc_rng_uniform(&rng);
-    const double gamma = 0.2, eta = 0.3, Nw = NH * NI + NH;
-    for (int ep = 0; ep < EP; ep++)
-        for (int k = 0; k < N; k++) {
+    memcpy(v, w, P * sizeof *w);
+    for (size_t k = 0; k < N * NI; k++) X[k] = pc_rng_uniform(&rng);
+    for (size_t k = 0; k < N; k++) d[k] = pc_rng_uniform(&rng);
+    const double gamma = 0.2, eta = 0.3, Nw = (double)(NH * NI + NH);
+    for (size_t ep = 0; ep < EP; ep++)
+        for (size_t k = 0; k < N; k++) {
             const double *x = X + k * NI;
-            double h[NH], y = v[NH * NI + 2 * NH];
-            for (int j = 0; j < NH; j++) {
+            double y = v[NH * NI + 2 * NH];
+            for (size_t j = 0; j < NH; j++) {
                 double a = v[NH * NI + j];
-                for (int i = 0; i < NI; i++) a += v[j * NI + i] * x[i];
+                for (size_t i = 0; i < NI; i++) a += v[j * NI + i] * x[i];
                 h[j] = tanh(a);
                 y += v[NH * NI + NH + j] * h[j];
             }
-            double e = d[k] - y, old[16];
-            memcpy(old, v, sizeof old);
-            for (int j = 0; j < NH; j++) {
+            double e = d[k] - y;
+            memcpy(old, v, P * sizeof *v);
+            for (size_t j = 0; j < NH; j++) {
                 double wjk = old[NH * NI + NH + j];
-                for (int i = 0; i < NI; i++)
+                for (size_t i = 0; i < NI; i++)
                     v[j * NI + i] -= eta * (-(1 - gamma) * e * wjk * (1 - h[j] * h[j]) * x[i] +
                                             2 * gamma / Nw * old[j * NI + i]);
                 v[NH * NI + j] -= eta * (-(1 - gamma) * e * wjk * (1 - h[j] * h[j]));
@@ -212,10 +220,97 @@ static void test_sgd_reference(void)
             v[NH * NI + 2 * NH] -= eta * (-(1 - gamma) * e);
         }
     pc_sgdreg_param p = {gamma, eta, EP, 0};
-    pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(NH, N);
-    pc_sgdreg_train(&net, w, X, d, N, &p, NULL, ws, NULL);
-    pc_test_abs(max_absdiff(w, v, pc_nn_nparam(&net)), 0.0, 1e-13,
+    pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(NI, NH, N);
+    int rc = pc_sgdreg_train(&net, w, X, d, N, &p, NULL, ws, NULL);
+    double err = rc == PC_OK ? max_absdiff(w, v, P) : INFINITY;
+    pc_sgdreg_workspace_free(ws);
+    free(w); free(v); free(old); free(X); free(d); free(h);
+    return err;
+}
+
+static void test_sgd_reference(void)
+{
+    pc_test_abs(sgd_reference_err(3, 2, 5, 3, 6021), 0.0, SGD_REF_TOL,
                 "sgd_5_samples_3_epochs_equal_plain_loops");
+    /* sizes that exercise the trainer's remainders: inputs not a multiple of 4
+     * (tail of the dot product), hidden nodes not a multiple of 4 (padding
+     * lanes) and exactly 4 (no padding), more than one block of hidden nodes */
+    pc_test_abs(sgd_reference_err(7, 5, 9, 4, 7411), 0.0, SGD_REF_TOL,
+                "sgd_7in_5hid_equal_plain_loops");
+    pc_test_abs(sgd_reference_err(9, 4, 6, 3, 7412), 0.0, SGD_REF_TOL,
+                "sgd_9in_4hid_equal_plain_loops");
+    pc_test_abs(sgd_reference_err(13, 9, 8, 2, 7413), 0.0, SGD_REF_TOL,
+                "sgd_13in_9hid_equal_plain_loops");
+}
+
+/* ---- the trainer's forward passes are pc_nn_forward's, bit for bit; the two
+ * code variants (AVX2, baseline) give the same bits ---- */
+static void test_sgd_bits(void)
+{
+    enum { NI = 23, NH = 17, N = 101, EP = 6 };
+    pc_nn net;
+    pc_nn_init(&net, NI, NH, 2.0);
+    const size_t P = pc_nn_nparam(&net);
+    double w0[NH * NI + 2 * NH + 1], wa[sizeof w0 / sizeof *w0], wb[sizeof w0 / sizeof *w0];
+    double X[N * NI], d[N], rma[EP], rmb[EP];
+    pc_rng rng, ra, rb;
+    pc_rng_seed(&rng, 90210);
+    pc_nn_init_nw(&net, w0, 0.0, 1.0, &rng);
+    for (size_t k = 0; k < N * NI; k++) X[k] = pc_rng_uniform(&rng);
+    for (size_t k = 0; k < N; k++) d[k] = 0.2 + 0.6 * X[k * NI] * X[k * NI + 5] + 0.01 * pc_rng_gauss(&rng);
+    pc_sgdreg_param p = {0.1, 0.02, EP, 1};
+    pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(NI, NH, N);
+    /* the per-epoch RMSE equals the RMSE pc_nn_forward gives on the weights */
+    memcpy(wa, w0, sizeof w0);
+    pc_rng_seed(&ra, 5);
+    pc_sgdreg_train(&net, wa, X, d, N, &p, &ra, ws, rma);
+    double s2 = 0.0;
+    for (size_t k = 0; k < N; k++) {
+        double e = d[k] - pc_nn_forward(&net, wa, X + k * NI, NULL);
+        s2 += e * e;
+    }
+    double rm_fwd = sqrt(s2 / (double)N);
+    pc_test_ok(rm_fwd == rma[EP - 1], "sgd_rmse_record_is_pc_nn_forward_bitwise got=%.17g want=%.17g",
+               rma[EP - 1], rm_fwd);
+    /* AVX2 against baseline, shuffled, with the RMSE record */
+    if (pc_sgdreg_variant_available(PC_SGDREG_AVX2)) {
+        memcpy(wa, w0, sizeof w0);
+        memcpy(wb, w0, sizeof w0);
+        pc_rng_seed(&ra, 6);
+        pc_rng_seed(&rb, 6);
+        int rc = pc_sgdreg_train_variant(PC_SGDREG_AVX2, &net, wa, X, d, N, &p, &ra, ws, rma);
+        rc |= pc_sgdreg_train_variant(PC_SGDREG_BASELINE, &net, wb, X, d, N, &p, &rb, ws, rmb);
+        size_t ndiff = 0;
+        for (size_t q = 0; q < P; q++) ndiff += memcmp(wa + q, wb + q, sizeof *wa) != 0;
+        pc_test_ok(rc == PC_OK && ndiff == 0 && memcmp(rma, rmb, sizeof rma) == 0,
+                   "sgd_avx2_and_baseline_bit_identical differing_weights=%zu of %zu", ndiff, P);
+        /* and the rng consumed the same draws */
+        pc_test_ok(pc_rng_uniform(&ra) == pc_rng_uniform(&rb), "sgd_variants_same_draws");
+    } else {
+        pc_test_ok(1, "sgd_avx2_and_baseline_bit_identical skipped=no_avx2_on_this_cpu");
+    }
+    /* the shuffle draws n-1 uniforms an epoch from the caller's stream, Fisher-Yates
+     * from the last position down: the stream after training is the stream after
+     * EP*(N-1) draws */
+    pc_rng_seed(&ra, 7);
+    pc_rng_seed(&rb, 7);
+    memcpy(wa, w0, sizeof w0);
+    pc_sgdreg_train(&net, wa, X, d, N, &p, &ra, ws, NULL);
+    for (size_t q = 0; q < (size_t)EP * (N - 1); q++) pc_rng_uniform(&rb);
+    pc_test_ok(pc_rng_uniform(&ra) == pc_rng_uniform(&rb), "sgd_shuffle_draws_n_minus_1_per_epoch");
+    /* error paths of the variant interface */
+    pc_test_ok(pc_sgdreg_variant_available(99) == 0 && pc_sgdreg_variant_available(PC_SGDREG_BASELINE) == 1,
+               "sgd_variant_available_unknown_and_baseline");
+    pc_test_ok(pc_sgdreg_train_variant(99, &net, wa, X, d, N, &p, &ra, ws, NULL) == PC_EINVAL,
+               "sgd_err_unknown_variant");
+    pc_sgdreg_workspace *small = pc_sgdreg_workspace_alloc(NI - 1, NH, N);
+    pc_test_ok(pc_sgdreg_train(&net, wa, X, d, N, &p, &ra, small, NULL) == PC_EINVAL,
+               "sgd_err_workspace_too_few_inputs");
+    pc_sgdreg_workspace_free(small);
+    small = pc_sgdreg_workspace_alloc(NI, 16, N); /* 16 pads to 16, 17 needs 20 */
+    pc_test_ok(pc_sgdreg_train(&net, wa, X, d, N, &p, &ra, small, NULL) == PC_EINVAL,
+               "sgd_err_workspace_too_few_hidden");
+    pc_sgdreg_workspace_free(small);
     pc_sgdreg_workspace_free(ws);
 }
 
@@ -233,7 +328,7 @@ static void test_sgd_misc(void)
         d[k] = 0.3 + 0.5 * sin(2.1 * X[k * 3]) - 0.4 * X[k * 3 + 1] * X[k * 3 + 2];
     }
     pc_sgdreg_param p = {0.01, 0.05, 100, 1};
-    pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(5, N);
+    pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(3, 5, N);
     pc_rng r1, r2;
     pc_rng_seed(&r1, 7);
     pc_nn_init_nw(&net, w, 0.0, 1.0, &r1);
@@ -264,7 +359,7 @@ static void test_sgd_misc(void)
     p.eta = 1e300; /* diverges */
     p.shuffle = 0;
     pc_test_ok(pc_sgdreg_train(&net, w, X, d, N, &p, NULL, ws, rm) == PC_ENUMERIC, "sgd_err_divergence_enumeric");
-    pc_test_ok(pc_sgdreg_workspace_alloc(0, 5) == NULL, "sgd_err_workspace_zero_size");
+    pc_test_ok(pc_sgdreg_workspace_alloc(3, 0, 5) == NULL, "sgd_err_workspace_zero_size");
     pc_sgdreg_workspace_free(NULL);
     pc_sgdreg_workspace_free(ws);
 }
@@ -305,6 +400,116 @@ static void test_init(void)
     /* eq. (5) at lambda = 2 is tanh; the expression rounds differently by ~ulps */
     pc_test_abs(pc_nn_act(2.0, xa), tanh(xa), 4e-16, "act_lambda2_is_tanh");
     pc_test_abs(pc_nn_act(1.3, xa), tanh(0.5 * 1.3 * xa), 4e-16, "act_matches_tanh_half_lambda");
+}
+
+/* ---- the activation of pc_act.h: accuracy, special values, bit agreement ---- */
+/* Tolerances in ulps of the exact value (long-double expm1l/tanhl: 64-bit
+ * significands, so their own error is ~1/2000 ulp of a double): the analysis of
+ * pc_act.h gives expm1 within 1.5 ulp (polynomial, reduction and the final sum)
+ * and f = -e/(2+e) within ~3 ulp (e's error counts twice as f -> 1, plus the
+ * roundings of 2+e and the quotient). */
+#define ACT_EXPM1_ULP 2.0
+#define ACT_F_ULP 3.0
+/* Against libm (itself within 1 ulp): the two errors add. */
+#define ACT_EXPM1_LIBM_ULP (ACT_EXPM1_ULP + 1.0)
+#define ACT_F_LIBM_ULP (ACT_F_ULP + 1.0)
+
+/* The ulp of the double nearest to ref (2^-1074 for subnormals and zero). */
+static long double ulp_of(long double ref)
+{
+    int ex;
+    frexp((double)ref, &ex);
+    long double u = ldexpl(1.0L, ex - 53);
+    return ((double)ref == 0.0 || u < 0x1p-1074L) ? 0x1p-1074L : u;
+}
+
+/* Error of got in ulps of ref. */
+static double ulp_err(double got, long double ref)
+{
+    return (double)(fabsl((long double)got - ref) / ulp_of(ref));
+}
+
+/* Worst errors over dense grids: expm1 on t in [-80, 709.7] (where it does not
+ * overflow) plus +-1.2345*2^k down to the subnormals; f on |x| <= 40 and the
+ * same powers of two. */
+static void test_act(void)
+{
+    double worst = 0.0, worst_t = 0.0, worst_lib = 0.0;
+    for (long k = -2000000; k <= 1774250; k++) {
+        const double t = (double)k * 4e-5 + 1.1e-6 * (double)(k % 7);
+        const long double ref = expm1l((long double)t);
+        if (!isfinite((double)ref)) continue;
+        const double got = pc_act_expm1(t), err = ulp_err(got, ref);
+        if (err > worst) { worst = err; worst_t = t; }
+        worst_lib = fmax(worst_lib, (double)(fabsl((long double)got - expm1(t)) / ulp_of(ref)));
+    }
+    for (int e2 = -1074; e2 <= 9; e2++)
+        for (int sg = -1; sg <= 1; sg += 2) {
+            const double t = sg * ldexp(1.2345, e2);
+            const double err = ulp_err(pc_act_expm1(t), expm1l((long double)t));
+            if (err > worst) { worst = err; worst_t = t; }
+        }
+    pc_test_ok(worst <= ACT_EXPM1_ULP, "act_expm1_ulp_vs_expm1l got=%.3f at t=%.17g tol=%.1f",
+               worst, worst_t, ACT_EXPM1_ULP);
+    pc_test_ok(worst_lib <= ACT_EXPM1_LIBM_ULP, "act_expm1_ulp_vs_libm_expm1 got=%.3f tol=%.1f",
+               worst_lib, ACT_EXPM1_LIBM_ULP);
+    /* f against tanh(lambda |x| / 2) at the same rounded lambda |x|, over
+     * |x| <= 40 and the powers of two down to the subnormals */
+    static const double lams[3] = {2.0, 1.7, 1.3};
+    for (int L = 0; L < 3; L++) {
+        const double lam = lams[L];
+        double wf = 0.0, wx = 0.0, w0 = 0.0, wlib = 0.0;
+        int odd = 1;
+        for (long k = -1600000; k <= 1600000; k++) {
+            const double x = (double)k * 2.5e-5 + 3.3e-7 * (double)(k % 5);
+            const double ax = fabs(x);
+            long double ref = tanhl(0.5L * (long double)(lam * ax));
+            if (x < 0) ref = -ref;
+            const double got = pc_act_eval(lam, x), err = ulp_err(got, ref);
+            if (err > wf) { wf = err; wx = x; }
+            if (ax < 0.25 && err > w0) w0 = err;
+            double lib = tanh(0.5 * (lam * ax));
+            if (x < 0) lib = -lib;
+            wlib = fmax(wlib, (double)(fabsl((long double)got - lib) / ulp_of(ref)));
+            if (pc_act_eval(lam, -x) != -got) odd = 0;
+        }
+        for (int e2 = -1074; e2 <= 5; e2++) {
+            const double x = ldexp(1.2345, e2);
+            const double err = ulp_err(pc_act_eval(lam, x), tanhl(0.5L * (long double)(lam * x)));
+            if (err > wf) { wf = err; wx = x; }
+            if (x < 0.25 && err > w0) w0 = err;
+        }
+        pc_test_ok(wf <= ACT_F_ULP, "act_f_ulp_vs_tanhl_lambda%.1f got=%.3f at x=%.17g tol=%.1f",
+                   lam, wf, wx, ACT_F_ULP);
+        pc_test_ok(w0 <= ACT_F_ULP, "act_f_ulp_near_zero_lambda%.1f (|x|<0.25, subnormals) got=%.3f tol=%.1f",
+                   lam, w0, ACT_F_ULP);
+        pc_test_ok(wlib <= ACT_F_LIBM_ULP, "act_f_ulp_vs_libm_tanh_lambda%.1f got=%.3f tol=%.1f",
+                   lam, wlib, ACT_F_LIBM_ULP);
+        pc_test_ok(odd, "act_f_odd_bitwise_lambda%.1f", lam);
+    }
+    /* saturation: f = +-1 exactly once tanh rounds to +-1 (|lambda x|/2 > 19.1) */
+    int sat = 1;
+    for (double x = 19.07; x <= 1e6; x *= 1.01)
+        if (pc_act_eval(2.0, x) != 1.0 || pc_act_eval(2.0, -x) != -1.0) sat = 0;
+    pc_test_ok(sat, "act_f_saturates_to_one_exactly");
+    /* special values, as documented in pc_act.h */
+    pc_test_ok(pc_act_eval(2.0, INFINITY) == 1.0 && pc_act_eval(2.0, -INFINITY) == -1.0,
+               "act_f_of_inf_is_pm1");
+    pc_test_ok(isnan(pc_act_eval(2.0, NAN)) && isnan(pc_act_expm1(NAN)), "act_nan_gives_nan");
+    pc_test_ok(pc_act_eval(2.0, -0.0) == 0.0 && signbit(pc_act_eval(2.0, -0.0)) &&
+                   !signbit(pc_act_eval(2.0, 0.0)) && signbit(pc_act_expm1(-0.0)),
+               "act_signed_zeros_kept");
+    pc_test_ok(pc_act_expm1(-INFINITY) == -1.0 && pc_act_expm1(-800.0) == -1.0 &&
+                   pc_act_expm1(INFINITY) == INFINITY && pc_act_expm1(709.8) == INFINITY &&
+                   isfinite(pc_act_expm1(709.78)),
+               "act_expm1_limits");
+    const double sub = 0x1.3p-1060;
+    pc_test_ok(pc_act_expm1(sub) == sub && pc_act_expm1(-sub) == -sub, "act_expm1_subnormal_exact");
+    /* pc_nn_act is this function (the one every module uses) */
+    int same = 1;
+    for (double x = -9.7; x < 9.7; x += 0.0137)
+        if (pc_nn_act(1.7, x) != pc_act_eval(1.7, x)) same = 0;
+    pc_test_ok(same, "act_pc_nn_act_is_pc_act_eval_bitwise");
 }
 
 /* ---- LM ---- */
@@ -511,8 +716,10 @@ int main(void)
     test_narx_fd();
     test_sgd_hand();
     test_sgd_reference();
+    test_sgd_bits();
     test_sgd_misc();
     test_init();
+    test_act();
     test_lm();
     test_lm_val();
     test_freerun();
