@@ -1,5 +1,6 @@
 /* bench_nn.c -- speed of the neural-network core at the paper's sizes: NARX-R
- * training by eqs. (9)-(12) (91-17-1, 1255 samples, 500 epochs), and one
+ * training by eqs. (9)-(12) (91-17-1, 1255 samples, 500 epochs; with and without
+ * the per-epoch RMSE record, and the baseline code variant alone), and one
  * Levenberg-Marquardt epoch of the Elman (20 hidden, 1300 samples; static and
  * exact Jacobians) and BP (46-10-1, 1255 samples) baselines.
  * Prints "bench NAME VALUE UNIT" lines. */
@@ -35,10 +36,18 @@ static int bench_sgd(const double *X, const double *d, size_t n)
     t = bench_now();
     rc |= pc_sgdreg_train(&net, w, X, d, n, &p, NULL, ws, NULL);
     double wall_nr = bench_now() - t;
+    /* the baseline (SSE2) variant, for machines without AVX2: same work, same bits */
+    memcpy(w, w0, pc_nn_nparam(&net) * sizeof *w);
+    t = bench_now();
+    rc |= pc_sgdreg_train_variant(PC_SGDREG_BASELINE, &net, w, X, d, n, &p, NULL, ws, NULL);
+    double wall_base = bench_now() - t;
     if (rc) return 1;
     printf("bench narx_sgd_train_wall %.4f s\n", wall);
     printf("bench narx_sgd_train_wall_no_rmse_record %.4f s\n", wall_nr);
     printf("bench narx_sgd_ns_per_update %.1f ns\n", 1e9 * wall_nr / ((double)n * (double)p.epochs));
+    printf("bench narx_sgd_rmse_record_share %.2f 1\n", (wall - wall_nr) / wall);
+    printf("bench narx_sgd_ns_per_update_baseline_variant %.1f ns\n",
+           1e9 * wall_base / ((double)n * (double)p.epochs));
     printf("bench narx_sgd_final_train_rmse %.5f 1\n", rm[p.epochs - 1]);
     free(w); free(w0); free(rm);
     pc_sgdreg_workspace_free(ws);

@@ -25,12 +25,22 @@
  * change.  Nothing is contracted to FMA (-ffp-contract=off) or reassociated, so
  * the vectorised code performs, lane by lane, the roundings of the scalar code.
  *
+ * Vectors.  The sweeps are written with GNU C vector types of VW doubles
+ * (element-wise IEEE operations); the activation is a plain loop over
+ * pc_act_eval for all padded nodes, which -O3 (the Makefile's flag for this
+ * file) vectorises in the AVX2 variant and leaves scalar in the baseline one
+ * (SSE2 cannot turn a double comparison into the 64-bit mask pc_act.h uses).
+ * The per-epoch RMSE pass takes two blocks of nodes per sweep over the inputs
+ * and RMSE_ROWS rows per batch; it is still about a third of the training time
+ * (forward passes cost a third of an update, and this one is bound by loads).
+ *
  * Variants.  The training loop is compiled twice in this file, for AVX2 and for
  * baseline x86-64 (SSE2), from one body (train_body, always inlined into two
  * wrappers with different target attributes), and pc_sgdreg_train picks the
- * AVX2 one when the CPU has it.  The Makefile builds this file at -O3, whose
- * vectoriser handles the loops.  Both variants give bit-identical weights and
- * RMSE records (tests/test_nn.c runs both and compares bit for bit). */
+ * AVX2 one when the CPU has it.  Both give bit-identical weights and RMSE
+ * records (tests/test_nn.c runs both and compares bit for bit).  The baseline
+ * variant is slower than the row-major code it replaced was on SSE2 (the 4-lane
+ * vectors need twice the registers there and spill). */
 #include "pc_sgdreg.h"
 #include "pc_act.h"
 #include "pc_err.h"
@@ -41,6 +51,11 @@
 /* Hidden nodes per vector block: one AVX2 register of doubles (two SSE2
  * registers in the baseline variant). */
 #define VW 4
+
+/* Rows per batch of the RMSE pass: the activations and output sums of a batch
+ * are independent of each other, so their latencies overlap (one row at a time
+ * the pass waited for them on every row). */
+#define RMSE_ROWS 4
 
 #if defined(__x86_64__) && defined(__GNUC__) && defined(__gnu_linux__)
 #define PC_SGDREG_HAVE_AVX2_VARIANT 1
@@ -62,8 +77,8 @@ struct pc_sgdreg_workspace {
     size_t n_max;     /* capacity of order */
     double *WT;       /* n_in x nhp input weights, transposed and padded */
     double *b1, *w2;  /* nhp hidden biases and output weights, padded */
-    double *pre;      /* nhp (x 2 rows) net inputs of the hidden nodes */
-    double *hid;      /* nhp (x 2 rows) hidden outputs x_H */
+    double *pre;      /* RMSE_ROWS x nhp net inputs of the hidden nodes */
+    double *hid;      /* RMSE_ROWS x nhp hidden outputs x_H (row 0: the sample's) */
     size_t *order;    /* sample order of the current epoch */
 };
 
@@ -96,8 +111,8 @@ pc_sgdreg_workspace *pc_sgdreg_workspace_alloc(size_t n_in, size_t n_hid, size_t
     ws->WT = alloc_vec(n_in * nhp);
     ws->b1 = alloc_vec(nhp);
     ws->w2 = alloc_vec(nhp);
-    ws->pre = alloc_vec(2 * nhp);
-    ws->hid = alloc_vec(2 * nhp);
+    ws->pre = alloc_vec(RMSE_ROWS * nhp);
+    ws->hid = alloc_vec(RMSE_ROWS * nhp);
     ws->order = malloc(n * sizeof *ws->order);
     if (!ws->WT || !ws->b1 || !ws->w2 || !ws->pre || !ws->hid ||
         !ws->order) {
@@ -189,81 +204,76 @@ typedef double vec __attribute__((vector_size(VW * sizeof(double)), aligned(size
 /* Scalar broadcast to all lanes (exact: no arithmetic). */
 #define VDUP(s) ((vec){(s), (s), (s), (s)})
 
-/* Net inputs of the hidden nodes for two rows xa, xb at once (the two rows'
- * sums are independent, which hides the add latency); the arithmetic per row
- * is that of pc_nn_forward's four-partial-sum dot product (see the top). */
-HOT void net_input2(const net_t *t, const double *restrict xa, const double *restrict xb,
-                    double *restrict pa, double *restrict pb)
+/* Net inputs of the nodes jb .. jb+VW-1 for one row x (the arithmetic of
+ * pc_nn_forward, see the top). */
+HOT void net_input_block(const net_t *t, const double *restrict x, double *restrict p,
+                         size_t jb)
 {
     const size_t ni = t->ni, nhp = t->nhp;
-    for (size_t jb = 0; jb < nhp; jb += VW) {
+    const double *col = t->WT + jb;
+    vec a0 = VDUP(0.0), a1 = a0, a2 = a0, a3 = a0;
+    size_t i = 0;
+    for (; i + 4 <= ni; i += 4) {
+        const double *r = col + i * nhp;
+        a0 += VLOAD(r) * VDUP(x[i]);
+        a1 += VLOAD(r + nhp) * VDUP(x[i + 1]);
+        a2 += VLOAD(r + 2 * nhp) * VDUP(x[i + 2]);
+        a3 += VLOAD(r + 3 * nhp) * VDUP(x[i + 3]);
+    }
+    for (; i < ni; i++) a0 += VLOAD(col + i * nhp) * VDUP(x[i]);
+    VSTORE(p + jb, ((a0 + a1) + (a2 + a3)) + VLOAD(t->b1 + jb));
+}
+
+/* Net inputs of the hidden nodes for one row x, two blocks of nodes at a time
+ * (each input's broadcast then serves eight nodes, and the eight partial sums
+ * are independent, which hides the add latency); the arithmetic per node is
+ * that of pc_nn_forward's four-partial-sum dot product (see the top). */
+HOT void net_input_pairs(const net_t *t, const double *restrict x, double *restrict p)
+{
+    const size_t ni = t->ni, nhp = t->nhp;
+    size_t jb = 0;
+    for (; jb + 2 * VW <= nhp; jb += 2 * VW) {
         const double *col = t->WT + jb;
         vec a0 = VDUP(0.0), a1 = a0, a2 = a0, a3 = a0, c0 = a0, c1 = a0, c2 = a0, c3 = a0;
         size_t i = 0;
         for (; i + 4 <= ni; i += 4) {
             const double *r = col + i * nhp;
-            const vec w0 = VLOAD(r), w1 = VLOAD(r + nhp), w2 = VLOAD(r + 2 * nhp),
-                      w3 = VLOAD(r + 3 * nhp);
-            a0 += w0 * VDUP(xa[i]);
-            a1 += w1 * VDUP(xa[i + 1]);
-            a2 += w2 * VDUP(xa[i + 2]);
-            a3 += w3 * VDUP(xa[i + 3]);
-            c0 += w0 * VDUP(xb[i]);
-            c1 += w1 * VDUP(xb[i + 1]);
-            c2 += w2 * VDUP(xb[i + 2]);
-            c3 += w3 * VDUP(xb[i + 3]);
+            const vec x0 = VDUP(x[i]), x1 = VDUP(x[i + 1]), x2 = VDUP(x[i + 2]),
+                      x3 = VDUP(x[i + 3]);
+            a0 += VLOAD(r) * x0;
+            c0 += VLOAD(r + VW) * x0;
+            a1 += VLOAD(r + nhp) * x1;
+            c1 += VLOAD(r + nhp + VW) * x1;
+            a2 += VLOAD(r + 2 * nhp) * x2;
+            c2 += VLOAD(r + 2 * nhp + VW) * x2;
+            a3 += VLOAD(r + 3 * nhp) * x3;
+            c3 += VLOAD(r + 3 * nhp + VW) * x3;
         }
         for (; i < ni; i++) {
-            const vec w0 = VLOAD(col + i * nhp);
-            a0 += w0 * VDUP(xa[i]);
-            c0 += w0 * VDUP(xb[i]);
+            const vec x0 = VDUP(x[i]);
+            a0 += VLOAD(col + i * nhp) * x0;
+            c0 += VLOAD(col + i * nhp + VW) * x0;
         }
-        const vec b = VLOAD(t->b1 + jb);
-        VSTORE(pa + jb, ((a0 + a1) + (a2 + a3)) + b);
-        VSTORE(pb + jb, ((c0 + c1) + (c2 + c3)) + b);
-    }
-}
-
-/* Net inputs for one row x (the same arithmetic as net_input2). */
-HOT void net_input1(const net_t *t, const double *restrict x, double *restrict p)
-{
-    const size_t ni = t->ni, nhp = t->nhp;
-    for (size_t jb = 0; jb < nhp; jb += VW) {
-        const double *col = t->WT + jb;
-        vec a0 = VDUP(0.0), a1 = a0, a2 = a0, a3 = a0;
-        size_t i = 0;
-        for (; i + 4 <= ni; i += 4) {
-            const double *r = col + i * nhp;
-            a0 += VLOAD(r) * VDUP(x[i]);
-            a1 += VLOAD(r + nhp) * VDUP(x[i + 1]);
-            a2 += VLOAD(r + 2 * nhp) * VDUP(x[i + 2]);
-            a3 += VLOAD(r + 3 * nhp) * VDUP(x[i + 3]);
-        }
-        for (; i < ni; i++) a0 += VLOAD(col + i * nhp) * VDUP(x[i]);
         VSTORE(p + jb, ((a0 + a1) + (a2 + a3)) + VLOAD(t->b1 + jb));
+        VSTORE(p + jb + VW, ((c0 + c1) + (c2 + c3)) + VLOAD(t->b1 + jb + VW));
     }
+    if (jb < nhp) net_input_block(t, x, p, jb);
 }
 
-/* Training RMSE (eq. 14) over all n rows in time order: forward passes two rows
- * at a time, errors summed in row order. */
+/* Training RMSE (eq. 14) over all n rows in time order, errors summed in row
+ * order; pre and hid hold RMSE_ROWS rows of nhp. */
 HOT double rmse_pass(const net_t *t, const double *X, const double *d, size_t n,
                      double *restrict pre, double *restrict hid)
 {
-    const size_t ni = t->ni, nhp = t->nhp;
+    const size_t nhp = t->nhp;
     double s2 = 0.0;
-    size_t k = 0;
-    for (; k + 2 <= n; k += 2) {
-        net_input2(t, X + k * ni, X + (k + 1) * ni, pre, pre + nhp);
-        act_all(2 * nhp, t->lambda, pre, hid);
-        const double e0 = d[k] - output(t, hid), e1 = d[k + 1] - output(t, hid + nhp);
-        s2 += e0 * e0;
-        s2 += e1 * e1;
-    }
-    if (k < n) {
-        net_input1(t, X + k * ni, pre);
-        act_all(nhp, t->lambda, pre, hid);
-        const double e = d[k] - output(t, hid);
-        s2 += e * e;
+    for (size_t k = 0; k < n; k += RMSE_ROWS) {
+        const size_t m = n - k < RMSE_ROWS ? n - k : RMSE_ROWS;
+        for (size_t q = 0; q < m; q++) net_input_pairs(t, X + (k + q) * t->ni, pre + q * nhp);
+        act_all(m * nhp, t->lambda, pre, hid);
+        double e[RMSE_ROWS];
+        for (size_t q = 0; q < m; q++) e[q] = d[k + q] - output(t, hid + q * nhp);
+        for (size_t q = 0; q < m; q++) s2 += e[q] * e[q];
     }
     return sqrt(s2 / (double)n);
 }
@@ -275,7 +285,7 @@ HOT double rmse_pass(const net_t *t, const double *X, const double *d, size_t n,
  * W1 <- decay W1 + g x over all inputs; b2 += c.  If xn is not NULL the next
  * row's net inputs through the *updated* weights are accumulated in the same
  * sweep (into pre), hid receives the next row's hidden outputs and the return
- * value is its output: the arithmetic of net_input1, act_all and output.  The
+ * value is its output: the arithmetic of net_input_block, act_all and output.  The
  * activations of all blocks run together after the sweep (independent vectors,
  * so their latency overlaps; one block's at a time measured 25 % slower). */
 HOT double update(net_t *t, const double *restrict x, double d, double y,
@@ -354,7 +364,7 @@ train_body(const pc_nn *net, double *w, const double *X, const double *d, size_t
                 order[m] = tmp;
             }
         }
-        net_input1(&t, X + order[0] * ni, ws->pre);
+        net_input_pairs(&t, X + order[0] * ni, ws->pre);
         act_all(t.nhp, t.lambda, ws->pre, ws->hid);
         double y = output(&t, ws->hid);
         for (size_t k = 0; k < n; k++) {

@@ -505,6 +505,15 @@ static void test_act(void)
                "act_expm1_limits");
     const double sub = 0x1.3p-1060;
     pc_test_ok(pc_act_expm1(sub) == sub && pc_act_expm1(-sub) == -sub, "act_expm1_subnormal_exact");
+    /* f is exactly the documented form -e/(2+e), e = pc_act_expm1(-lambda|x|),
+     * with the sign of x (pc_act_eval uses a t <= 0 copy of the expm1) */
+    int form = 1;
+    for (double x = -45.3; x < 45.3; x += 0.00731) {
+        const double e = pc_act_expm1(-1.7 * fabs(x));
+        if (memcmp(&(double){pc_act_eval(1.7, x)}, &(double){copysign(-e / (2.0 + e), x)}, sizeof(double)))
+            form = 0;
+    }
+    pc_test_ok(form, "act_f_is_the_expm1_form_bitwise");
     /* pc_nn_act is this function (the one every module uses) */
     int same = 1;
     for (double x = -9.7; x < 9.7; x += 0.0137)
