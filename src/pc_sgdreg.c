@@ -396,6 +396,12 @@ static int train_baseline(const pc_nn *net, double *w, const double *X, const do
 }
 
 #if PC_SGDREG_HAVE_AVX2_VARIANT
+/* Clear the upper halves of the vector registers before the baseline variant
+ * runs on a CPU with AVX: legacy SSE instructions keep those halves, so with
+ * them dirty (after AVX code anywhere in the process) every SSE operation waits
+ * for the previous value of its register; measured 3.5 times slower. */
+__attribute__((target("avx"))) static void clear_upper(void) { __builtin_ia32_vzeroupper(); }
+
 __attribute__((target("avx2"))) static int
 train_avx2(const pc_nn *net, double *w, const double *X, const double *d, size_t n,
            const pc_sgdreg_param *p, pc_rng *rng, pc_sgdreg_workspace *ws,
@@ -438,6 +444,7 @@ int pc_sgdreg_train_variant(int variant, const pc_nn *net, double *w, const doub
     if (variant == PC_SGDREG_AVX2 ||
         (variant == PC_SGDREG_AUTO && pc_sgdreg_variant_available(PC_SGDREG_AVX2)))
         return train_avx2(net, w, X, d, n, p, rng, ws, rmse_epoch);
+    if (__builtin_cpu_supports("avx")) clear_upper();
 #endif
     return train_baseline(net, w, X, d, n, p, rng, ws, rmse_epoch);
 }
