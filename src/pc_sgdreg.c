@@ -45,6 +45,7 @@
 #include "pc_act.h"
 #include "pc_err.h"
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -102,7 +103,8 @@ static double *alloc_vec(size_t count)
 
 pc_sgdreg_workspace *pc_sgdreg_workspace_alloc(size_t n_in, size_t n_hid, size_t n)
 {
-    if (n_in == 0 || n_hid == 0 || n == 0) return NULL;
+    if (n_in == 0 || n_hid == 0 || n == 0 || n_hid > SIZE_MAX / sizeof(double) / RMSE_ROWS)
+        return NULL;
     const size_t nhp = pad_hid(n_hid);
     if (n_in > SIZE_MAX / sizeof(double) / nhp || n > SIZE_MAX / sizeof(size_t))
         return NULL;

@@ -7,7 +7,17 @@
  * Both deltas use the weights from before the sample's update (plain back-prop).
  * Biases (thresholds) get the data term only: E_W of eq. (8) sums weights, not
  * thresholds.  N_w counts weights only, N_w = n_hid*n_in + n_hid
- * (pc_nn_nweight), consistent with E_W. */
+ * (pc_nn_nweight), consistent with E_W.
+ *
+ * What the code computes (details in pc_sgdreg.c): the update as
+ * w <- (1 - 2 eta gamma/N_w) w + eta (1-gamma) (data gradient), on the trainer's
+ * own copy of the weights (input weights transposed, hidden nodes padded to a
+ * multiple of 4, in the workspace; copied from and back to the pc_nn layout),
+ * with the next sample's forward pass fused into the update sweep.  Every
+ * forward pass, fused or in the per-epoch RMSE, performs pc_nn_forward's
+ * operations in pc_nn_forward's order (four partial sums per dot product, the
+ * activation of pc_act.h), so it gives the same bits.  Two code variants, AVX2
+ * and baseline x86-64, chosen at run time, give bit-identical results. */
 #ifndef PC_SGDREG_H
 #define PC_SGDREG_H
 
@@ -34,9 +44,9 @@ void pc_sgdreg_param_default(pc_sgdreg_param *p);
  * hidden outputs, gradient factors and the sample order. */
 typedef struct pc_sgdreg_workspace pc_sgdreg_workspace;
 
-/* Workspace for networks of up to n_in inputs and up to n_hid hidden nodes (a
- * network of n_hid' <= n_hid rounded up to the same multiple of 4 fits too) and
- * up to n rows; NULL if out of memory or a size is 0. */
+/* Workspace for networks of up to n_in inputs and up to n_hid hidden nodes
+ * (more fit if they round up to the same multiple of 4) and up to n rows; NULL
+ * if out of memory or a size is 0. */
 pc_sgdreg_workspace *pc_sgdreg_workspace_alloc(size_t n_in, size_t n_hid, size_t n);
 
 /* Release a workspace; NULL is a no-op. */
