@@ -76,7 +76,8 @@ struct pc_sgdreg_workspace {
     size_t n_in_max;  /* capacity in inputs of WT */
     size_t nhp_max;   /* capacity in (padded) hidden nodes */
     size_t n_max;     /* capacity of order */
-    double *WT;       /* n_in x nhp input weights, transposed and padded */
+    double *WT;       /* n_in x nbw input weights of the block nodes, transposed */
+    double *WR;       /* (VW-1) x n_in input weights of the row nodes */
     double *b1, *w2;  /* nhp hidden biases and output weights, padded */
     double *pre;      /* RMSE_ROWS x nhp net inputs of the hidden nodes */
     double *hid;      /* RMSE_ROWS x nhp hidden outputs x_H (row 0: the sample's) */
@@ -111,12 +112,13 @@ pc_sgdreg_workspace *pc_sgdreg_workspace_alloc(size_t n_in, size_t n_hid, size_t
     pc_sgdreg_workspace *ws = calloc(1, sizeof *ws);
     if (!ws) return NULL;
     ws->WT = alloc_vec(n_in * nhp);
+    ws->WR = alloc_vec(n_in * (VW - 1));
     ws->b1 = alloc_vec(nhp);
     ws->w2 = alloc_vec(nhp);
     ws->pre = alloc_vec(RMSE_ROWS * nhp);
     ws->hid = alloc_vec(RMSE_ROWS * nhp);
     ws->order = malloc(n * sizeof *ws->order);
-    if (!ws->WT || !ws->b1 || !ws->w2 || !ws->pre || !ws->hid ||
+    if (!ws->WT || !ws->WR || !ws->b1 || !ws->w2 || !ws->pre || !ws->hid ||
         !ws->order) {
         pc_sgdreg_workspace_free(ws);
         return NULL;
@@ -131,6 +133,7 @@ void pc_sgdreg_workspace_free(pc_sgdreg_workspace *ws)
 {
     if (!ws) return;
     free(ws->WT);
+    free(ws->WR);
     free(ws->b1);
     free(ws->w2);
     free(ws->pre);
@@ -139,23 +142,27 @@ void pc_sgdreg_workspace_free(pc_sgdreg_workspace *ws)
     free(ws);
 }
 
-/* The trainer's state: the network in the transposed, padded layout. */
+/* The trainer's state.  The first nbw = VW*floor(n_hid/VW) hidden nodes are
+ * "block" nodes, their input weights transposed in WT (n_in x nbw); the last
+ * nr = n_hid - nbw < VW are "row" nodes, their weights kept as rows in WR
+ * (nr x n_in), each swept as one vector over the inputs: a padded block for one
+ * to three nodes would cost as much as a full one (for 91-17-1 the 17th node
+ * alone would take a fifth of the work).  b1, w2 and the per-sample vectors
+ * run over nhp = n_hid rounded up to VW, the lanes past n_hid zero. */
 typedef struct {
-    size_t ni, nh, nhp;
+    size_t ni, nh, nhp, nbw, nr;
     double lambda;
-    double *restrict WT, *restrict b1, *restrict w2;
+    double *restrict WT, *restrict WR, *restrict b1, *restrict w2;
     double b2;
 } net_t;
 
 /* pc_nn layout -> trainer layout (padding lanes zero). */
 static void to_internal(net_t *t, const double *w)
 {
-    const size_t ni = t->ni, nh = t->nh, nhp = t->nhp;
-    for (size_t i = 0; i < ni; i++) {
-        double *dst = t->WT + i * nhp;
-        for (size_t j = 0; j < nh; j++) dst[j] = w[j * ni + i];
-        for (size_t j = nh; j < nhp; j++) dst[j] = 0.0;
-    }
+    const size_t ni = t->ni, nh = t->nh, nhp = t->nhp, nbw = t->nbw;
+    for (size_t i = 0; i < ni; i++)
+        for (size_t j = 0; j < nbw; j++) t->WT[i * nbw + j] = w[j * ni + i];
+    memcpy(t->WR, w + nbw * ni, t->nr * ni * sizeof *w);
     for (size_t j = 0; j < nhp; j++) {
         t->b1[j] = j < nh ? w[nh * ni + j] : 0.0;
         t->w2[j] = j < nh ? w[nh * ni + nh + j] : 0.0;
@@ -166,9 +173,10 @@ static void to_internal(net_t *t, const double *w)
 /* Trainer layout -> pc_nn layout. */
 static void to_external(const net_t *t, double *w)
 {
-    const size_t ni = t->ni, nh = t->nh, nhp = t->nhp;
-    for (size_t j = 0; j < nh; j++)
-        for (size_t i = 0; i < ni; i++) w[j * ni + i] = t->WT[i * nhp + j];
+    const size_t ni = t->ni, nh = t->nh, nbw = t->nbw;
+    for (size_t j = 0; j < nbw; j++)
+        for (size_t i = 0; i < ni; i++) w[j * ni + i] = t->WT[i * nbw + j];
+    memcpy(w + nbw * ni, t->WR, t->nr * ni * sizeof *w);
     for (size_t j = 0; j < nh; j++) {
         w[nh * ni + j] = t->b1[j];
         w[nh * ni + nh + j] = t->w2[j];
@@ -211,7 +219,7 @@ typedef double vec __attribute__((vector_size(VW * sizeof(double)), aligned(size
 HOT void net_input_block(const net_t *t, const double *restrict x, double *restrict p,
                          size_t jb)
 {
-    const size_t ni = t->ni, nhp = t->nhp;
+    const size_t ni = t->ni, nhp = t->nbw; /* the row stride of WT */
     const double *col = t->WT + jb;
     vec a0 = VDUP(0.0), a1 = a0, a2 = a0, a3 = a0;
     size_t i = 0;
@@ -226,13 +234,29 @@ HOT void net_input_block(const net_t *t, const double *restrict x, double *restr
     VSTORE(p + jb, ((a0 + a1) + (a2 + a3)) + VLOAD(t->b1 + jb));
 }
 
-/* Net inputs of the hidden nodes for one row x, two blocks of nodes at a time
- * (each input's broadcast then serves eight nodes, and the eight partial sums
- * are independent, which hides the add latency); the arithmetic per node is
- * that of pc_nn_forward's four-partial-sum dot product (see the top). */
+/* Net input of row node j (weights wr[0..n_in-1]) for row x: one vector over
+ * the inputs, whose lane l accumulates the inputs i = l mod 4 -- the four
+ * partial sums of pc_nn_forward, the tail i >= 4 floor(n_in/4) into lane 0. */
+HOT double net_input_row(const net_t *t, const double *restrict wr, const double *restrict x,
+                         size_t j)
+{
+    const size_t ni = t->ni;
+    vec a = VDUP(0.0);
+    size_t i = 0;
+    for (; i + 4 <= ni; i += 4) a += VLOAD(wr + i) * VLOAD(x + i);
+    double s0 = a[0];
+    for (; i < ni; i++) s0 += wr[i] * x[i];
+    return ((s0 + a[1]) + (a[2] + a[3])) + t->b1[j];
+}
+
+/* Net inputs of all hidden nodes for one row x: block nodes two blocks at a
+ * time (each input's broadcast then serves eight nodes, and the eight partial
+ * sums are independent, which hides the add latency), then the row nodes; the
+ * arithmetic per node is that of pc_nn_forward's four-partial-sum dot product
+ * (see the top).  Padding lanes get 0. */
 HOT void net_input_pairs(const net_t *t, const double *restrict x, double *restrict p)
 {
-    const size_t ni = t->ni, nhp = t->nhp;
+    const size_t ni = t->ni, nhp = t->nbw; /* the row stride of WT */
     size_t jb = 0;
     for (; jb + 2 * VW <= nhp; jb += 2 * VW) {
         const double *col = t->WT + jb;
@@ -260,6 +284,8 @@ HOT void net_input_pairs(const net_t *t, const double *restrict x, double *restr
         VSTORE(p + jb + VW, ((c0 + c1) + (c2 + c3)) + VLOAD(t->b1 + jb + VW));
     }
     if (jb < nhp) net_input_block(t, x, p, jb);
+    for (size_t r = 0; r < t->nr; r++) p[nhp + r] = net_input_row(t, t->WR + r * ni, x, nhp + r);
+    for (size_t j = nhp + t->nr; j < t->nhp; j++) p[j] = 0.0; /* padding lanes */
 }
 
 /* Training RMSE (eq. 14) over all n rows in time order, errors summed in row
@@ -294,13 +320,46 @@ HOT double update(net_t *t, const double *restrict x, double d, double y,
                   double *restrict hid, double *restrict pre, const double *restrict xn,
                   double c_data, double decay)
 {
-    const size_t ni = t->ni, nhp = t->nhp;
+    const size_t ni = t->ni, nhp = t->nhp, nbw = t->nbw;
     double *restrict WT = t->WT, *restrict b1 = t->b1, *restrict w2 = t->w2;
     const double c = c_data * (d - y); /* eta (1-gamma) (d - y) */
     const double c_half_l = c * (0.5 * t->lambda);
     const vec dv = VDUP(decay), cv = VDUP(c), chv = VDUP(c_half_l), one = VDUP(1.0);
     t->b2 += c;
-    for (size_t jb = 0; jb < nhp; jb += VW) {
+    /* the row nodes first: each is one chain of vector sums, whose latency the
+     * block sweeps below then cover */
+    if (nbw < nhp) {
+        const vec h = VLOAD(hid + nbw), w2o = VLOAD(w2 + nbw);
+        const vec gt = chv * w2o * (one - h * h);
+        VSTORE(b1 + nbw, VLOAD(b1 + nbw) + gt);
+        VSTORE(w2 + nbw, dv * w2o + cv * h);
+        for (size_t r = 0; r < t->nr; r++) {
+            double *restrict wr = t->WR + r * ni;
+            const double g = gt[r];
+            const vec gv = VDUP(g);
+            vec a = VDUP(0.0);
+            size_t i = 0;
+            if (!xn) {
+                for (; i + 4 <= ni; i += 4) VSTORE(wr + i, dv * VLOAD(wr + i) + gv * VLOAD(x + i));
+                for (; i < ni; i++) wr[i] = decay * wr[i] + g * x[i];
+                continue;
+            }
+            for (; i + 4 <= ni; i += 4) {
+                const vec v = dv * VLOAD(wr + i) + gv * VLOAD(x + i);
+                VSTORE(wr + i, v);
+                a += v * VLOAD(xn + i);
+            }
+            double s0 = a[0];
+            for (; i < ni; i++) {
+                const double v = decay * wr[i] + g * x[i];
+                wr[i] = v;
+                s0 += v * xn[i];
+            }
+            pre[nbw + r] = ((s0 + a[1]) + (a[2] + a[3])) + b1[nbw + r];
+        }
+        for (size_t j = nbw + t->nr; j < nhp; j++) pre[j] = 0.0; /* padding lanes */
+    }
+    for (size_t jb = 0; jb < nbw; jb += VW) {
         const vec h = VLOAD(hid + jb), w2o = VLOAD(w2 + jb);
         const vec gb = chv * w2o * (one - h * h); /* uses the old w_jk */
         VSTORE(b1 + jb, VLOAD(b1 + jb) + gb);
@@ -308,29 +367,29 @@ HOT double update(net_t *t, const double *restrict x, double d, double y,
         double *col = WT + jb;
         if (!xn) {
             for (size_t i = 0; i < ni; i++)
-                VSTORE(col + i * nhp, dv * VLOAD(col + i * nhp) + gb * VDUP(x[i]));
+                VSTORE(col + i * nbw, dv * VLOAD(col + i * nbw) + gb * VDUP(x[i]));
             continue;
         }
         vec a0 = VDUP(0.0), a1 = a0, a2 = a0, a3 = a0;
         size_t i = 0;
         for (; i + 4 <= ni; i += 4) {
-            double *r = col + i * nhp;
+            double *r = col + i * nbw;
             const vec v0 = dv * VLOAD(r) + gb * VDUP(x[i]);
-            const vec v1 = dv * VLOAD(r + nhp) + gb * VDUP(x[i + 1]);
-            const vec v2 = dv * VLOAD(r + 2 * nhp) + gb * VDUP(x[i + 2]);
-            const vec v3 = dv * VLOAD(r + 3 * nhp) + gb * VDUP(x[i + 3]);
+            const vec v1 = dv * VLOAD(r + nbw) + gb * VDUP(x[i + 1]);
+            const vec v2 = dv * VLOAD(r + 2 * nbw) + gb * VDUP(x[i + 2]);
+            const vec v3 = dv * VLOAD(r + 3 * nbw) + gb * VDUP(x[i + 3]);
             VSTORE(r, v0);
-            VSTORE(r + nhp, v1);
-            VSTORE(r + 2 * nhp, v2);
-            VSTORE(r + 3 * nhp, v3);
+            VSTORE(r + nbw, v1);
+            VSTORE(r + 2 * nbw, v2);
+            VSTORE(r + 3 * nbw, v3);
             a0 += v0 * VDUP(xn[i]);
             a1 += v1 * VDUP(xn[i + 1]);
             a2 += v2 * VDUP(xn[i + 2]);
             a3 += v3 * VDUP(xn[i + 3]);
         }
         for (; i < ni; i++) {
-            const vec v0 = dv * VLOAD(col + i * nhp) + gb * VDUP(x[i]);
-            VSTORE(col + i * nhp, v0);
+            const vec v0 = dv * VLOAD(col + i * nbw) + gb * VDUP(x[i]);
+            VSTORE(col + i * nbw, v0);
             a0 += v0 * VDUP(xn[i]);
         }
         VSTORE(pre + jb, ((a0 + a1) + (a2 + a3)) + VLOAD(b1 + jb));
@@ -347,8 +406,9 @@ train_body(const pc_nn *net, double *w, const double *X, const double *d, size_t
            const pc_sgdreg_param *p, pc_rng *rng, pc_sgdreg_workspace *ws,
            double *rmse_epoch)
 {
-    net_t t = {net->n_in, net->n_hid, pad_hid(net->n_hid), net->lambda,
-               ws->WT, ws->b1, ws->w2, 0.0};
+    const size_t nbw = net->n_hid / VW * VW;
+    net_t t = {net->n_in, net->n_hid, pad_hid(net->n_hid), nbw, net->n_hid - nbw, net->lambda,
+               ws->WT, ws->WR, ws->b1, ws->w2, 0.0};
     const size_t ni = t.ni;
     const double n_w = (double)pc_nn_nweight(net);
     const double decay = 1.0 - p->eta * 2.0 * p->gamma / n_w;
