@@ -5,17 +5,21 @@
  * the same sweep over the weights (each weight loaded and stored once a sample).
  *
  * Layout.  At entry the weights are copied from the pc_nn layout into the
- * workspace: W1 transposed, WT[i*nhp + j] = W1[j][i] (n_in x nhp), with the hidden
- * dimension padded with zeros to nhp, a multiple of VW = 4 doubles (one AVX2
- * register), and b1, w2 padded the same way; at exit (also on PC_ENUMERIC) they
- * are copied back.  The sweep runs over blocks of VW hidden nodes, and inside a
- * block over the inputs, so the loops vectorise over hidden nodes: each vector
- * operation does the same thing to VW weights of one input.  Padding lanes hold
- * zero weights and stay zero (their gradient is zero), and are never copied back.
+ * workspace, and back at exit (also on PC_ENUMERIC).  The first
+ * nbw = 4*floor(n_hid/4) hidden nodes are "block" nodes: their input weights
+ * are stored transposed, WT[i*nbw + j] = W1[j][i] (n_in x nbw), and swept in
+ * blocks of VW = 4 nodes (one AVX2 register), inside a block over the inputs,
+ * so that each vector operation does the same thing to 4 weights of one input.
+ * The last n_hid mod 4 nodes are "row" nodes, kept as rows of W1 and swept as
+ * one vector over the inputs each (for 91-17-1 a padded fifth block for the
+ * 17th node would have cost a fifth of the sweep).  b1, w2 and the per-sample
+ * vectors (net inputs, hidden outputs) run over n_hid rounded up to 4, the
+ * padding lanes zero; they are never copied back.
  *
  * Where the digits come from.  Each hidden node's net input is accumulated in
  * four partial sums over inputs i = 0,4,8..., 1,5,9..., 2,..., 3,... (the tail
- * i >= 4*floor(n_in/4) into the first), combined as ((s0+s1)+(s2+s3)) + b1[j];
+ * i >= 4*floor(n_in/4) into the first), combined as ((s0+s1)+(s2+s3)) + b1[j]
+ * (block nodes: four vector accumulators; row nodes: the four lanes of one);
  * the output is b2 + w2[0] h[0] + w2[1] h[1] + ... in node order; the activation
  * is pc_act_eval (pc_act.h).  That is exactly the arithmetic of pc_nn_forward, so
  * the trainer's forward passes (the fused one and the per-epoch RMSE pass) give
@@ -31,8 +35,11 @@
  * file) vectorises in the AVX2 variant and leaves scalar in the baseline one
  * (SSE2 cannot turn a double comparison into the 64-bit mask pc_act.h uses).
  * The per-epoch RMSE pass takes two blocks of nodes per sweep over the inputs
- * and RMSE_ROWS rows per batch; it is still about a third of the training time
- * (forward passes cost a third of an update, and this one is bound by loads).
+ * and RMSE_ROWS rows per batch; it still adds about half the time of the
+ * training without it (a forward pass costs a third of an update in
+ * multiplies, and this one needs about 1.5 loads per multiply, broadcast
+ * inputs and weights; a row-major variant with fewer loads measured slower,
+ * its horizontal sums cost more than it saved).
  *
  * Variants.  The training loop is compiled twice in this file, for AVX2 and for
  * baseline x86-64 (SSE2), from one body (train_body, always inlined into two

@@ -11,8 +11,9 @@
  *
  * What the code computes (details in pc_sgdreg.c): the update as
  * w <- (1 - 2 eta gamma/N_w) w + eta (1-gamma) (data gradient), on the trainer's
- * own copy of the weights (input weights transposed, hidden nodes padded to a
- * multiple of 4, in the workspace; copied from and back to the pc_nn layout),
+ * own copy of the weights in the workspace (input weights of the first
+ * 4 floor(n_hid/4) hidden nodes transposed, of the others kept as rows; copied
+ * from and back to the pc_nn layout),
  * with the next sample's forward pass fused into the update sweep.  Every
  * forward pass, fused or in the per-epoch RMSE, performs pc_nn_forward's
  * operations in pc_nn_forward's order (four partial sums per dot product, the
@@ -39,9 +40,8 @@ typedef struct {
  * the training block. */
 void pc_sgdreg_param_default(pc_sgdreg_param *p);
 
-/* Scratch for training: the network in the trainer's own layout (input weights
- * transposed, hidden dimension padded to a multiple of 4; see pc_sgdreg.c),
- * hidden outputs, gradient factors and the sample order. */
+/* Scratch for training: the network in the trainer's own layout (see
+ * pc_sgdreg.c), net inputs and hidden outputs, and the sample order. */
 typedef struct pc_sgdreg_workspace pc_sgdreg_workspace;
 
 /* Workspace for networks of up to n_in inputs and up to n_hid hidden nodes
