@@ -46,8 +46,9 @@
  * wrappers with different target attributes), and pc_sgdreg_train picks the
  * AVX2 one when the CPU has it.  Both give bit-identical weights and RMSE
  * records (tests/test_nn.c runs both and compares bit for bit).  The baseline
- * variant is slower than the row-major code it replaced was on SSE2 (the 4-lane
- * vectors need twice the registers there and spill). */
+ * variant sweeps each block as two 2-lane halves (see vec2) and evaluates the
+ * activation one node at a time; it is about a quarter slower than the
+ * row-major code it replaced was on SSE2. */
 #include "pc_sgdreg.h"
 #include "pc_act.h"
 #include "pc_err.h"
@@ -158,6 +159,7 @@ void pc_sgdreg_workspace_free(pc_sgdreg_workspace *ws)
  * run over nhp = n_hid rounded up to VW, the lanes past n_hid zero. */
 typedef struct {
     size_t ni, nh, nhp, nbw, nr;
+    int narrow; /* 1 in the baseline variant: blocks swept as two halves (below) */
     double lambda;
     double *restrict WT, *restrict WR, *restrict b1, *restrict w2;
     double b2;
@@ -221,6 +223,73 @@ typedef double vec __attribute__((vector_size(VW * sizeof(double)), aligned(size
 /* Scalar broadcast to all lanes (exact: no arithmetic). */
 #define VDUP(s) ((vec){(s), (s), (s), (s)})
 
+/* Half a block, one SSE2 register.  The baseline variant sweeps each block as
+ * two halves: with whole 4-lane vectors (two SSE2 registers each) the four
+ * partial sums, the factors and the temporaries do not fit the 16 registers
+ * and spill; lane by lane the operations are the same, so are the bits. */
+typedef double vec2 __attribute__((vector_size(2 * sizeof(double)), aligned(sizeof(double)),
+                                   may_alias));
+#define VLOAD2(p) (*(const vec2 *)(const void *)(p))
+#define VSTORE2(p, v) (*(vec2 *)(void *)(p) = (v))
+#define VDUP2(s) ((vec2){(s), (s)})
+
+/* Net inputs of nodes jb, jb+1 (half a block) for one row x. */
+HOT void net_input_half(const net_t *t, const double *restrict x, double *restrict p,
+                        size_t jb)
+{
+    const size_t ni = t->ni, nbw = t->nbw;
+    const double *col = t->WT + jb;
+    vec2 a0 = VDUP2(0.0), a1 = a0, a2 = a0, a3 = a0;
+    size_t i = 0;
+    for (; i + 4 <= ni; i += 4) {
+        const double *r = col + i * nbw;
+        a0 += VLOAD2(r) * VDUP2(x[i]);
+        a1 += VLOAD2(r + nbw) * VDUP2(x[i + 1]);
+        a2 += VLOAD2(r + 2 * nbw) * VDUP2(x[i + 2]);
+        a3 += VLOAD2(r + 3 * nbw) * VDUP2(x[i + 3]);
+    }
+    for (; i < ni; i++) a0 += VLOAD2(col + i * nbw) * VDUP2(x[i]);
+    VSTORE2(p + jb, ((a0 + a1) + (a2 + a3)) + VLOAD2(t->b1 + jb));
+}
+
+/* Fused update and next-row net inputs of nodes jb, jb+1 (half a block), with
+ * g their gradient factors: the arithmetic of the 4-lane sweep in update. */
+HOT void sweep_half(net_t *t, const double *restrict x, const double *restrict xn,
+                    double decay, const double *restrict g, double *restrict pre, size_t jb)
+{
+    const size_t ni = t->ni, nbw = t->nbw;
+    double *col = t->WT + jb;
+    const vec2 dv = VDUP2(decay), gb = VLOAD2(g);
+    if (!xn) {
+        for (size_t i = 0; i < ni; i++)
+            VSTORE2(col + i * nbw, dv * VLOAD2(col + i * nbw) + gb * VDUP2(x[i]));
+        return;
+    }
+    vec2 a0 = VDUP2(0.0), a1 = a0, a2 = a0, a3 = a0;
+    size_t i = 0;
+    for (; i + 4 <= ni; i += 4) {
+        double *r = col + i * nbw;
+        const vec2 v0 = dv * VLOAD2(r) + gb * VDUP2(x[i]);
+        const vec2 v1 = dv * VLOAD2(r + nbw) + gb * VDUP2(x[i + 1]);
+        const vec2 v2 = dv * VLOAD2(r + 2 * nbw) + gb * VDUP2(x[i + 2]);
+        const vec2 v3 = dv * VLOAD2(r + 3 * nbw) + gb * VDUP2(x[i + 3]);
+        VSTORE2(r, v0);
+        VSTORE2(r + nbw, v1);
+        VSTORE2(r + 2 * nbw, v2);
+        VSTORE2(r + 3 * nbw, v3);
+        a0 += v0 * VDUP2(xn[i]);
+        a1 += v1 * VDUP2(xn[i + 1]);
+        a2 += v2 * VDUP2(xn[i + 2]);
+        a3 += v3 * VDUP2(xn[i + 3]);
+    }
+    for (; i < ni; i++) {
+        const vec2 v0 = dv * VLOAD2(col + i * nbw) + gb * VDUP2(x[i]);
+        VSTORE2(col + i * nbw, v0);
+        a0 += v0 * VDUP2(xn[i]);
+    }
+    VSTORE2(pre + jb, ((a0 + a1) + (a2 + a3)) + VLOAD2(t->b1 + jb));
+}
+
 /* Net inputs of the nodes jb .. jb+VW-1 for one row x (the arithmetic of
  * pc_nn_forward, see the top). */
 HOT void net_input_block(const net_t *t, const double *restrict x, double *restrict p,
@@ -265,6 +334,9 @@ HOT void net_input_pairs(const net_t *t, const double *restrict x, double *restr
 {
     const size_t ni = t->ni, nhp = t->nbw; /* the row stride of WT */
     size_t jb = 0;
+    if (t->narrow) {
+        for (; jb < nhp; jb += VW / 2) net_input_half(t, x, p, jb);
+    }
     for (; jb + 2 * VW <= nhp; jb += 2 * VW) {
         const double *col = t->WT + jb;
         vec a0 = VDUP(0.0), a1 = a0, a2 = a0, a3 = a0, c0 = a0, c1 = a0, c2 = a0, c3 = a0;
@@ -371,6 +443,13 @@ HOT double update(net_t *t, const double *restrict x, double d, double y,
         const vec gb = chv * w2o * (one - h * h); /* uses the old w_jk */
         VSTORE(b1 + jb, VLOAD(b1 + jb) + gb);
         VSTORE(w2 + jb, dv * w2o + cv * h);
+        if (t->narrow) {
+            double g[VW];
+            VSTORE(g, gb);
+            sweep_half(t, x, xn, decay, g, pre, jb);
+            sweep_half(t, x, xn, decay, g + VW / 2, pre, jb + VW / 2);
+            continue;
+        }
         double *col = WT + jb;
         if (!xn) {
             for (size_t i = 0; i < ni; i++)
@@ -411,11 +490,11 @@ HOT double update(net_t *t, const double *restrict x, double d, double y,
 HOT int
 train_body(const pc_nn *net, double *w, const double *X, const double *d, size_t n,
            const pc_sgdreg_param *p, pc_rng *rng, pc_sgdreg_workspace *ws,
-           double *rmse_epoch)
+           double *rmse_epoch, int narrow)
 {
     const size_t nbw = net->n_hid / VW * VW;
-    net_t t = {net->n_in, net->n_hid, pad_hid(net->n_hid), nbw, net->n_hid - nbw, net->lambda,
-               ws->WT, ws->WR, ws->b1, ws->w2, 0.0};
+    net_t t = {net->n_in, net->n_hid, pad_hid(net->n_hid), nbw, net->n_hid - nbw, narrow,
+               net->lambda, ws->WT, ws->WR, ws->b1, ws->w2, 0.0};
     const size_t ni = t.ni;
     const double n_w = (double)pc_nn_nweight(net);
     const double decay = 1.0 - p->eta * 2.0 * p->gamma / n_w;
@@ -461,7 +540,7 @@ static int train_baseline(const pc_nn *net, double *w, const double *X, const do
                           size_t n, const pc_sgdreg_param *p, pc_rng *rng,
                           pc_sgdreg_workspace *ws, double *rmse_epoch)
 {
-    return train_body(net, w, X, d, n, p, rng, ws, rmse_epoch);
+    return train_body(net, w, X, d, n, p, rng, ws, rmse_epoch, 1);
 }
 
 #if PC_SGDREG_HAVE_AVX2_VARIANT
@@ -476,7 +555,7 @@ train_avx2(const pc_nn *net, double *w, const double *X, const double *d, size_t
            const pc_sgdreg_param *p, pc_rng *rng, pc_sgdreg_workspace *ws,
            double *rmse_epoch)
 {
-    return train_body(net, w, X, d, n, p, rng, ws, rmse_epoch);
+    return train_body(net, w, X, d, n, p, rng, ws, rmse_epoch, 0);
 }
 #endif
 
