@@ -62,7 +62,7 @@ int pc_fit_narx_sgdreg_segments(const pc_nn *net, const pc_tdl *tdl,
     if (rc) return rc;
     if (!fits(n_rows, ncol)) return PC_ENOMEM;
     double *X = malloc(n_rows * ncol * sizeof *X), *d = malloc(n_rows * sizeof *d);
-    pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(net->n_hid, n_rows);
+    pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(net->n_in, net->n_hid, n_rows);
     rc = (!X || !d || !ws) ? PC_ENOMEM : PC_OK;
     if (rc == PC_OK) rc = build_rows(tdl, seg, n_seg, X, d);
     if (rc == PC_OK) rc = pc_sgdreg_train(net, w, X, d, n_rows, sp, rng, ws, curve);
