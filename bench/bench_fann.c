@@ -35,7 +35,7 @@ int main(void)
     pc_rng rng;
     pc_rng_seed(&rng, 1);
     if (!w || !w0 || !ws || pc_nn_init_nw(&net, w0, 0.0, 1.0, &rng)) return 1;
-    pc_sgdreg_param p = {0.1, ETA, EPOCHS, 0};
+    pc_sgdreg_param p = {.gamma = 0.1, .eta = ETA, .epochs = EPOCHS, .shuffle = 0};
     double wall_fann = INFINITY, wall_ours = INFINITY;
     for (int rep = 0; rep < REPEATS; rep++) {
         /* FANN: 91-17-1; steepness 1 makes FANN_SIGMOID_SYMMETRIC exactly tanh

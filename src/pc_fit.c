@@ -8,6 +8,7 @@
 #include <limits.h>
 #include <stdint.h>
 #include <stdlib.h>
+#include <string.h>
 
 
 /* n * m * size doubles would fit in a size_t. */
@@ -168,6 +169,43 @@ int pc_fit_elman_lm(const pc_elman *net, const double *u, const double *y, size_
 {
     pc_narx_segment s = {u, y, n, 0, n};
     return pc_fit_elman_lm_segments(net, &s, 1, mode, lp, w, rec);
+}
+
+int pc_fit_elman_readout_segments(const pc_elman *net, const pc_narx_segment *seg,
+                                  size_t n_seg, double *w)
+{
+    size_t n;
+    int rc = check_segments(seg, n_seg, &n);
+    if (rc) return rc;
+    const size_t nh = net->n_hid, p = nh + 1, P = pc_elman_nparam(net);
+    if (n < p) return PC_ESHORT;
+    if (!fits(n, p)) return PC_ENOMEM;
+    double *X = malloc(n * p * sizeof *X), *d = malloc(n * sizeof *d),
+           *hp = malloc(nh * sizeof *hp), *h = malloc(nh * sizeof *h), *beta = malloc(p * sizeof *beta);
+    rc = (!X || !d || !hp || !h || !beta) ? PC_ENOMEM : PC_OK;
+    size_t k = 0;
+    for (size_t s = 0; rc == PC_OK && s < n_seg; s++) {
+        if (seg[s].t0 > seg[s].n_series || seg[s].n > seg[s].n_series - seg[s].t0) { rc = PC_ESHORT; break; }
+        memset(hp, 0, nh * sizeof *hp);
+        for (size_t t = seg[s].t0; t < seg[s].t0 + seg[s].n; t++, k++) {
+            pc_elman_step(net, w, seg[s].u[t], hp, h);
+            memcpy(X + k * p, h, nh * sizeof *h);
+            X[k * p + nh] = 1.0;
+            d[k] = seg[s].y[t];
+            memcpy(hp, h, nh * sizeof *h);
+        }
+    }
+    if (rc == PC_OK) rc = pc_fit_ls(X, n, p, d, beta);
+    if (rc == PC_OK) memcpy(w + P - p, beta, p * sizeof *beta);
+    free(X), free(d), free(hp), free(h), free(beta);
+    return rc;
+}
+
+int pc_fit_elman_readout(const pc_elman *net, const double *u, const double *y, size_t n,
+                         double *w)
+{
+    pc_narx_segment s = {u, y, n, 0, n};
+    return pc_fit_elman_readout_segments(net, &s, 1, w);
 }
 
 int pc_fit_arx_ls_segments(const pc_tdl *tdl, const pc_narx_segment *seg, size_t n_seg,

@@ -94,6 +94,20 @@ int pc_fit_arx_ls_segments(const pc_tdl *tdl, const pc_narx_segment *seg, size_t
 int pc_fit_elman_lm_segments(const pc_elman *net, const pc_narx_segment *seg, size_t n_seg,
                              int mode, const pc_lm_param *lp, double *w, pc_lm_record *rec);
 
+/* Least-squares output layer for an Elman network (a start for training,
+ * fitted on training data only): with the hidden weights of w as they are, run
+ * every segment from h = 0 at its t0, and set w_out and b_out (the last
+ * n_hid + 1 parameters of w) to the least-squares fit of the targets on the
+ * hidden states h(t) and 1 (pc_fit_ls).  The hidden weights are not changed.
+ * Returns 0, PC_ENOMEM, PC_ESHORT (fewer samples than n_hid + 1), or
+ * PC_ENUMERIC when the states are collinear (e.g. all zero), w unchanged then. */
+int pc_fit_elman_readout_segments(const pc_elman *net, const pc_narx_segment *seg,
+                                  size_t n_seg, double *w);
+
+/* pc_fit_elman_readout_segments on one sequence u[0..n-1] -> y[0..n-1]. */
+int pc_fit_elman_readout(const pc_elman *net, const double *u, const double *y, size_t n,
+                         double *w);
+
 /* Split every segment's targets in time order: the first floor(fit_fraction n)
  * into fit[s], the rest into val[s] (whose free run starts from the measured
  * history, i.e. the targets of fit[s] before it).  PC_EINVAL unless

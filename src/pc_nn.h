@@ -40,9 +40,10 @@ size_t pc_nn_off_b1(const pc_nn *net);
 size_t pc_nn_off_w2(const pc_nn *net);
 size_t pc_nn_off_b2(const pc_nn *net);
 
-/* The activation f(x) = 2/(1+exp(-lambda x)) - 1 of eq. (5), evaluated as
- * printed (= tanh(lambda x/2); at lambda = 2 equal to tanh within ~1e-16
- * absolute, the rounding of the expression).  Every module uses this expression. */
+/* The activation f(x) = 2/(1+exp(-lambda x)) - 1 of eq. (5) (= tanh(lambda x/2);
+ * lambda = 2 is tanh), evaluated as pc_act.h does it for every module, in the
+ * accurate form -expm1(-lambda x) / (2 + expm1(-lambda x)) with a plain-C
+ * expm1 (within a few ulps, exactly +-1 beyond |lambda x| of about 37). */
 double pc_nn_act(double lambda, double x);
 
 /* Output for one input row x[n_in]; if `hid` is not NULL it receives the n_hid

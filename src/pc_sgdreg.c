@@ -99,6 +99,8 @@ void pc_sgdreg_param_default(pc_sgdreg_param *p)
     p->gamma = 0.1;
     p->eta = 0.01;
     p->epochs = 500;
+    p->observe = NULL;
+    p->observe_ctx = NULL;
     p->shuffle = 0;
 }
 
@@ -526,6 +528,10 @@ train_body(const pc_nn *net, double *w, const double *X, const double *d, size_t
                 rc = PC_ENUMERIC;
                 break;
             }
+        }
+        if (p->observe) { /* the weights in the pc_nn layout, then go on */
+            to_external(&t, w);
+            if ((rc = p->observe(p->observe_ctx, ep + 1, w)) != 0) break;
         }
     }
     to_external(&t, w);

@@ -33,10 +33,17 @@ typedef struct {
     size_t epochs; /* passes over the training rows (paper: 500) */
     int shuffle;   /* 0: samples in time order each epoch; 1: a fresh random order
                       per epoch drawn from the rng passed to pc_sgdreg_train */
+    /* Optional observer (NULL: none), called after every epoch with the number
+     * of epochs done and the weights in the pc_nn layout (copied out of the
+     * trainer's own layout only when it is set): progress output, or scoring
+     * checkpoints of one long run (the weights after E epochs are those of an
+     * E-epoch run).  A non-zero return stops training and is returned. */
+    int (*observe)(void *ctx, size_t epochs_done, const double *w);
+    void *observe_ctx;
 } pc_sgdreg_param;
 
 /* Defaults: gamma 0.1 (MATLAB msereg's default ratio 0.9 read as 1 - gamma),
- * eta 0.01, 500 epochs, time order.  eta is not given by the paper: choose it on
+ * eta 0.01, 500 epochs, time order, no observer.  eta is not given by the paper: choose it on
  * the training block. */
 void pc_sgdreg_param_default(pc_sgdreg_param *p);
 

@@ -34,7 +34,7 @@ while IFS="$(printf '\t')" read -r kind model level form opts seed trr ter tr te
     else echo "FAIL calibrated_confirm_${model}_seed_$seed got=[$got] want=[$want] (rerun make calibrate?)"; fi
 done < "$T/seeds"
 # A sample of the committed Elman start runs, re-run through pcfit.
-for sample in "oscillator-a u 1" "nw-static zero 2"; do
+for sample in "oscillator-ls-exact u 1" "nw-static zero 2"; do
     set -- $sample
     line=$(awk -F'\t' -v s="$1" -v i="$2" -v n="$3" '$1 == s && $2 == i && $3 == n' "$RUNS")
     if [ -z "$line" ]; then echo "FAIL elman_starts_rerun_$1_$2_seed_$3 (no such run)"; continue; fi

@@ -155,7 +155,7 @@ static void test_sgd_hand(void)
     pc_nn net;
     pc_nn_init(&net, 2, 2, lam);
     pc_test_ok(pc_nn_nweight(&net) == 6, "sgd_Nw_counts_weights_only");
-    pc_sgdreg_param p = {gamma, eta, 1, 0};
+    pc_sgdreg_param p = {.gamma = gamma, .eta = eta, .epochs = 1, .shuffle = 0};
     pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(2, 2, 1);
     int rc = pc_sgdreg_train(&net, w, X, D, 1, &p, NULL, ws, rm);
     pc_test_ok(rc == PC_OK, "sgd_hand_rc");
@@ -219,7 +219,7 @@ static double sgd_reference_err(size_t NI, size_t NH, size_t N, size_t EP, uint6
             }
             v[NH * NI + 2 * NH] -= eta * (-(1 - gamma) * e);
         }
-    pc_sgdreg_param p = {gamma, eta, EP, 0};
+    pc_sgdreg_param p = {.gamma = gamma, .eta = eta, .epochs = EP, .shuffle = 0};
     pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(NI, NH, N);
     int rc = pc_sgdreg_train(&net, w, X, d, N, &p, NULL, ws, NULL);
     double err = rc == PC_OK ? max_absdiff(w, v, P) : INFINITY;
@@ -258,7 +258,7 @@ static void test_sgd_bits(void)
     pc_nn_init_nw(&net, w0, 0.0, 1.0, &rng);
     for (size_t k = 0; k < N * NI; k++) X[k] = pc_rng_uniform(&rng);
     for (size_t k = 0; k < N; k++) d[k] = 0.2 + 0.6 * X[k * NI] * X[k * NI + 5] + 0.01 * pc_rng_gauss(&rng);
-    pc_sgdreg_param p = {0.1, 0.02, EP, 1};
+    pc_sgdreg_param p = {.gamma = 0.1, .eta = 0.02, .epochs = EP, .shuffle = 1};
     pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(NI, NH, N);
     /* the per-epoch RMSE equals the RMSE pc_nn_forward gives on the weights */
     memcpy(wa, w0, sizeof w0);
@@ -327,7 +327,7 @@ static void test_sgd_misc(void)
         for (int i = 0; i < 3; i++) X[k * 3 + i] = pc_rng_uniform(&rng);
         d[k] = 0.3 + 0.5 * sin(2.1 * X[k * 3]) - 0.4 * X[k * 3 + 1] * X[k * 3 + 2];
     }
-    pc_sgdreg_param p = {0.01, 0.05, 100, 1};
+    pc_sgdreg_param p = {.gamma = 0.01, .eta = 0.05, .epochs = 100, .shuffle = 1};
     pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(3, 5, N);
     pc_rng r1, r2;
     pc_rng_seed(&r1, 7);

@@ -11,7 +11,7 @@
  * The search, in stages (make calibrate runs them; see rules.mk):
  *   screen  NARX-R, a small grid, at every data reading (noise level and form)
  *           of READINGS below: the readings are ranked by NARX-R's best D;
- *   full    at the best three readings and the adopted one (5 %, relative):
+ *   full    at the best two readings and the adopted one (5 %, relative):
  *           NARX-R's full grid, BP's grid, and (at the best reading and the
  *           adopted one) Elman-LM's grid;
  *   choose  the data reading shared by all three models (the paper had one
@@ -57,7 +57,7 @@ static const double SCREEN_GAMMA[] = {0.0, 0.05};
 static const double SCREEN_ETA[] = {0.01};
 static const double SCREEN_INIT[] = {0.1, 0.3}; /* uniform on [-a, a]; 0 = Nguyen-Widrow */
 static const double FULL_GAMMA[] = {0.0, 0.01, 0.05, 0.1};
-static const double FULL_ETA[] = {0.003, 0.01, 0.03};
+static const double FULL_ETA[] = {0.01, 0.03};
 static const double FULL_INIT[] = {0.0, 0.1, 0.2, 0.3};
 static const int ORDERS[] = {0, 1}; /* time order, shuffled */
 static const size_t NARX_EPOCHS[] = {500, 1000};
@@ -69,22 +69,25 @@ static const size_t BP_HIDDEN[] = {5, 10};
 static const size_t BP_EPOCHS_ES_OFF[] = {10, 30, 100, 300};
 enum { BP_EPOCHS_ES_ON = 1000 };
 
-/* Elman-LM (20 hidden, trainlm): the start and the Jacobian. */
+/* Elman-LM (20 hidden, trainlm): the start, the output layer fitted by least
+ * squares on the training block before training or not, and the Jacobian. */
 typedef struct {
     const char *init; /* nw, spectral, oscillator */
-    double a, b, c;   /* spectral: radius, in, out; oscillator: gain, in, out */
+    double a, b, c;   /* spectral: radius, in, out; oscillator: gain, bias, out */
+    int readout;      /* 1: pc_fit_elman_readout after the initialisation */
     int exact;        /* 0 static (elmannet's staticderiv), 1 exact (RTRL) */
 } elman_start;
 static const elman_start ELMAN_STARTS[] = {
-    {"nw", 0, 0, 0, 0},
-    {"nw", 0, 0, 0, 1},
-    {"spectral", 1.0, 0.01, 0.1, 1},
-    {"oscillator", 1.0, 0.003, 0.3, 0},
-    {"oscillator", 1.0, 0.003, 0.3, 1},
-    {"oscillator", 1.0, 0.03, 0.01, 1},
-    {"oscillator", 1.005, 0.03, 0.01, 1},
+    {"nw", 0, 0, 0, 0, 0},
+    {"nw", 0, 0, 0, 0, 1},
+    {"nw", 0, 0, 0, 1, 1},
+    {"spectral", 1.0, 0.01, 0.1, 0, 1},
+    {"oscillator", 1.0, 0.03, 0.3, 0, 1},
+    {"oscillator", 1.0, 0.03, 0.3, 1, 0},
+    {"oscillator", 1.0, 0.03, 0.3, 1, 1},
+    {"oscillator", 1.0, 0.01, 0.3, 1, 1},
 };
-static const size_t ELMAN_EPOCHS[] = {100, 300};
+static const size_t ELMAN_EPOCHS[] = {25, 50, 100, 300};
 
 #define N_ELEM(a) (sizeof(a) / sizeof((a)[0]))
 
@@ -108,7 +111,32 @@ static void emit(const sink *k, const char *opts, size_t epochs, const pc_scores
             s->test_rmse, s->train_r, s->test_r);
 }
 
-/* NARX-R: one run of max(NARX_EPOCHS) epochs, scored after each checkpoint. */
+/* NARX-R: one run of max(NARX_EPOCHS) epochs, scored at each checkpoint by
+ * the trainer's observer. */
+typedef struct {
+    const sink *k;
+    const char *opts;
+    const pc_dataset *ds;
+    const pc_nn *net;
+    const pc_tdl *tdl;
+    double *row, *out;
+    size_t next, t0, ntr, nte;
+} narx_checkpoints;
+
+static int narx_observe(void *ctx, size_t epochs_done, const double *w)
+{
+    narx_checkpoints *c = ctx;
+    if (c->next >= N_ELEM(NARX_EPOCHS) || NARX_EPOCHS[c->next] != epochs_done) return 0;
+    pc_scores s = {0};
+    int rc = pc_narx_predict(c->net, w, c->tdl, c->ds->u, c->ds->y, c->ds->n, c->t0, c->ntr + c->nte,
+                             c->row, c->out);
+    if (rc == PC_OK) rc = pc_scores_compute(c->ds->y + c->t0, c->out, c->ntr, c->nte, &s);
+    if (rc != PC_OK) s.train_rmse = s.test_rmse = s.train_r = s.test_r = NAN;
+    emit(c->k, c->opts, epochs_done, &s);
+    c->next++;
+    return 0;
+}
+
 static void run_narx(const sink *k, const pc_dataset *ds, double gamma, double eta,
                      double init_a, int shuffle)
 {
@@ -131,24 +159,20 @@ static void run_narx(const sink *k, const pc_dataset *ds, double gamma, double e
     else snprintf(init, sizeof init, "nw");
     snprintf(opts, sizeof opts, "--model narx --scale whole-record --gamma %g --eta %g --init %s "
              "--sample-order %s", gamma, eta, init, shuffle ? "shuffle" : "time");
-    size_t done = 0;
-    for (size_t c = 0; c < N_ELEM(NARX_EPOCHS); c++) {
-        pc_sgdreg_param sp;
-        pc_sgdreg_param_default(&sp);
-        sp.gamma = gamma, sp.eta = eta, sp.shuffle = shuffle;
-        sp.epochs = NARX_EPOCHS[c] - done;
-        int rc = pc_fit_narx_sgdreg(&net, &tdl, ds->u, ds->y, ds->n, t0, ntr, &sp,
-                                    shuffle ? &order : NULL, w, NULL);
-        done = NARX_EPOCHS[c];
+    narx_checkpoints c = {k, opts, ds, &net, &tdl, row, out, 0, t0, ntr, nte};
+    pc_sgdreg_param sp;
+    pc_sgdreg_param_default(&sp);
+    sp.gamma = gamma, sp.eta = eta, sp.shuffle = shuffle;
+    sp.epochs = NARX_EPOCHS[N_ELEM(NARX_EPOCHS) - 1];
+    sp.observe = narx_observe;
+    sp.observe_ctx = &c;
+    pc_fit_narx_sgdreg(&net, &tdl, ds->u, ds->y, ds->n, t0, ntr, &sp, shuffle ? &order : NULL, w, NULL);
+    /* A run that diverged (PC_ENUMERIC) stops early: its remaining
+     * checkpoints are candidates that are never chosen. */
+    while (c.next < N_ELEM(NARX_EPOCHS)) {
         pc_scores s = {0};
-        if (rc == PC_OK) rc = pc_narx_predict(&net, w, &tdl, ds->u, ds->y, ds->n, t0, ntr + nte, row, out);
-        if (rc == PC_OK) rc = pc_scores_compute(ds->y + t0, out, ntr, nte, &s);
-        if (rc != PC_OK) { /* diverged or constant: a candidate that is never chosen */
-            s.train_rmse = s.test_rmse = s.train_r = s.test_r = NAN;
-            emit(k, opts, NARX_EPOCHS[c], &s);
-            break;
-        }
-        emit(k, opts, NARX_EPOCHS[c], &s);
+        s.train_rmse = s.test_rmse = s.train_r = s.test_r = NAN;
+        emit(k, opts, NARX_EPOCHS[c.next++], &s);
     }
     free(w), free(row), free(out);
 }
@@ -293,9 +317,11 @@ static void run_elman(const sink *k, const pc_dataset *ds, const elman_start *st
         snprintf(init, sizeof init, "nw");
     }
     if (rc) pc_cli_die("Elman initialisation failed: %s", pc_strerror(rc));
+    if (st->readout && (rc = pc_fit_elman_readout(&net, ds->u, ds->y, ds->n_train, w)) != 0)
+        pc_cli_die("least-squares output layer failed: %s", pc_strerror(rc));
     char opts[256];
-    snprintf(opts, sizeof opts, "--model elman --scale whole-record --jacobian %s --init %s",
-             st->exact ? "exact" : "static", init);
+    snprintf(opts, sizeof opts, "--model elman --scale whole-record --jacobian %s --init %s%s",
+             st->exact ? "exact" : "static", init, st->readout ? " --init-readout ls" : "");
     elman_ctx ec = {&net, ds, ws, out};
     checkpoints c = {ELMAN_EPOCHS, N_ELEM(ELMAN_EPOCHS), elman_score, &ec, k, opts, 0, wl, P, 0};
     pc_lm_record lr = {.observe = observe, .observe_ctx = &c};

@@ -36,7 +36,7 @@ $(CAL_W)/readings.tsv: $(B)/exp/$(CAL) $(TAB1_PAPER) $(CAL_SCREENS)
 	$(call msg,CALIB,rank readings)
 	$(Q)$(B)/exp/$(CAL) rank $(TAB1_PAPER) $(CAL_SCREENS) > $@.tmp && mv $@.tmp $@
 
-# Stage 2: the full grids at the best readings (slots 1-3; Elman at slot 1)
+# Stage 2: the full grids at the best readings (slots 1-2; Elman at slot 1)
 # and at the adopted reading.  Each job looks its reading up in readings.tsv.
 cal_reading = $(if $(filter adopted,$(1)),echo $(subst -, ,$(CAL_ADOPTED)),sed -n '$(1)p' $(CAL_W)/readings.tsv | cut -f1,2)
 define cal_full
@@ -45,7 +45,7 @@ $(CAL_W)/full-$(1)-$(2).tsv: $(B)/exp/$(CAL) $(CAL_W)/readings.tsv $(CAL_RECORDS
 	$$(Q)set -- $$$$($(call cal_reading,$(2))); $(B)/exp/$(CAL) run $(1) full $$$$1 $$$$2 $(CAL_SEEDLIST) $(CAL_W)/records/$$$$1-$$$$2-seed-@.tsv $$@
 endef
 CAL_FULL :=
-$(foreach m,narx bp,$(foreach s,1 2 3 adopted,$(eval $(call cal_full,$(m),$(s)))$(eval CAL_FULL += $(CAL_W)/full-$(m)-$(s).tsv)))
+$(foreach m,narx bp,$(foreach s,1 2 adopted,$(eval $(call cal_full,$(m),$(s)))$(eval CAL_FULL += $(CAL_W)/full-$(m)-$(s).tsv)))
 $(foreach s,1 adopted,$(eval $(call cal_full,elman,$(s)))$(eval CAL_FULL += $(CAL_W)/full-elman-$(s).tsv))
 
 $(CAL_W)/chosen.tsv $(CAL_W)/search.tsv &: $(B)/exp/$(CAL) $(TAB1_PAPER) $(CAL_SCREENS) $(CAL_FULL)

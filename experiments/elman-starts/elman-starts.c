@@ -5,10 +5,11 @@
  * Over the 20 seeds of the principled records, Elman-LM (20 tansig hidden,
  * trainlm, 300 epochs) is trained from several starts -- Nguyen-Widrow with the
  * static Jacobian (the paper's Elman-LM as the package reads it) and with the
- * exact one, a random W_ctx of spectral radius 1, and oscillator starts (pairs
- * of context units as rotations at the harmonics of the span period L/v, see
- * pc_elman_init_oscillator; their gain, kick and output scales are the three
- * of calibrate-to-paper's grid) -- each with the input u and with u replaced by
+ * exact one, and an oscillator start (pairs of context units as rotations at
+ * the harmonics of the span period L/v, see pc_elman_init_oscillator; unit
+ * gain, a bias kick of 0.03) with the exact Jacobian, as it is and with its
+ * output layer first fitted by least squares on the training block
+ * (pc_fit_elman_readout) -- each with the input u and with u replaced by
  * zeros.  A run "learns the force" when its training and testing R both exceed
  * R_LEARNED; the counts answer how often.  Too slow for make paper: make
  * calibrate runs it and the per-run rows are committed (runs.tsv); make paper
@@ -41,17 +42,16 @@ enum { N_HID = 20, EPOCHS = 300 };
 typedef struct {
     const char *name; /* file-name stem and row label */
     const char *init; /* nw, spectral, oscillator */
-    double a, b, c;   /* spectral: radius, in, out; oscillator: gain, kick, out */
+    double a, b, c;   /* spectral: radius, in, out; oscillator: gain, bias (kick), out */
+    int readout;      /* 1: output layer fitted by least squares before training */
     int exact;        /* 0 static Jacobian, 1 exact */
 } start;
 
 static const start STARTS[] = {
-    {"nw-static", "nw", 0, 0, 0, 0},
-    {"nw-exact", "nw", 0, 0, 0, 1},
-    {"spectral-exact", "spectral", 1.0, 0.01, 0.1, 1},
-    {"oscillator-a", "oscillator", 1.0, 0.003, 0.3, 1},
-    {"oscillator-b", "oscillator", 1.0, 0.03, 0.01, 1},
-    {"oscillator-c", "oscillator", 1.005, 0.03, 0.01, 1},
+    {"nw-static", "nw", 0, 0, 0, 0, 0},
+    {"nw-exact", "nw", 0, 0, 0, 0, 1},
+    {"oscillator-exact", "oscillator", 1.0, 0.03, 0.3, 0, 1},
+    {"oscillator-ls-exact", "oscillator", 1.0, 0.03, 0.3, 1, 1},
 };
 #define N_STARTS (sizeof STARTS / sizeof STARTS[0])
 
@@ -72,6 +72,7 @@ static void options(const start *st, int zero, char *buf, size_t n)
     else snprintf(init, sizeof init, "nw");
     snprintf(buf, n, "--model elman --scale whole-record --jacobian %s --init %s --epochs %d%s",
              st->exact ? "exact" : "static", init, EPOCHS, zero ? " --zero-input" : "");
+    if (st->readout) snprintf(buf + strlen(buf), n - strlen(buf), " --init-readout ls");
 }
 
 static int cmd_run(int argc, char **argv)
@@ -113,6 +114,9 @@ static int cmd_run(int argc, char **argv)
             rc = pc_elman_init_oscillator(&net, w, span_period_samples(), st->a, st->b, st->c, &rng);
         else rc = pc_elman_init_nw(&net, w, 0.0, 1.0, &rng);
         if (rc) pc_cli_die("initialisation failed: %s", pc_strerror(rc));
+        if (st->readout && (rc = pc_fit_elman_readout(&net, ds.u, ds.y, ds.n_train, w)) != 0)
+            pc_cli_die("seed %llu: least-squares output layer failed: %s", (unsigned long long)seeds[i],
+                       pc_strerror(rc));
         pc_lm_param lp;
         pc_lm_param_default(&lp);
         lp.epochs = EPOCHS;

@@ -5,7 +5,7 @@
 ES := elman-starts
 ES_RUNS := experiments/$(ES)/runs.tsv
 ES_W := results/elman-starts
-ES_STARTS := 0 1 2 3 4 5
+ES_STARTS := 0 1 2 3
 ES_SEEDLIST := $(subst $(space),$(comma),$(strip $(SEEDS)))
 define es_run
 $(ES_W)/run-$(1)-$(2).tsv: $(B)/exp/$(ES) $(RECORDS)
@@ -21,7 +21,7 @@ $(ES_W)/runs.tsv: $(ES_RUN_FILES)
 # make paper: per-seed metrics files and macros from the committed runs.
 ES_DIR := results/models/elman-starts
 # The start whose runs are Table 1's and the spread figure's Elman oscillator rows.
-ES_TABLE_START := oscillator-a
+ES_TABLE_START := oscillator-ls-exact
 $(ES_DIR)/done.stamp results/macros/$(ES).tex &: $(B)/exp/$(ES) $(ES_RUNS)
 	$(call msg,RUN,$(ES) report)
 	$(Q)mkdir -p $(ES_DIR) results/macros

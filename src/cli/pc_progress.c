@@ -33,8 +33,12 @@ void pc_progress_update(pc_progress *p, size_t epoch, double mse)
     double t = now();
     if (t - p->t_start < PC_PROGRESS_DELAY || (p->shown && t - p->t_last < PC_PROGRESS_PERIOD))
         return;
-    fprintf(stderr, "\r%s: %s: epoch %zu, rmse %.6g (%.0f s)\033[K", pc_cli_prog(), p->what, epoch,
-            sqrt(mse), t - p->t_start);
+    if (isnan(mse))
+        fprintf(stderr, "\r%s: %s: epoch %zu (%.0f s)\033[K", pc_cli_prog(), p->what, epoch,
+                t - p->t_start);
+    else
+        fprintf(stderr, "\r%s: %s: epoch %zu, rmse %.6g (%.0f s)\033[K", pc_cli_prog(), p->what,
+                epoch, sqrt(mse), t - p->t_start);
     fflush(stderr);
     p->shown = 1;
     p->t_last = t;
@@ -44,6 +48,13 @@ int pc_progress_lm_observe(void *ctx, size_t epoch, const double *w, double mse)
 {
     (void)w;
     pc_progress_update(ctx, epoch, mse);
+    return 0;
+}
+
+int pc_progress_sgd_observe(void *ctx, size_t epochs_done, const double *w)
+{
+    (void)w;
+    pc_progress_update(ctx, epochs_done, NAN);
     return 0;
 }
 

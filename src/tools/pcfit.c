@@ -46,6 +46,7 @@ typedef struct {
     int incol_given, outcol_given;
     size_t ntrain, R, Q, hidden, epochs, first, horizon, fr_epochs;
     int R_given, Q_given, gamma_given, eta_given, order_given, es_given, init_given;
+    int readout_ls;     /* elman: least-squares output layer before training */
     double gamma, eta;
     int shuffle, early_stopping, fr_early_stopping, fr_es_given, zero_input, scale_whole;
     int init;
@@ -91,6 +92,9 @@ static void usage(void)
 "                         spectral IN 0.01, OUT 0.1; oscillator GAIN 1, BIAS 0.01,\n"
 "                         OUT 0.1; PERIOD in samples; see pc_elman.h)\n"
 "  --init-uniform A       the same as --init uniform:A\n"
+"  --init-readout R       elman: none (default) or ls: after the initialisation, set the\n"
+"                         output layer to the least-squares fit of the training targets\n"
+"                         on the hidden states (pc_fit_elman_readout)\n"
 "  --seed N               seed of the weight initialisation (default 1; sub-streams as\n"
 "                         the experiments: narx %d, elman %d, bp %d)\n"
 "Training\n"
@@ -125,9 +129,9 @@ static void usage(void)
 "METRIC rmse (output's unit), nrmse (normalised scale), r, fit_pct (100 (1 - |y - yhat|\n"
 "/ |y - mean y|), MATLAB's compare); SETk_MODE_METRIC for record k of a set of several;\n"
 "validation_input_outside_range and validation_output_outside_range count validation\n"
-"samples beyond the estimation range.  Progress of the Levenberg-Marquardt fits (bp,\n"
-"elman, free-run training; not NARX-R's gradient descent) goes to stderr only when it\n"
-"is a terminal.  Results are bit-reproducible for a given OPENBLAS_NUM_THREADS\n"
+"samples beyond the estimation range.  Progress of every fit (its epoch, and the\n"
+"error of the Levenberg-Marquardt fits) goes to stderr only when it is a terminal.\n"
+"Results are bit-reproducible for a given OPENBLAS_NUM_THREADS\n"
 "(default 1).  pcfit predict prints the validation rows the training run printed for\n"
 "the same records (a RECORD-mode testing block continues the training block, which\n"
 "a new record cannot).\n",
@@ -257,6 +261,13 @@ static void parse(config *c, int argc, char **argv)
             else if (!strcmp(v, "whole-record")) c->scale_whole = 1;
             else pc_cli_die("--scale: '%s' is not estimation or whole-record", v);
         } else if (!strcmp(a, "--zero-input")) { TRAINING_ONLY(); c->zero_input = 1; }
+        else if (!strcmp(a, "--init-readout")) {
+            TRAINING_ONLY();
+            if (!v) pc_cli_die("--init-readout needs a value");
+            if (!strcmp(v, "ls")) c->readout_ls = 1;
+            else if (strcmp(v, "none")) pc_cli_die("--init-readout: '%s' is neither none nor ls", v);
+            i++;
+        }
         else if (!strcmp(a, "--estimation") || !strcmp(a, "--validation")) {
             NEEDV();
             int val = a[2] == 'v';
@@ -312,6 +323,7 @@ static void parse(config *c, int argc, char **argv)
     if (c->init_given && (c->init == INIT_SPECTRAL || c->init == INIT_OSCILLATOR) && c->kind != PC_MODEL_ELMAN)
         pc_cli_die("--init %s applies to elman only (the model is %s)",
                    c->init == INIT_SPECTRAL ? "spectral" : "oscillator", m);
+    if (c->readout_ls && c->kind != PC_MODEL_ELMAN) pc_cli_die("--init-readout: only elman has this option");
     if (c->init_given && c->kind == PC_MODEL_ARX) pc_cli_die("--init: arx is fitted by least squares, it has no initial weights");
     if (c->order_given && c->kind != PC_MODEL_NARX) pc_cli_die("--sample-order applies to narx only (the model is %s)", m);
     if (c->es_given && c->kind != PC_MODEL_BP) pc_cli_die("--early-stopping applies to bp only (the model is %s)", m);
@@ -811,7 +823,10 @@ int main(int argc, char **argv)
         sp.gamma = c.gamma, sp.eta = c.eta, sp.epochs = c.epochs ? c.epochs : 500, sp.shuffle = c.shuffle;
         pc_rng order;
         pc_rng_seed_stream(&order, c.seed, PC_STREAM_NARX_ORDER);
+        pc_progress_start(&prog, "NARX-R training");
+        if (prog.tty) sp.observe = pc_progress_sgd_observe, sp.observe_ctx = &prog;
         rc = pc_fit_narx_sgdreg_segments(&m.net, &m.tdl, es, n_es, &sp, c.shuffle ? &order : NULL, m.w, NULL);
+        pc_progress_end(&prog);
     } else if (kind == PC_MODEL_ARX) {
         rc = pc_fit_arx_ls_segments(&m.tdl, es, n_es, m.w);
         if (rc == PC_ENUMERIC)
@@ -832,6 +847,8 @@ int main(int argc, char **argv)
         pc_lm_param lp;
         pc_lm_param_default(&lp);
         lp.epochs = c.epochs ? c.epochs : 300;
+        if (c.readout_ls && (rc = pc_fit_elman_readout_segments(&m.elman, es, n_es, m.w)) != 0)
+            pc_cli_die("--init-readout ls: the least-squares output layer failed: %s", pc_strerror(rc));
         pc_progress_start(&prog, "elman training");
         rc = pc_fit_elman_lm_segments(&m.elman, es, n_es, c.exact ? PC_ELMAN_JAC_EXACT : PC_ELMAN_JAC_STATIC,
                                       &lp, m.w, &lrec);
