@@ -133,6 +133,11 @@ int main(int argc, char **argv)
     pc_io_macrof(m, "SimFThree", "%.2f", fnat[2]);
     pc_io_macrof(m, "SimSpanHz", "%.3f", p.v_kmh / 3.6 / p.L);
     pc_io_macrof(m, "SimDropperHz", "%.2f", p.v_kmh / 3.6 / p.L1);
+    /* The span period in samples (the Elman oscillator start's base period)
+     * and the dropper frequency as a harmonic of half the span frequency (the
+     * harmonic-time baseline's base). */
+    pc_io_macrof(m, "SimSpanPeriodSamples", "%.1f", p.L / (p.v_kmh / 3.6) * rate);
+    pc_io_macrof(m, "SimDropperHarmonic", "%g", 2.0 * p.L / p.L1);
     pc_io_macrof(m, "SimRateHz", "%.0f", rate);
     pc_io_macrof(m, "SimDurationS", "%.0f", n / rate);
     pc_io_macrof(m, "SimSubsteps", "%d", SUBSTEPS);

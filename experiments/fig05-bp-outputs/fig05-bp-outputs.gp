@@ -8,12 +8,12 @@ set multiplot layout 2,1
 set ylabel 'Normalised contact force'
 set yrange [-0.1:1.3]
 set key top right horizontal
-set xlabel '(a) Training block: target number'
+set xlabel '(a) Training block: sample number'
 set xrange [0:1300]
-plot f using ($2==0 ? $1-45 : 1/0):3 with lines ls 1 lw 0.8 title 'Target outputs', \
-     '' using ($2==0 ? $1-45 : 1/0):4 with lines ls 2 lw 1.2 title 'Network outputs'
+plot f using ($2==0 ? $1 : 1/0):3 with lines ls 1 lw 0.8 title 'Target outputs', \
+     '' using ($2==0 ? $1 : 1/0):4 with lines ls 2 lw 1.2 title 'Network outputs'
 set xlabel '(b) Testing block: sample number'
-set xrange [0:700]
-plot f using ($2==1 ? $1-1300 : 1/0):3 with lines ls 1 lw 0.8 title 'Target outputs', \
-     '' using ($2==1 ? $1-1300 : 1/0):4 with lines ls 2 lw 1.2 title 'Network outputs'
+set xrange [1300:2000]
+plot f using ($2==1 ? $1 : 1/0):3 with lines ls 1 lw 0.8 title 'Target outputs', \
+     '' using ($2==1 ? $1 : 1/0):4 with lines ls 2 lw 1.2 title 'Network outputs'
 unset multiplot

@@ -23,7 +23,7 @@ results/macros/fig06-elman-stops.tex: $(ELMAN_METRICS) $(ELMAN_EXACT_METRICS)
 	  for v in static exact; do \
 	    V=$$(echo $$v | sed 's/^./\U&/'); \
 	    grep -h '^# lm:' $(ELMAN_DIR)/$$v-seed-*-metrics.tsv | sed 's/.*ran \([0-9]*\), stop: \(.*\)/\1 \2/' | sort -n | \
-	    awk -v V=$$V '{e[NR]=$$1; if ($$2 ~ /mu/) m++} END {med = NR % 2 ? e[(NR+1)/2] : (e[NR/2] + e[NR/2+1]) / 2; printf "\\newcommand{\\Elman%sNMuMax}{%d}\n\\newcommand{\\Elman%sNRuns}{%d}\n\\newcommand{\\Elman%sMedianEpochs}{%g}\n", V, m, V, NR, V, med}'; \
+	    awk -v V=$$V '{e[NR]=$$1; if ($$2 ~ /mu/) m++; else if ($$2 ~ /epoch/) l++; else if ($$2 ~ /min_grad/) g++; else o++} END {med = NR % 2 ? e[(NR+1)/2] : (e[NR/2] + e[NR/2+1]) / 2; printf "\\newcommand{\\Elman%sNMuMax}{%d}\n\\newcommand{\\Elman%sNEpochLimit}{%d}\n\\newcommand{\\Elman%sNMinGrad}{%d}\n\\newcommand{\\Elman%sNOtherStop}{%d}\n\\newcommand{\\Elman%sNRuns}{%d}\n\\newcommand{\\Elman%sMedianEpochs}{%g}\n", V, m, V, l, V, g, V, o, V, NR, V, med}'; \
 	  done; } > $@.tmp && mv $@.tmp $@
 MACROS += results/macros/fig06-elman-stops.tex
 fig06: figures/fig06-elman-training.pdf figures/fig06-elman-training-standalone.pdf

@@ -1,5 +1,5 @@
 # Figure 11 of the paper: target outputs vs NARX-R outputs (normalised contact
-# force) against the sample number within each block, (a) training, (b) testing.
+# force) against the record's sample number, (a) training block, (b) testing block.
 load top.'/figures/style.gp'
 eval set_size_2v
 set output 'fig11-narx-outputs.tex'
@@ -10,10 +10,10 @@ set yrange [-0.1:1.3]
 set key top right horizontal
 set xlabel '(a) Training block: sample number'
 set xrange [0:1300]
-plot f using ($1==0 ? $2 : 1/0):3 with lines ls 1 lw 0.8 title 'Target outputs', \
-     '' using ($1==0 ? $2 : 1/0):4 with lines ls 2 lw 1.2 title 'Network outputs'
+plot f using ($1==0 ? $3 : 1/0):4 with lines ls 1 lw 0.8 title 'Target outputs', \
+     '' using ($1==0 ? $3 : 1/0):5 with lines ls 2 lw 1.2 title 'Network outputs'
 set xlabel '(b) Testing block: sample number'
-set xrange [0:700]
-plot f using ($1==1 ? $2 : 1/0):3 with lines ls 1 lw 0.8 title 'Target outputs', \
-     '' using ($1==1 ? $2 : 1/0):4 with lines ls 2 lw 1.2 title 'Network outputs'
+set xrange [1300:2000]
+plot f using ($1==1 ? $3 : 1/0):4 with lines ls 1 lw 0.8 title 'Target outputs', \
+     '' using ($1==1 ? $3 : 1/0):5 with lines ls 2 lw 1.2 title 'Network outputs'
 unset multiplot

@@ -12,8 +12,9 @@
  * argv: PROG OUTPUTS.tsv FIT.gp MACROS.tex.  Returns 0 or dies. */
 int pc_figdata_regression(int argc, char **argv, const char *prefix);
 
-/* Output-series figure: target and output against the sample number within
- * each block (training from 1, testing from 1, as the paper's axes), and the
+/* Output-series figure: target and output with each row's position within its
+ * block and its sample number in the record (columns block, index, sample,
+ * target, output), and the
  * root-mean-square residual per block as report macros
  * (PREFIX{Train,Test}{N,ResidRms}).
  * argv: PROG OUTPUTS.tsv SERIES.tsv MACROS.tex.  Returns 0 or dies. */
