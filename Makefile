@@ -48,6 +48,10 @@ endif
 B := $(if $(filter 1,$(SAN)),build-san,build)
 export B
 
+# $(call timed,EXPERIMENT) prefixes a command: its wall time goes to
+# results/timing/EXPERIMENT/TARGET.s, which the experiment index sums.
+timed = sh tools/timed.sh results/timing/$(1)/$(notdir $@).s
+
 # The canonical seed: the single run of Table 1 and the data set of Figure 4.
 # SEEDS: the independent seeds of the spread (irregularity draw, force noise and
 # weight initialisation all change with the seed); CANONICAL_SEED is among them.
@@ -186,6 +190,7 @@ TABLES  :=
 # Files that several experiments share, named here because rule prerequisites
 # are expanded when read and the rules.mk files are read in name order.
 FIG04_REC  := results/fig04-simulated-data.tsv
+RECORDS    := $(SEEDS:%=results/records/seed-%.tsv)
 TAB1_PAPER := experiments/table1-model-comparison/paper-table1.tsv
 comma := ,
 empty :=

@@ -20,13 +20,13 @@ CAL_RECORDS := $(foreach r,$(CAL_READINGS),$(CAL_SEEDS:%=$(CAL_W)/records/$(r)-s
 $(CAL_W)/records/%.tsv: $(PCSIM)
 	$(call msg,RUN,pcsim $*)
 	$(Q)mkdir -p $(@D)
-	$(Q)set -- $(subst -, ,$*); $(PCSIM) --noise $$1 --noise-form $$2 --seed $$4 -o $@
+	$(Q)set -- $(subst -, ,$*); $(call timed,calibrate-to-paper-search) $(PCSIM) --noise $$1 --noise-form $$2 --seed $$4 -o $@
 
 # Stage 1: NARX-R's small grid at every reading.
 define cal_screen
 $(CAL_W)/screen-$(1).tsv: $(B)/exp/$(CAL) $(CAL_SEEDS:%=$(CAL_W)/records/$(1)-seed-%.tsv)
 	$$(call msg,CALIB,screen NARX-R $(1))
-	$$(Q)set -- $(subst -, ,$(1)); $(B)/exp/$(CAL) run narx screen $$$$1 $$$$2 $(CAL_SEEDLIST) $(CAL_W)/records/$(1)-seed-@.tsv $$@
+	$$(Q)set -- $(subst -, ,$(1)); $$(call timed,calibrate-to-paper-search) $(B)/exp/$(CAL) run narx screen $$$$1 $$$$2 $(CAL_SEEDLIST) $(CAL_W)/records/$(1)-seed-@.tsv $$@
 endef
 $(foreach r,$(CAL_READINGS),$(eval $(call cal_screen,$(r))))
 CAL_SCREENS := $(CAL_READINGS:%=$(CAL_W)/screen-%.tsv)
@@ -42,7 +42,7 @@ cal_reading = $(if $(filter adopted,$(1)),echo $(subst -, ,$(CAL_ADOPTED)),sed -
 define cal_full
 $(CAL_W)/full-$(1)-$(2).tsv: $(B)/exp/$(CAL) $(CAL_W)/readings.tsv $(CAL_RECORDS)
 	$$(call msg,CALIB,$(1) at reading $(2))
-	$$(Q)set -- $$$$($(call cal_reading,$(2))); $(B)/exp/$(CAL) run $(1) full $$$$1 $$$$2 $(CAL_SEEDLIST) $(CAL_W)/records/$$$$1-$$$$2-seed-@.tsv $$@
+	$$(Q)set -- $$$$($(call cal_reading,$(2))); $$(call timed,calibrate-to-paper-search) $(B)/exp/$(CAL) run $(1) full $$$$1 $$$$2 $(CAL_SEEDLIST) $(CAL_W)/records/$$$$1-$$$$2-seed-@.tsv $$@
 endef
 CAL_FULL :=
 $(foreach m,narx bp,$(foreach s,1 2 adopted,$(eval $(call cal_full,$(m),$(s)))$(eval CAL_FULL += $(CAL_W)/full-$(m)-$(s).tsv)))
@@ -50,7 +50,7 @@ $(foreach s,1 adopted,$(eval $(call cal_full,elman,$(s)))$(eval CAL_FULL += $(CA
 
 $(CAL_W)/chosen.tsv $(CAL_W)/search.tsv &: $(B)/exp/$(CAL) $(TAB1_PAPER) $(CAL_SCREENS) $(CAL_FULL)
 	$(call msg,CALIB,choose)
-	$(Q)$(B)/exp/$(CAL) choose $(TAB1_PAPER) $(CAL_W)/chosen.tsv $(CAL_W)/search.tsv $(CAL_SCREENS) $(CAL_FULL)
+	$(Q)$(call timed,calibrate-to-paper-search) $(B)/exp/$(CAL) choose $(TAB1_PAPER) $(CAL_W)/chosen.tsv $(CAL_W)/search.tsv $(CAL_SCREENS) $(CAL_FULL)
 
 # make calibrate: the search and the Elman start counts, then the committed
 # copies; the wall time of the whole run goes into its provenance.
@@ -73,12 +73,12 @@ CAL_SIM_OPTS := $(call cal_opts,NARX-R,2)
 $(CAL_RUN)/records/seed-%.tsv: $(PCSIM) $(CAL_CHOSEN)
 	$(call msg,RUN,pcsim calibrated seed $*)
 	$(Q)mkdir -p $(@D)
-	$(Q)$(PCSIM) $(CAL_SIM_OPTS) --seed $* -o $@
+	$(Q)$(call timed,calibrate-to-paper) $(PCSIM) $(CAL_SIM_OPTS) --seed $* -o $@
 define cal_model
 $(CAL_RUN)/$(1)/seed-%-metrics.tsv: $(PCFIT) $(CAL_CHOSEN) $(CAL_RUN)/records/seed-%.tsv
 	$$(call msg,FIT,calibrated $(1) seed $$*)
 	$$(Q)mkdir -p $$(@D)
-	$$(Q)$(PCFIT) $(call cal_opts,$(1),3) --seed $$* $(CAL_RUN)/records/seed-$$*.tsv > $$@.tmp && mv $$@.tmp $$@
+	$$(Q)$$(call timed,calibrate-to-paper) $(PCFIT) $(call cal_opts,$(1),3) --seed $$* $(CAL_RUN)/records/seed-$$*.tsv > $$@.tmp && mv $$@.tmp $$@
 endef
 $(foreach m,BP Elman-LM NARX-R,$(eval $(call cal_model,$(m))))
 CAL_METRICS := $(foreach m,BP Elman-LM NARX-R,$(SEEDS:%=$(CAL_RUN)/$(m)/seed-%-metrics.tsv))
@@ -86,5 +86,5 @@ CAL_METRICS := $(foreach m,BP Elman-LM NARX-R,$(SEEDS:%=$(CAL_RUN)/$(m)/seed-%-m
 results/macros/$(CAL).tex: $(B)/exp/$(CAL) $(TAB1_PAPER) $(CAL_CHOSEN) $(CAL_SEARCH)
 	$(call msg,RUN,$(CAL) report)
 	$(Q)mkdir -p $(@D)
-	$(Q)$(B)/exp/$(CAL) report $(TAB1_PAPER) $(CAL_CHOSEN) $(CAL_SEARCH) $@
+	$(Q)$(call timed,calibrate-to-paper) $(B)/exp/$(CAL) report $(TAB1_PAPER) $(CAL_CHOSEN) $(CAL_SEARCH) $@
 MACROS += results/macros/$(CAL).tex

@@ -11,7 +11,7 @@ define es_run
 $(ES_W)/run-$(1)-$(2).tsv: $(B)/exp/$(ES) $(RECORDS)
 	$$(call msg,RUN,elman-starts start $(1) input $(2))
 	$$(Q)mkdir -p $$(@D)
-	$$(Q)$(B)/exp/$(ES) run $(1) $(2) $(ES_SEEDLIST) results/records/seed-@.tsv $$@
+	$$(Q)$$(call timed,elman-starts-runs) $(B)/exp/$(ES) run $(1) $(2) $(ES_SEEDLIST) results/records/seed-@.tsv $$@
 endef
 ES_RUN_FILES :=
 $(foreach s,$(ES_STARTS),$(foreach i,u zero,$(eval $(call es_run,$(s),$(i)))$(eval ES_RUN_FILES += $(ES_W)/run-$(s)-$(i).tsv)))
@@ -25,5 +25,5 @@ ES_TABLE_START := oscillator-ls-exact
 $(ES_DIR)/done.stamp results/macros/$(ES).tex &: $(B)/exp/$(ES) $(ES_RUNS)
 	$(call msg,RUN,$(ES) report)
 	$(Q)mkdir -p $(ES_DIR) results/macros
-	$(Q)$(B)/exp/$(ES) report $(ES_RUNS) $(ES_DIR) results/macros/$(ES).tex && touch $(ES_DIR)/done.stamp
+	$(Q)$(call timed,elman-starts) $(B)/exp/$(ES) report $(ES_RUNS) $(ES_DIR) results/macros/$(ES).tex && touch $(ES_DIR)/done.stamp
 MACROS += results/macros/$(ES).tex

@@ -4,12 +4,12 @@ FIG04 := fig04-simulated-data
 
 $(FIG04_REC): $(PCSIM) experiments/$(FIG04)/rules.mk | results
 	$(call msg,RUN,pcsim --seed $(CANONICAL_SEED) -> $@)
-	$(Q)$(PCSIM) --seed $(CANONICAL_SEED) -o $@
+	$(Q)$(call timed,fig04-simulated-data) $(PCSIM) --seed $(CANONICAL_SEED) -o $@
 
 results/$(FIG04)-summary.tsv results/macros/$(FIG04).tex &: $(B)/exp/$(FIG04) $(FIG04_REC)
 	$(call msg,RUN,$(FIG04))
 	$(Q)mkdir -p results/macros
-	$(Q)$(B)/exp/$(FIG04) $(FIG04_REC) results/$(FIG04)-summary.tsv results/macros/$(FIG04).tex
+	$(Q)$(call timed,fig04-simulated-data) $(B)/exp/$(FIG04) $(FIG04_REC) results/$(FIG04)-summary.tsv results/macros/$(FIG04).tex
 
 $(FIG04)_DATA := $(FIG04_REC)
 MACROS += results/macros/$(FIG04).tex
@@ -21,5 +21,4 @@ fig04: figures/$(FIG04).pdf figures/$(FIG04)-standalone.pdf results/macros/$(FIG
 results/records/seed-%.tsv: $(PCSIM) experiments/$(FIG04)/rules.mk
 	$(call msg,RUN,pcsim --seed $*)
 	$(Q)mkdir -p $(@D)
-	$(Q)$(PCSIM) --seed $* -o $@
-RECORDS := $(SEEDS:%=results/records/seed-%.tsv)
+	$(Q)$(call timed,fig04-simulated-data) $(PCSIM) --seed $* -o $@

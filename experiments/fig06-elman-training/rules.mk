@@ -5,7 +5,7 @@ define elman_rule
 $(ELMAN_DIR)/$(1)-seed-%-curve.tsv $(ELMAN_DIR)/$(1)-seed-%-outputs.tsv $(ELMAN_DIR)/$(1)-seed-%-metrics.tsv $(ELMAN_DIR)/$(1)-seed-%-macros.tex: $(B)/exp/fig06-elman-training results/records/seed-%.tsv
 	$$(call msg,TRAIN,Elman-LM $(1) seed $$*)
 	$$(Q)mkdir -p $(ELMAN_DIR)
-	$$(Q)$(B)/exp/fig06-elman-training $$* results/records/seed-$$*.tsv $(1) $(ELMAN_DIR)/$(1)-seed-$$*
+	$$(Q)$$(call timed,fig06-elman-training) $(B)/exp/fig06-elman-training $$* results/records/seed-$$*.tsv $(1) $(ELMAN_DIR)/$(1)-seed-$$*
 endef
 $(eval $(call elman_rule,static))
 $(eval $(call elman_rule,exact))

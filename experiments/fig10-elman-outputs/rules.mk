@@ -3,7 +3,7 @@
 results/fig10-elman-outputs.tsv results/macros/fig10-elman-outputs.tex &: $(B)/exp/fig10-elman-outputs $(ELMAN_DIR)/static-seed-$(CANONICAL_SEED)-outputs.tsv
 	$(call msg,RUN,fig10-elman-outputs)
 	$(Q)mkdir -p results/macros
-	$(Q)$(B)/exp/fig10-elman-outputs $(ELMAN_DIR)/static-seed-$(CANONICAL_SEED)-outputs.tsv results/fig10-elman-outputs.tsv results/macros/fig10-elman-outputs.tex
+	$(Q)$(call timed,fig10-elman-outputs) $(B)/exp/fig10-elman-outputs $(ELMAN_DIR)/static-seed-$(CANONICAL_SEED)-outputs.tsv results/fig10-elman-outputs.tsv results/macros/fig10-elman-outputs.tex
 fig10-elman-outputs_DATA := results/fig10-elman-outputs.tsv $(ELMAN_DIR)/static-seed-$(CANONICAL_SEED)-outputs.tsv
 MACROS += results/macros/fig10-elman-outputs.tex
 fig10: figures/fig10-elman-outputs.pdf figures/fig10-elman-outputs-standalone.pdf

@@ -3,7 +3,7 @@
 results/fig11-narx-outputs.tsv results/macros/fig11-narx-outputs.tex &: $(B)/exp/fig11-narx-outputs $(NARX_DIR)/seed-$(CANONICAL_SEED)-outputs.tsv
 	$(call msg,RUN,fig11-narx-outputs)
 	$(Q)mkdir -p results/macros
-	$(Q)$(B)/exp/fig11-narx-outputs $(NARX_DIR)/seed-$(CANONICAL_SEED)-outputs.tsv results/fig11-narx-outputs.tsv results/macros/fig11-narx-outputs.tex
+	$(Q)$(call timed,fig11-narx-outputs) $(B)/exp/fig11-narx-outputs $(NARX_DIR)/seed-$(CANONICAL_SEED)-outputs.tsv results/fig11-narx-outputs.tsv results/macros/fig11-narx-outputs.tex
 fig11-narx-outputs_DATA := results/fig11-narx-outputs.tsv $(NARX_DIR)/seed-$(CANONICAL_SEED)-outputs.tsv
 MACROS += results/macros/fig11-narx-outputs.tex
 fig11: figures/fig11-narx-outputs.pdf figures/fig11-narx-outputs-standalone.pdf

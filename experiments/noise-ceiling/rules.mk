@@ -4,7 +4,7 @@ CEIL := noise-ceiling
 results/$(CEIL).tsv results/macros/$(CEIL).tex &: $(B)/exp/$(CEIL) $(RECORDS)
 	$(call msg,RUN,$(CEIL))
 	$(Q)mkdir -p results/macros
-	$(Q)$(B)/exp/$(CEIL) results/$(CEIL).tsv results/macros/$(CEIL).tex $(RECORDS)
+	$(Q)$(call timed,noise-ceiling) $(B)/exp/$(CEIL) results/$(CEIL).tsv results/macros/$(CEIL).tex $(RECORDS)
 MACROS += results/macros/$(CEIL).tex
 ceiling: results/$(CEIL).tsv
 .PHONY: ceiling

@@ -7,21 +7,21 @@ NS_DIR := results/noise-levels
 $(NS_DIR)/level-%.tsv: $(PCSIM) experiments/$(NS)/rules.mk
 	$(call msg,RUN,pcsim $*)
 	$(Q)mkdir -p $(@D)
-	$(Q)$(PCSIM) --noise $(word 1,$(subst -seed-, ,$*)) --seed $(word 2,$(subst -seed-, ,$*)) -o $@
+	$(Q)$(call timed,noise-sensitivity) $(PCSIM) --noise $(word 1,$(subst -seed-, ,$*)) --seed $(word 2,$(subst -seed-, ,$*)) -o $@
 $(NS_DIR)/narx-%-curve.tsv $(NS_DIR)/narx-%-outputs.tsv $(NS_DIR)/narx-%-metrics.tsv $(NS_DIR)/narx-%-freerun-metrics.tsv $(NS_DIR)/narx-%-macros.tex: $(B)/exp/fig07-narx-training $(NS_DIR)/level-%.tsv $(SEL_CHOSEN)
 	$(call msg,TRAIN,NARX-R noise $*)
-	$(Q)$(B)/exp/fig07-narx-training $(word 2,$(subst -seed-, ,$*)) $(NS_DIR)/level-$*.tsv $(SEL_CHOSEN) $(NS_DIR)/narx-$*
+	$(Q)$(call timed,noise-sensitivity) $(B)/exp/fig07-narx-training $(word 2,$(subst -seed-, ,$*)) $(NS_DIR)/level-$*.tsv $(SEL_CHOSEN) $(NS_DIR)/narx-$*
 define ns_level
 $(NS_DIR)/ceiling-$(1).tsv $(NS_DIR)/ceiling-$(1).tex &: $(B)/exp/noise-ceiling $(NS_SEEDS:%=$(NS_DIR)/level-$(1)-seed-%.tsv)
 	$$(call msg,RUN,noise-ceiling level $(1))
-	$$(Q)$(B)/exp/noise-ceiling $(NS_DIR)/ceiling-$(1).tsv $(NS_DIR)/ceiling-$(1).tex $(NS_SEEDS:%=$(NS_DIR)/level-$(1)-seed-%.tsv)
+	$$(Q)$$(call timed,noise-sensitivity) $(B)/exp/noise-ceiling $(NS_DIR)/ceiling-$(1).tsv $(NS_DIR)/ceiling-$(1).tex $(NS_SEEDS:%=$(NS_DIR)/level-$(1)-seed-%.tsv)
 endef
 $(foreach l,$(NS_LEVELS),$(eval $(call ns_level,$(l))))
 NS_INPUTS := $(foreach l,$(NS_LEVELS),$(NS_DIR)/ceiling-$(l).tsv $(NS_SEEDS:%=$(NS_DIR)/narx-$(l)-seed-%-metrics.tsv))
 results/$(NS).tsv results/macros/$(NS).tex &: $(B)/exp/$(NS) $(TAB1_PAPER) $(NS_INPUTS)
 	$(call msg,RUN,$(NS))
 	$(Q)mkdir -p results/macros
-	$(Q)$(B)/exp/$(NS) $(TAB1_PAPER) results/$(NS).tsv results/macros/$(NS).tex $(subst $(space),$(comma),$(strip $(NS_SEEDS))) \
+	$(Q)$(call timed,noise-sensitivity) $(B)/exp/$(NS) $(TAB1_PAPER) results/$(NS).tsv results/macros/$(NS).tex $(subst $(space),$(comma),$(strip $(NS_SEEDS))) \
 	  $(foreach l,$(NS_LEVELS),$(l)=$(NS_DIR)/narx-$(l)-seed-@-metrics.tsv=$(NS_DIR)/ceiling-$(l).tsv)
 $(NS)_DATA := results/$(NS).tsv experiments/table1-model-comparison/paper-table1.tsv
 MACROS += results/macros/$(NS).tex

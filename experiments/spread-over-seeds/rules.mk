@@ -7,10 +7,12 @@ SPREAD_MODELS := BP=$(BP_DIR)/seed-@-metrics.tsv Elman-LM=$(ELMAN_DIR)/static-se
   NARX-indep.-u=$(ABL_DIR)/seed-@-metrics.tsv harmonic-time=$(HARM_DIR)/seed-@-metrics.tsv \
   Elman-osc.=$(ES_DIR)/$(ES_TABLE_START)-u-seed-@-metrics.tsv \
   Elman-osc.-zero-u=$(ES_DIR)/$(ES_TABLE_START)-zero-seed-@-metrics.tsv
-results/$(SPREAD).tsv results/$(SPREAD).gp &: $(B)/exp/$(SPREAD) results/noise-ceiling.tsv $(BP_METRICS) $(ELMAN_METRICS) $(ELMAN_EXACT_METRICS) $(NARX_METRICS) $(ARX_METRICS) $(ABL_METRICS) $(HARM_METRICS) $(ES_DIR)/done.stamp
+results/$(SPREAD).tsv results/$(SPREAD).gp results/macros/$(SPREAD).tex &: $(B)/exp/$(SPREAD) results/noise-ceiling.tsv $(BP_METRICS) $(ELMAN_METRICS) $(ELMAN_EXACT_METRICS) $(NARX_METRICS) $(ARX_METRICS) $(ABL_METRICS) $(HARM_METRICS) $(ES_DIR)/done.stamp
 	$(call msg,RUN,$(SPREAD))
-	$(Q)$(B)/exp/$(SPREAD) results/noise-ceiling.tsv results/$(SPREAD).tsv \
+	$(Q)mkdir -p results/macros
+	$(Q)$(call timed,spread-over-seeds) $(B)/exp/$(SPREAD) results/noise-ceiling.tsv results/$(SPREAD).tsv results/macros/$(SPREAD).tex \
 	  $(subst $(space),$(comma),$(strip $(SEEDS))) $(SPREAD_MODELS)
 $(SPREAD)_DATA := results/$(SPREAD).tsv results/$(SPREAD).gp
+MACROS += results/macros/$(SPREAD).tex
 spread: figures/$(SPREAD).pdf figures/$(SPREAD)-standalone.pdf
 .PHONY: spread
