@@ -49,8 +49,9 @@ B := $(if $(filter 1,$(SAN)),build-san,build)
 export B
 
 # $(call timed,EXPERIMENT) prefixes a command: its wall time goes to
-# results/timing/EXPERIMENT/TARGET.s, which the experiment index sums.
-timed = sh tools/timed.sh results/timing/$(1)/$(notdir $@).s
+# $(B)/timing/EXPERIMENT/TARGET.s; `make readmes` sums them into each
+# experiment's README (the reference machine's time), `make check` compares.
+timed = sh tools/timed.sh $(B)/timing/$(1)/$(notdir $@).s
 
 # The canonical seed: the single run of Table 1 and the data set of Figure 4.
 # SEEDS: the independent seeds of the spread (irregularity draw, force noise and
@@ -201,6 +202,27 @@ $(foreach e,$(EXPS),$(if $(wildcard experiments/$(e)/$(e).gp),$(eval $(call exp_
 
 results:
 	$(Q)mkdir -p results
+
+# ---- experiment index ------------------------------------------------------------
+# One row per experiment from its rules.mk (NAME_ITEM, NAME_TARGET, NAME_IN,
+# NAME_OUT), rewritten only when it changes; tools/expindex.sh turns it into
+# `make list`, the generated part of every README.md (`make readmes`, with the
+# times of the last build) and the report's appendix.
+EXP_INDEX := results/experiments.tsv
+$(EXP_INDEX): FORCE
+	$(Q)mkdir -p $(@D)
+	$(Q){ :; $(foreach e,$(EXPS),printf '%s\t%s\t%s\t%s\t%s\n' '$(e)' '$($(e)_ITEM)' '$($(e)_TARGET)' '$(strip $($(e)_IN))' '$(strip $($(e)_OUT))';) } > $@.tmp && \
+	  { cmp -s $@.tmp $@ && rm -f $@.tmp || mv $@.tmp $@; }
+results/macros/experiment-index.tex: $(EXP_INDEX) tools/expindex.sh $(wildcard experiments/*/README.md)
+	$(call msg,GEN,$@)
+	$(Q)mkdir -p $(@D)
+	$(Q)sh tools/expindex.sh tex $(EXP_INDEX) $@
+TABLES += results/macros/experiment-index.tex
+list: $(EXP_INDEX)
+	$(Q)sh tools/expindex.sh list $(EXP_INDEX)
+readmes: $(EXP_INDEX)
+	$(Q)sh tools/expindex.sh readmes $(EXP_INDEX) $(B)/timing
+.PHONY: list readmes
 
 # ---- report --------------------------------------------------------------------
 $(B)/deps-paper.ok: tools/deps.sh

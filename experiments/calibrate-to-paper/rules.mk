@@ -88,3 +88,9 @@ results/macros/$(CAL).tex: $(B)/exp/$(CAL) $(TAB1_PAPER) $(CAL_CHOSEN) $(CAL_SEA
 	$(Q)mkdir -p $(@D)
 	$(Q)$(call timed,calibrate-to-paper) $(B)/exp/$(CAL) report $(TAB1_PAPER) $(CAL_CHOSEN) $(CAL_SEARCH) $@
 MACROS += results/macros/$(CAL).tex
+
+# Experiment index (README.md, make list, the report's appendix); N = a seed.
+calibrate-to-paper_ITEM := Table 1, calibrated column (beyond the paper; looks at the testing block)
+calibrate-to-paper_TARGET := calibrate (the search); table1 (the confirmation)
+calibrate-to-paper_IN := experiments/calibrate-to-paper/chosen.tsv experiments/calibrate-to-paper/search.tsv experiments/table1-model-comparison/paper-table1.tsv
+calibrate-to-paper_OUT := results/calibrated/records/seed-N.tsv results/calibrated/NARX-R/seed-N-metrics.tsv results/calibrated/BP/seed-N-metrics.tsv results/calibrated/Elman-LM/seed-N-metrics.tsv results/macros/calibrate-to-paper.tex

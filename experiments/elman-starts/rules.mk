@@ -27,3 +27,9 @@ $(ES_DIR)/done.stamp results/macros/$(ES).tex &: $(B)/exp/$(ES) $(ES_RUNS)
 	$(Q)mkdir -p $(ES_DIR) results/macros
 	$(Q)$(call timed,elman-starts) $(B)/exp/$(ES) report $(ES_RUNS) $(ES_DIR) results/macros/$(ES).tex && touch $(ES_DIR)/done.stamp
 MACROS += results/macros/$(ES).tex
+
+# Experiment index (README.md, make list, the report's appendix); N = a seed.
+elman-starts_ITEM := beyond the paper (Elman start counts; Table 1 extra rows)
+elman-starts_TARGET := calibrate (the runs); paper (their report)
+elman-starts_IN := experiments/elman-starts/runs.tsv results/records/seed-N.tsv
+elman-starts_OUT := results/models/elman-starts/oscillator-ls-exact-u-seed-N-metrics.tsv results/macros/elman-starts.tex

@@ -8,3 +8,9 @@ BP_METRICS := $(SEEDS:%=$(BP_DIR)/seed-%-metrics.tsv)
 fig05-bp-outputs_DATA := $(BP_DIR)/seed-$(CANONICAL_SEED)-outputs.tsv
 fig05: figures/fig05-bp-outputs.pdf figures/fig05-bp-outputs-standalone.pdf
 .PHONY: fig05
+
+# Experiment index (README.md, make list, the report's appendix); N = a seed.
+fig05-bp-outputs_ITEM := Figure 5; Table 1, BP
+fig05-bp-outputs_TARGET := fig05
+fig05-bp-outputs_IN := results/records/seed-N.tsv results/select-hyperparameters-chosen.txt
+fig05-bp-outputs_OUT := results/models/bp/seed-N-curve.tsv results/models/bp/seed-N-outputs.tsv results/models/bp/seed-N-metrics.tsv figures/fig05-bp-outputs.pdf figures/fig05-bp-outputs-standalone.pdf

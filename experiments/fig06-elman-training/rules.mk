@@ -28,3 +28,9 @@ results/macros/fig06-elman-stops.tex: $(ELMAN_METRICS) $(ELMAN_EXACT_METRICS)
 MACROS += results/macros/fig06-elman-stops.tex
 fig06: figures/fig06-elman-training.pdf figures/fig06-elman-training-standalone.pdf
 .PHONY: fig06
+
+# Experiment index (README.md, make list, the report's appendix); N = a seed.
+fig06-elman-training_ITEM := Figure 6; Table 1, Elman-LM
+fig06-elman-training_TARGET := fig06
+fig06-elman-training_IN := results/records/seed-N.tsv
+fig06-elman-training_OUT := results/models/elman/static-seed-N-curve.tsv results/models/elman/static-seed-N-outputs.tsv results/models/elman/static-seed-N-metrics.tsv results/models/elman/exact-seed-N-metrics.tsv results/macros/fig06-elman-stops.tex figures/fig06-elman-training.pdf figures/fig06-elman-training-standalone.pdf

@@ -8,3 +8,9 @@ fig08-elman-regression_DATA := results/fig08-elman-regression.gp $(ELMAN_DIR)/st
 MACROS += results/macros/fig08-elman-regression.tex
 fig08: figures/fig08-elman-regression.pdf figures/fig08-elman-regression-standalone.pdf
 .PHONY: fig08
+
+# Experiment index (README.md, make list, the report's appendix); N = a seed.
+fig08-elman-regression_ITEM := Figure 8
+fig08-elman-regression_TARGET := fig08
+fig08-elman-regression_IN := results/models/elman/static-seed-N-outputs.tsv
+fig08-elman-regression_OUT := results/fig08-elman-regression.gp results/macros/fig08-elman-regression.tex figures/fig08-elman-regression.pdf figures/fig08-elman-regression-standalone.pdf

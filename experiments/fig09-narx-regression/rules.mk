@@ -8,3 +8,9 @@ fig09-narx-regression_DATA := results/fig09-narx-regression.gp $(NARX_DIR)/seed-
 MACROS += results/macros/fig09-narx-regression.tex
 fig09: figures/fig09-narx-regression.pdf figures/fig09-narx-regression-standalone.pdf
 .PHONY: fig09
+
+# Experiment index (README.md, make list, the report's appendix); N = a seed.
+fig09-narx-regression_ITEM := Figure 9
+fig09-narx-regression_TARGET := fig09
+fig09-narx-regression_IN := results/models/narx-r/seed-N-outputs.tsv
+fig09-narx-regression_OUT := results/fig09-narx-regression.gp results/macros/fig09-narx-regression.tex figures/fig09-narx-regression.pdf figures/fig09-narx-regression-standalone.pdf

@@ -8,3 +8,9 @@ fig10-elman-outputs_DATA := results/fig10-elman-outputs.tsv $(ELMAN_DIR)/static-
 MACROS += results/macros/fig10-elman-outputs.tex
 fig10: figures/fig10-elman-outputs.pdf figures/fig10-elman-outputs-standalone.pdf
 .PHONY: fig10
+
+# Experiment index (README.md, make list, the report's appendix); N = a seed.
+fig10-elman-outputs_ITEM := Figure 10
+fig10-elman-outputs_TARGET := fig10
+fig10-elman-outputs_IN := results/models/elman/static-seed-N-outputs.tsv
+fig10-elman-outputs_OUT := results/fig10-elman-outputs.tsv results/macros/fig10-elman-outputs.tex figures/fig10-elman-outputs.pdf figures/fig10-elman-outputs-standalone.pdf

@@ -8,3 +8,9 @@ $(HARM_DIR)/seed-%-metrics.tsv: $(B)/exp/harmonic-time results/records/seed-%.ts
 HARM_METRICS := $(SEEDS:%=$(HARM_DIR)/seed-%-metrics.tsv)
 harmonic: $(HARM_METRICS)
 .PHONY: harmonic
+
+# Experiment index (README.md, make list, the report's appendix); N = a seed.
+harmonic-time_ITEM := beyond the paper (Table 1 extra row)
+harmonic-time_TARGET := harmonic
+harmonic-time_IN := results/records/seed-N.tsv
+harmonic-time_OUT := results/models/harmonic-time/seed-N-metrics.tsv

@@ -7,3 +7,9 @@ $(ABL_DIR)/seed-%-metrics.tsv: $(B)/exp/input-ablation results/records/seed-%.ts
 ABL_METRICS := $(SEEDS:%=$(ABL_DIR)/seed-%-metrics.tsv)
 ablation: $(ABL_METRICS)
 .PHONY: ablation
+
+# Experiment index (README.md, make list, the report's appendix); N = a seed.
+input-ablation_ITEM := beyond the paper (Table 1 extra row)
+input-ablation_TARGET := ablation
+input-ablation_IN := results/records/seed-N.tsv results/select-hyperparameters-chosen.txt
+input-ablation_OUT := results/models/narx-r-independent-u/seed-N-metrics.tsv

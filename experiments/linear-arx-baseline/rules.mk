@@ -7,3 +7,9 @@ $(ARX_DIR)/seed-%-metrics.tsv: $(B)/exp/linear-arx-baseline results/records/seed
 ARX_METRICS := $(SEEDS:%=$(ARX_DIR)/seed-%-metrics.tsv)
 arx: $(ARX_METRICS)
 .PHONY: arx
+
+# Experiment index (README.md, make list, the report's appendix); N = a seed.
+linear-arx-baseline_ITEM := beyond the paper (Table 1 extra row)
+linear-arx-baseline_TARGET := arx
+linear-arx-baseline_IN := results/records/seed-N.tsv
+linear-arx-baseline_OUT := results/models/linear-arx/seed-N-metrics.tsv

@@ -8,3 +8,9 @@ results/$(CEIL).tsv results/macros/$(CEIL).tex &: $(B)/exp/$(CEIL) $(RECORDS)
 MACROS += results/macros/$(CEIL).tex
 ceiling: results/$(CEIL).tsv
 .PHONY: ceiling
+
+# Experiment index (README.md, make list, the report's appendix); N = a seed.
+noise-ceiling_ITEM := beyond the paper (noise floor, information ceilings)
+noise-ceiling_TARGET := ceiling
+noise-ceiling_IN := results/records/seed-N.tsv
+noise-ceiling_OUT := results/noise-ceiling.tsv results/macros/noise-ceiling.tex

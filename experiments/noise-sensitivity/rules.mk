@@ -27,3 +27,9 @@ $(NS)_DATA := results/$(NS).tsv experiments/table1-model-comparison/paper-table1
 MACROS += results/macros/$(NS).tex
 noise: figures/$(NS).pdf figures/$(NS)-standalone.pdf
 .PHONY: noise
+
+# Experiment index (README.md, make list, the report's appendix); N = a seed.
+noise-sensitivity_ITEM := beyond the paper (the noise level)
+noise-sensitivity_TARGET := noise
+noise-sensitivity_IN := results/select-hyperparameters-chosen.txt experiments/table1-model-comparison/paper-table1.tsv
+noise-sensitivity_OUT := results/noise-levels/level-0.05-seed-N.tsv results/noise-levels/narx-0.05-seed-N-metrics.tsv results/noise-sensitivity.tsv results/macros/noise-sensitivity.tex figures/noise-sensitivity.pdf figures/noise-sensitivity-standalone.pdf

@@ -7,3 +7,9 @@ results/$(SEL).tsv $(SEL_CHOSEN) results/macros/$(SEL).tex &: $(B)/exp/$(SEL) $(
 MACROS += results/macros/$(SEL).tex
 select: $(SEL_CHOSEN)
 .PHONY: select
+
+# Experiment index (README.md, make list, the report's appendix); N = a seed.
+select-hyperparameters_ITEM := the choices the paper leaves open (Section 3.1)
+select-hyperparameters_TARGET := select
+select-hyperparameters_IN := results/fig04-simulated-data.tsv
+select-hyperparameters_OUT := results/select-hyperparameters.tsv results/select-hyperparameters-chosen.txt results/macros/select-hyperparameters.tex

@@ -16,3 +16,9 @@ $(SPREAD)_DATA := results/$(SPREAD).tsv results/$(SPREAD).gp
 MACROS += results/macros/$(SPREAD).tex
 spread: figures/$(SPREAD).pdf figures/$(SPREAD)-standalone.pdf
 .PHONY: spread
+
+# Experiment index (README.md, make list, the report's appendix); N = a seed.
+spread-over-seeds_ITEM := beyond the paper (the spread over seeds)
+spread-over-seeds_TARGET := spread
+spread-over-seeds_IN := results/noise-ceiling.tsv results/models/narx-r/seed-N-metrics.tsv
+spread-over-seeds_OUT := results/spread-over-seeds.tsv results/spread-over-seeds.gp results/macros/spread-over-seeds.tex figures/spread-over-seeds.pdf figures/spread-over-seeds-standalone.pdf

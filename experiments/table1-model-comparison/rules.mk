@@ -20,3 +20,9 @@ TABLES += results/macros/$(TAB1)-rows.tex
 CHECK_DEPS += results/$(TAB1).tsv
 table1: results/$(TAB1).tsv
 .PHONY: table1
+
+# Experiment index (README.md, make list, the report's appendix); N = a seed.
+table1-model-comparison_ITEM := Table 1
+table1-model-comparison_TARGET := table1
+table1-model-comparison_IN := experiments/table1-model-comparison/paper-table1.tsv results/models/narx-r/seed-N-metrics.tsv results/calibrated/NARX-R/seed-N-metrics.tsv
+table1-model-comparison_OUT := results/table1-model-comparison.tsv results/macros/table1-model-comparison.tex results/macros/table1-model-comparison-rows.tex
