@@ -101,22 +101,23 @@ tex)
     } > "$3.tmp" && mv "$3.tmp" "$3"
     ;;
 check)
-    for name in $(cut -f1 "$2"); do
+    idx=$2 tim=$3
+    for name in $(cut -f1 "$idx"); do
         f=experiments/$name/README.md
         if [ ! -f "$f" ]; then echo "FAIL readme_exists $name"; continue; fi
         echo "PASS readme_exists $name"
         rs=$(readme_seconds "$name")
-        want=$(block "$2" "$name" "$rs")
+        want=$(block "$idx" "$name" "$rs")
         got=$(awk -v b="$BEGIN" -v e="$END" '$0 == b { on = 1 } on { print } $0 == e { on = 0 }' "$f")
         if [ "$got" = "$want" ]; then echo "PASS readme_generated_part_current $name"
         else echo "FAIL readme_generated_part_current $name (run make readmes)"; fi
-        for p in $(field "$2" "$name" 4) $(field "$2" "$name" 5); do
+        for p in $(field "$idx" "$name" 4) $(field "$idx" "$name" 5); do
             case $p in */*) ;; *) continue ;; esac   # a tool name, not a file
             q=$(printf '%s' "$p" | sed "s/seed-N/seed-$CANON/g")
             if [ -e "$q" ]; then echo "PASS readme_path_exists $name $q"
             else echo "FAIL readme_path_exists $name $q"; fi
         done
-        ms=$(seconds "$3" "$name")
+        ms=$(seconds "$tim" "$name")
         if [ -n "$ms" ] && [ -n "$rs" ]; then
             ok=$(awk -v a="$rs" -v b="$ms" 'BEGIN { print (b <= 3 * a + 5 && a <= 3 * b + 5) ? 1 : 0 }')
             if [ "$ok" = 1 ]; then echo "PASS readme_time_current $name readme=$rs measured=$ms"
