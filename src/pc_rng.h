@@ -28,7 +28,9 @@ uint64_t pc_rng_u64(pc_rng *r);
 /* Uniform double in [0, 1) with 53 random bits. */
 double pc_rng_uniform(pc_rng *r);
 
-/* Uniform double in [a, b). */
+/* a + (b - a) u with u = pc_rng_uniform(): uniform on [a, b), except that the
+ * rounding of the product and sum can give exactly b (u is below 1, but
+ * a + (b - a) u may round up to b when |a| and |b| differ in magnitude). */
 double pc_rng_uniform_range(pc_rng *r, double a, double b);
 
 /* Standard normal deviate (Marsaglia polar method; uses only +,*,/,log,sqrt,
