@@ -33,6 +33,13 @@ while IFS="$(printf '\t')" read -r kind model level form opts seed trr ter tr te
     if [ "$got" = "$want" ]; then echo "PASS calibrated_confirm_${model}_seed_$seed"
     else echo "FAIL calibrated_confirm_${model}_seed_$seed got=[$got] want=[$want] (rerun make calibrate?)"; fi
 done < "$T/seeds"
+# The committed nw-exact run of the canonical seed is the computation of
+# make paper's exact-Jacobian Elman-LM (Figure 6's dashed curve).
+line=$(awk -F'\t' '$1 == "nw-exact" && $2 == "u" && $3 == "1"' "$RUNS" | cut -f7-10 | tr '\t' ' ')
+f=results/models/elman/exact-seed-1-metrics.tsv
+got=$(awk -F'\t' '$1 ~ /^(train_rmse|test_rmse|train_r|test_r)$/ { v[$1] = $2 } END { print v["train_rmse"], v["test_rmse"], v["train_r"], v["test_r"] }' "$f" 2>/dev/null)
+if [ -n "$line" ] && [ "$got" = "$line" ]; then echo "PASS elman_starts_nw_exact_equals_fig06_exact_seed_1"
+else echo "FAIL elman_starts_nw_exact_equals_fig06_exact_seed_1 got=[$got] want=[$line]"; fi
 # A sample of the committed Elman start runs, re-run through pcfit.
 for sample in "oscillator-ls-exact u 1" "nw-static zero 2"; do
     set -- $sample

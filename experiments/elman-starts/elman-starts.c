@@ -143,11 +143,17 @@ static int cmd_run(int argc, char **argv)
 
 /* One row of runs.tsv. */
 typedef struct {
-    char start[32], input[8];
+    char start[32], input[8], stop[32];
     uint64_t seed;
     size_t epochs;
     pc_scores s;
 } run_row;
+
+static int cmp_size(const void *a, const void *b)
+{
+    size_t x = *(const size_t *)a, y = *(const size_t *)b;
+    return x < y ? -1 : x > y;
+}
 
 /* Split a tab-separated line in place into at most n fields; returns the count. */
 static size_t tabs(char *line, char **f, size_t n)
@@ -188,6 +194,7 @@ static int cmd_report(int argc, char **argv)
         snprintf(r->input, sizeof r->input, "%s", f[1]);
         r->seed = pc_cli_u64("seed", f[2]);
         r->epochs = (size_t)pc_cli_u64("epochs_run", f[4]);
+        snprintf(r->stop, sizeof r->stop, "%s", f[5]);
         double *v[8] = {&r->s.train_rmse, &r->s.test_rmse, &r->s.train_r, &r->s.test_r,
                         &r->s.train_a, &r->s.train_b, &r->s.test_a, &r->s.test_b};
         for (int k = 0; k < 8; k++) *v[k] = pc_cli_double("metric", f[6 + k]);
@@ -210,11 +217,16 @@ static int cmd_report(int argc, char **argv)
     static const char *const INPUTS[2] = {"u", "zero"};
     for (size_t s = 0; s < N_STARTS; s++)
         for (int in_ = 0; in_ < 2; in_++) {
-            size_t n = 0, learned = 0;
-            double mtr = 0, mte = 0, best_te = -1;
+            size_t n = 0, learned = 0, n_limit = 0, n_mumax = 0, n_mingrad = 0, ep[1024];
+            double mtr = 0, mte = 0, best_te = -1, best_tr = -1;
             for (size_t i = 0; i < nr; i++) {
                 if (strcmp(rows[i].start, STARTS[s].name) || strcmp(rows[i].input, INPUTS[in_])) continue;
+                if (n < 1024) ep[n] = rows[i].epochs;
                 n++;
+                n_limit += !strcmp(rows[i].stop, pc_gn_stop_name(PC_GN_STOP_EPOCHS));
+                n_mumax += !strcmp(rows[i].stop, pc_gn_stop_name(PC_GN_STOP_MU_MAX));
+                n_mingrad += !strcmp(rows[i].stop, pc_gn_stop_name(PC_GN_STOP_MIN_GRAD));
+                best_tr = fmax(best_tr, rows[i].s.train_r);
                 learned += rows[i].s.train_r > R_LEARNED && rows[i].s.test_r > R_LEARNED;
                 mtr += rows[i].s.train_r, mte += rows[i].s.test_r;
                 best_te = fmax(best_te, rows[i].s.test_r);
@@ -237,6 +249,13 @@ static int cmd_report(int argc, char **argv)
             M("TrainR", "%.2f", mtr / (double)n);
             M("TestR", "%.2f", mte / (double)n);
             M("BestTestR", "%.2f", best_te);
+            M("BestTrainR", "%.2f", best_tr);
+            M("NEpochLimit", "%zu", n_limit);
+            M("NMuMax", "%zu", n_mumax);
+            M("NMinGrad", "%zu", n_mingrad);
+            size_t m = n < 1024 ? n : 1024;
+            qsort(ep, m, sizeof ep[0], cmp_size);
+            M("MedianEpochs", "%g", m % 2 ? (double)ep[m / 2] : 0.5 * (double)(ep[m / 2 - 1] + ep[m / 2]));
 #undef M
         }
     pc_cli_finish();

@@ -2,12 +2,12 @@
 # noise floor and the information ceilings.
 SPREAD := spread-over-seeds
 SPREAD_MODELS := BP=$(BP_DIR)/seed-@-metrics.tsv Elman-LM=$(ELMAN_DIR)/static-seed-@-metrics.tsv \
-  Elman-exact=$(ELMAN_DIR)/exact-seed-@-metrics.tsv NARX-R=$(NARX_DIR)/seed-@-metrics.tsv \
+  Elman-exact=$(ES_DIR)/nw-exact-u-seed-@-metrics.tsv NARX-R=$(NARX_DIR)/seed-@-metrics.tsv \
   NARX-free-run=$(NARX_DIR)/seed-@-freerun-metrics.tsv linear-ARX=$(ARX_DIR)/seed-@-metrics.tsv \
   NARX-indep.-u=$(ABL_DIR)/seed-@-metrics.tsv harmonic-time=$(HARM_DIR)/seed-@-metrics.tsv \
   Elman-osc.=$(ES_DIR)/$(ES_TABLE_START)-u-seed-@-metrics.tsv \
   Elman-osc.-zero-u=$(ES_DIR)/$(ES_TABLE_START)-zero-seed-@-metrics.tsv
-results/$(SPREAD).tsv results/$(SPREAD).gp results/macros/$(SPREAD).tex &: $(B)/exp/$(SPREAD) results/noise-ceiling.tsv $(BP_METRICS) $(ELMAN_METRICS) $(ELMAN_EXACT_METRICS) $(NARX_METRICS) $(ARX_METRICS) $(ABL_METRICS) $(HARM_METRICS) $(ES_DIR)/done.stamp
+results/$(SPREAD).tsv results/$(SPREAD).gp results/macros/$(SPREAD).tex &: $(B)/exp/$(SPREAD) results/noise-ceiling.tsv $(BP_METRICS) $(ELMAN_METRICS) $(NARX_METRICS) $(ARX_METRICS) $(ABL_METRICS) $(HARM_METRICS) $(ES_DIR)/done.stamp
 	$(call msg,RUN,$(SPREAD))
 	$(Q)mkdir -p results/macros
 	$(Q)$(call timed,spread-over-seeds) $(B)/exp/$(SPREAD) results/noise-ceiling.tsv results/$(SPREAD).tsv results/macros/$(SPREAD).tex \

@@ -1,12 +1,12 @@
 # Table 1: every model's metrics over all seeds against the paper's values.
 TAB1 := table1-model-comparison
-results/$(TAB1).tsv results/macros/$(TAB1).tex results/macros/$(TAB1)-rows.tex &: $(B)/exp/$(TAB1) $(TAB1_PAPER) $(BP_METRICS) $(ELMAN_METRICS) $(NARX_METRICS) $(ELMAN_EXACT_METRICS) $(ARX_METRICS) $(ABL_METRICS) $(HARM_METRICS) $(ES_DIR)/done.stamp $(CAL_METRICS)
+results/$(TAB1).tsv results/macros/$(TAB1).tex results/macros/$(TAB1)-rows.tex &: $(B)/exp/$(TAB1) $(TAB1_PAPER) $(BP_METRICS) $(ELMAN_METRICS) $(NARX_METRICS) $(ARX_METRICS) $(ABL_METRICS) $(HARM_METRICS) $(ES_DIR)/done.stamp $(CAL_METRICS)
 	$(call msg,RUN,$(TAB1))
 	$(Q)mkdir -p results/macros
 	$(Q)$(call timed,table1-model-comparison) $(B)/exp/$(TAB1) $(TAB1_PAPER) results/$(TAB1).tsv results/macros/$(TAB1).tex results/macros/$(TAB1)-rows.tex \
 	  $(CANONICAL_SEED) $(subst $(space),$(comma),$(strip $(SEEDS))) \
 	  BP=$(BP_DIR)/seed-@-metrics.tsv Elman-LM=$(ELMAN_DIR)/static-seed-@-metrics.tsv \
-	  NARX-R=$(NARX_DIR)/seed-@-metrics.tsv Elman-LM-exact=$(ELMAN_DIR)/exact-seed-@-metrics.tsv \
+	  NARX-R=$(NARX_DIR)/seed-@-metrics.tsv Elman-LM-exact=$(ES_DIR)/nw-exact-u-seed-@-metrics.tsv \
 	  Elman-oscillator=$(ES_DIR)/$(ES_TABLE_START)-u-seed-@-metrics.tsv \
 	  Elman-oscillator-zero-input=$(ES_DIR)/$(ES_TABLE_START)-zero-seed-@-metrics.tsv \
 	  NARX-R-freerun=$(NARX_DIR)/seed-@-freerun-metrics.tsv \
