@@ -5,7 +5,8 @@
 #                           experiment, every figure, the report)
 #   table1_all_seeds_wall   the Table 1 / Figures 5-11 work alone (all seeds,
 #                           all trainings, all figures), library already built
-# Targets (issues 4 and 5): at most 180 s and 300 s on the 2-core machine.
+# Targets: paper_from_clean_wall at most 240 s (issue 8; issue 11 asked for 45 s
+# before the calibrated column existed), table1_all_seeds_wall 300 s.
 set -eu
 top=$(pwd)
 tmp=$(mktemp -d)
@@ -24,3 +25,15 @@ t0=$(now)
 make -j2 table1 fig05 fig06 fig07 fig08 fig09 fig10 fig11 > table1.log 2>&1 || { tail -n 20 table1.log; exit 1; }
 t1=$(now)
 echo "bench table1_all_seeds_wall $(awk -v a="$t0" -v b="$t1" "BEGIN{printf \"%.1f\", b - a}") s"
+# calibrate_wall: the wall time of `make -j2 calibrate` (the calibration search
+# and the Elman start runs), as the run that wrote the committed chosen.tsv
+# recorded it; BENCH_CALIBRATE=1 reruns it here (about half an hour).
+if [ "${BENCH_CALIBRATE:-0}" = 1 ]; then
+    t0=$(now)
+    make -j2 calibrate > calibrate.log 2>&1 || { tail -n 20 calibrate.log; exit 1; }
+    t1=$(now)
+    echo "bench calibrate_wall $(awk -v a="$t0" -v b="$t1" "BEGIN{printf \"%.1f\", b - a}") s"
+else
+    w=$(sed -n 's/^# make calibrate wall time: \([0-9]*\) s.*/\1/p' "$top/experiments/calibrate-to-paper/chosen.tsv")
+    echo "bench calibrate_wall ${w:-NA} s (recorded by the make calibrate that wrote chosen.tsv; BENCH_CALIBRATE=1 reruns it)"
+fi
