@@ -648,11 +648,11 @@ static int cmd_choose(int argc, char **argv)
     if (shared == (size_t)-1) pc_cli_die("no reading at which all three models have a finite D");
     FILE *ch = pc_cli_create(argv[3]);
     pc_io_provenance(ch, "calibrate-to-paper");
-    fprintf(ch, "# CALIBRATED settings (chosen by looking at the testing block of seeds 1-5; never\n"
-                "# used by the principled column).  One data reading shared by the three models:\n"
+    fprintf(ch, "# CALIBRATED settings (chosen by looking at the testing block of %zu search seeds;\n"
+                "# never used by the principled column).  One data reading shared by the three models:\n"
                 "# noise %g %s, sum of D %.4f.  make paper runs, for each model and seed N,\n"
                 "#   pcsim PCSIM_OPTIONS --seed N -o REC;  pcfit PCFIT_OPTIONS --seed N REC\n",
-            rd[shared].level, rd[shared].form, best_sum);
+            g[rd[shared].arg[2]].n, rd[shared].level, rd[shared].form, best_sum);
     fprintf(ch, "model\tpcsim_options\tpcfit_options\n");
     for (int m = 0; m < 3; m++) {
         const group *c = &g[rd[shared].arg[m]];

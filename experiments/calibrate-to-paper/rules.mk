@@ -55,9 +55,9 @@ $(CAL_W)/chosen.tsv $(CAL_W)/search.tsv &: $(B)/exp/$(CAL) $(TAB1_PAPER) $(CAL_S
 # make calibrate: the search and the Elman start counts, then the committed
 # copies; the wall time of the whole run goes into its provenance.
 calibrate:
-	$(Q)start=$$(date +%s); \
-	$(MAKE) --no-print-directory $(CAL_W)/chosen.tsv $(CAL_W)/search.tsv $(ES_W)/runs.tsv && \
-	end=$$(date +%s) && \
+	$(Q)mkdir -p $(CAL_W) && date +%s > $(CAL_W)/calibrate.start
+	$(Q)$(MAKE) --no-print-directory $(CAL_W)/chosen.tsv $(CAL_W)/search.tsv $(ES_W)/runs.tsv
+	$(Q)end=$$(date +%s); start=$$(cat $(CAL_W)/calibrate.start); \
 	{ cat $(CAL_W)/chosen.tsv; echo "# make calibrate wall time: $$((end - start)) s (make $(filter -j%,$(MAKEFLAGS)))"; } > $(CAL_CHOSEN).tmp && \
 	mv $(CAL_CHOSEN).tmp $(CAL_CHOSEN) && cp $(CAL_W)/search.tsv $(CAL_SEARCH) && \
 	cp $(ES_W)/runs.tsv $(ES_RUNS) && \

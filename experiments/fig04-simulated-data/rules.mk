@@ -17,7 +17,7 @@ fig04: figures/$(FIG04).pdf figures/$(FIG04)-standalone.pdf results/macros/$(FIG
 .PHONY: fig04
 
 # One record per seed of the spread (seed CANONICAL_SEED gives the same bytes
-# as the canonical record; tests/test_results.sh checks it).
+# as the canonical record but for the commit line; tests/test_table1.sh checks it).
 results/records/seed-%.tsv: $(PCSIM) experiments/$(FIG04)/rules.mk
 	$(call msg,RUN,pcsim --seed $*)
 	$(Q)mkdir -p $(@D)

@@ -1,7 +1,7 @@
 /* fig06-elman-training -- the Elman-LM baseline of the paper's section 4.2: an
  * Elman network (input u(t), 20 tansig hidden nodes whose previous state is the
  * context, linear output) trained by Levenberg-Marquardt (trainlm semantics) for
- * 300 epochs on the training block, with the Jacobian either in MATLAB
+ * at most 300 epochs on the training block, with the Jacobian either in MATLAB
  * elmannet's static approximation ("static", the faithful reading) or exact
  * through time ("exact").  Writes the training curve (Figure 6), the outputs
  * (Figures 8 and 10) and the Table 1 metrics.
