@@ -186,6 +186,7 @@ TABLES  :=
 # Files that several experiments share, named here because rule prerequisites
 # are expanded when read and the rules.mk files are read in name order.
 FIG04_REC  := results/fig04-simulated-data.tsv
+RECORDS    := $(SEEDS:%=results/records/seed-%.tsv)
 TAB1_PAPER := experiments/table1-model-comparison/paper-table1.tsv
 comma := ,
 empty :=

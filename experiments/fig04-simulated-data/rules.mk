@@ -22,4 +22,3 @@ results/records/seed-%.tsv: $(PCSIM) experiments/$(FIG04)/rules.mk
 	$(call msg,RUN,pcsim --seed $*)
 	$(Q)mkdir -p $(@D)
 	$(Q)$(PCSIM) --seed $* -o $@
-RECORDS := $(SEEDS:%=results/records/seed-%.tsv)
