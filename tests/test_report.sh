@@ -40,15 +40,16 @@ else
     echo "PASS report_no_undefined_references"
 fi
 if grep -q 'Rerun to get' "$LOG"; then echo "FAIL report_converged (rerun needed)"; else echo "PASS report_converged"; fi
-# The README status table: each Table 1 row of the README carries the status
-# the results give (reproduced / not reproduced).
+# The README status table: each Table 1 row of the README carries the
+# principled and the calibrated status the results give (reproduced / not
+# reproduced), in its fourth and fifth columns.
 T=results/table1-model-comparison.tsv
-awk -F'\t' '$1 ~ /^(BP|Elman-LM|NARX-R)$/ { print $1, $2, ($10 == "reproduced" ? "reproduced" : "not reproduced") }' "$T" |
-while read -r model metric status; do
+awk -F'\t' '$1 ~ /^(BP|Elman-LM|NARX-R)$/ { print $1, $2, ($10 == "reproduced" ? "yes" : "no"), ($14 == "reproduced" ? "yes" : "no") }' "$T" |
+while read -r model metric p c; do
     line=$(grep -E "^\| Table 1 \| $model \| $metric \|" README.md)
     if [ -z "$line" ]; then echo "FAIL readme_status_row $model $metric missing"; continue; fi
-    case "$line" in
-        *"| $status"*) echo "PASS readme_status_row $model $metric $status" ;;
-        *) echo "FAIL readme_status_row $model $metric want=$status line=$line" ;;
-    esac
+    got=$(printf '%s\n' "$line" | awk -F'|' '{ p = $5; c = $6; gsub(/^ +| +$/, "", p); gsub(/^ +| +$/, "", c);
+        print (p == "reproduced" ? "yes" : (p ~ /^not reproduced/ ? "no" : "?")), (c == "reproduced" ? "yes" : (c ~ /^not reproduced/ ? "no" : "?")) }')
+    if [ "$got" = "$p $c" ]; then echo "PASS readme_status_row $model $metric principled=$p calibrated=$c"
+    else echo "FAIL readme_status_row $model $metric want=[$p $c] got=[$got]"; fi
 done

@@ -746,6 +746,7 @@ static int cmd_report(int argc, char **argv)
     double best_entry[3][4], chosen_d[3] = {NAN, NAN, NAN}, model_best[3] = {INFINITY, INFINITY, INFINITY};
     char model_best_form[3][16] = {"", "", ""};
     double model_best_level[3] = {0, 0, 0}, model_best_at_shared[3];
+    size_t n_all_within[3] = {0, 0, 0};
     for (int m = 0; m < 3; m++)
         for (int k = 0; k < 4; k++) best_entry[m][k] = INFINITY;
     while (fgets(line, sizeof line, fp)) {
@@ -762,11 +763,14 @@ static int cmd_report(int argc, char **argv)
         while (i < nread && !(levels[i] == level && !strcmp(forms[i], f[3]))) i++;
         if (i == nread && nread < 64) levels[nread] = level, snprintf(forms[nread], 16, "%s", f[3]), nread++;
         double mean[4], d = strcmp(f[14], "inf") ? pc_cli_double("D", f[14]) : INFINITY;
+        int within = 0;
         for (int k = 0; k < 4; k++) {
             mean[k] = strcmp(f[6 + 2 * k], "nan") && strcmp(f[6 + 2 * k], "-nan") ? pc_cli_double("mean", f[6 + 2 * k]) : NAN;
             double ek = fabs(mean[k] - PAPER[m][k]) / TOL[m][k];
             if (ek < best_entry[m][k]) best_entry[m][k] = ek;
+            within += ek <= 1.0;
         }
+        n_all_within[m] += within == 4;
         if (!strcmp(f[0], "chosen")) chosen_d[m] = d, n_search_seeds = (size_t)pc_cli_u64("n_seeds", f[5]);
         if (d < model_best[m]) {
             model_best[m] = d;
@@ -803,6 +807,11 @@ static int cmd_report(int argc, char **argv)
         pc_io_macrof(mac, name, "%.2f", chosen_d[m]);
         snprintf(name, sizeof name, "Cal%sNConfigs", STEM[m]);
         pc_io_macrof(mac, name, "%zu", nconf[m]);
+        snprintf(name, sizeof name, "Cal%sNAllWithin", STEM[m]);
+        pc_io_macrof(mac, name, "%zu", n_all_within[m]);
+        option(fit[m], "--epochs", v, sizeof v);
+        snprintf(name, sizeof name, "Cal%sEpochs", STEM[m]);
+        pc_io_macro(mac, name, v[0] ? v : "default");
         snprintf(name, sizeof name, "Cal%sOwnD", STEM[m]);
         pc_io_macrof(mac, name, "%.2f", model_best[m]);
         snprintf(name, sizeof name, "Cal%sOwnNoisePct", STEM[m]);

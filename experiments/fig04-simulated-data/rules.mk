@@ -26,5 +26,5 @@ results/records/seed-%.tsv: $(PCSIM) experiments/$(FIG04)/rules.mk
 # Experiment index (README.md, make list, the report's appendix); N = a seed.
 fig04-simulated-data_ITEM := Figure 4
 fig04-simulated-data_TARGET := fig04
-fig04-simulated-data_IN := pcsim (the simulator, eqs. 1-4)
+fig04-simulated-data_IN := src/tools/pcsim.c
 fig04-simulated-data_OUT := results/fig04-simulated-data.tsv results/records/seed-N.tsv results/fig04-simulated-data-summary.tsv results/macros/fig04-simulated-data.tex figures/fig04-simulated-data.pdf figures/fig04-simulated-data-standalone.pdf

@@ -39,7 +39,7 @@ double pc_cli_double(const char *what, const char *s);
 /* Create the output `path` ("-" = standard output) as PATH.tmp, to appear
  * under its name at pc_cli_finish; or die.  At most PC_CLI_MAX_OUTPUTS files
  * may be pending at once. */
-#define PC_CLI_MAX_OUTPUTS 64
+#define PC_CLI_MAX_OUTPUTS 1024
 FILE *pc_cli_create(const char *path);
 
 /* Flush every pending output and rename each into place; on any write error
