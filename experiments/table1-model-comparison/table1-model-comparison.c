@@ -114,6 +114,17 @@ static void stem(const char *model, char *out, size_t n)
     out[k] = '\0';
 }
 
+/* A p-value for the text: two significant digits, powers of ten typeset. */
+static void tex_p(char *buf, size_t n, double p)
+{
+    if (!(p > 0)) { snprintf(buf, n, "%s", p == 0 ? "0" : "--"); return; }
+    if (p >= 1e-3) { snprintf(buf, n, "%.2g", p); return; }
+    int e = (int)floor(log10(p));
+    double m = p / pow(10.0, e);
+    if (m >= 9.95) m /= 10.0, e++;
+    snprintf(buf, n, "\\ensuremath{%.1f\\times10^{%d}}", m, e);
+}
+
 /* A number for a LaTeX table cell, with a true minus sign. */
 static void tex_num(char *buf, size_t n, double v)
 {
@@ -372,8 +383,11 @@ int main(int argc, char **argv)
             PMAC("Mean", "$%+.4f$", ps.mean); /* math mode: a true minus sign */
             PMAC("Sd", "%.4f", ps.sd);
             PMAC("Wins", "%zu", wins);
-            PMAC("PSign", "%.2g", ps.p_sign);
-            PMAC("PT", "%.2g", ps.p_t);
+            char pb[64];
+            tex_p(pb, sizeof pb, ps.p_sign);
+            PMAC("PSign", "%s", pb);
+            tex_p(pb, sizeof pb, ps.p_t);
+            PMAC("PT", "%s", pb);
             PMAC("T", "%.2f", ps.t);
 #undef PMAC
         }
