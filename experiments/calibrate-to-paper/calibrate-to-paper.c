@@ -741,6 +741,7 @@ static int cmd_report(int argc, char **argv)
     fp = fopen(argv[4], "r");
     if (!fp) pc_cli_die("%s: cannot open", argv[4]);
     size_t nconf[3] = {0, 0, 0}, nread = 0, n_search_seeds = 0;
+    double level_lo = INFINITY, level_hi = -INFINITY;
     double levels[64];
     char forms[64][16];
     double best_entry[3][4], chosen_d[3] = {NAN, NAN, NAN}, model_best[3] = {INFINITY, INFINITY, INFINITY};
@@ -758,6 +759,7 @@ static int cmd_report(int argc, char **argv)
         int m = model_index(f[1]);
         if (m < 0) pc_cli_die("%s: unknown model '%s'", argv[4], f[1]);
         double level = pc_cli_double("level", f[2]);
+        level_lo = fmin(level_lo, level), level_hi = fmax(level_hi, level);
         nconf[m]++;
         size_t i = 0;
         while (i < nread && !(levels[i] == level && !strcmp(forms[i], f[3]))) i++;
@@ -794,6 +796,18 @@ static int cmd_report(int argc, char **argv)
     tex_tt(sim[0], buf, sizeof buf);
     pc_io_macro(mac, "CalSimOptions", buf);
     pc_io_macrof(mac, "CalNReadings", "%zu", nread);
+    pc_io_macrof(mac, "CalLevelLoPct", "%g", 100 * level_lo);
+    pc_io_macrof(mac, "CalLevelHiPct", "%g", 100 * level_hi);
+    /* The grids of this program, as the text lists them. */
+    char list[256];
+    size_t k = 0;
+    for (size_t i = 0; i < N_ELEM(NARX_EPOCHS); i++)
+        k += (size_t)snprintf(list + k, sizeof list - k, "%s%zu", i ? ", " : "", NARX_EPOCHS[i]);
+    pc_io_macro(mac, "CalNarxEpochGrid", list);
+    k = 0;
+    for (size_t i = 0; i < N_ELEM(ELMAN_EPOCHS); i++)
+        k += (size_t)snprintf(list + k, sizeof list - k, "%s%zu", i ? ", " : "", ELMAN_EPOCHS[i]);
+    pc_io_macro(mac, "CalElmanEpochGrid", list);
     pc_io_macrof(mac, "CalNSearchSeeds", "%zu", n_search_seeds);
     pc_io_macrof(mac, "CalWallMin", "%.0f", wall >= 0 ? (double)wall / 60.0 : NAN);
     double sum = 0;
@@ -809,9 +823,17 @@ static int cmd_report(int argc, char **argv)
         pc_io_macrof(mac, name, "%zu", nconf[m]);
         snprintf(name, sizeof name, "Cal%sNAllWithin", STEM[m]);
         pc_io_macrof(mac, name, "%zu", n_all_within[m]);
-        option(fit[m], "--epochs", v, sizeof v);
-        snprintf(name, sizeof name, "Cal%sEpochs", STEM[m]);
-        pc_io_macro(mac, name, v[0] ? v : "default");
+        /* The chosen options one by one, for the text. */
+        static const struct { const char *opt, *stem; } OPT[] = {
+            {"--epochs", "Epochs"}, {"--in-delays", "Window"}, {"--hidden", "Hidden"},
+            {"--gamma", "Gamma"}, {"--eta", "Eta"}, {"--sample-order", "Order"},
+            {"--early-stopping", "EarlyStopping"}, {"--jacobian", "Jacobian"}};
+        for (size_t q = 0; q < sizeof OPT / sizeof OPT[0]; q++) {
+            option(fit[m], OPT[q].opt, v, sizeof v);
+            if (!v[0]) continue;
+            snprintf(name, sizeof name, "Cal%s%s", STEM[m], OPT[q].stem);
+            pc_io_macro(mac, name, v);
+        }
         snprintf(name, sizeof name, "Cal%sOwnD", STEM[m]);
         pc_io_macrof(mac, name, "%.2f", model_best[m]);
         snprintf(name, sizeof name, "Cal%sOwnNoisePct", STEM[m]);
