@@ -3,6 +3,9 @@
 #   make check      build and run every test; prints "N passed, M failed"
 #   make paper      every experiment, every figure, and paper/report.pdf
 #   make bench      benchmarks, one line "bench NAME VALUE UNIT" each
+#   make check SAN=1  the same tests on an ASan + UBSan build (build-san/)
+#   make fuzz       build the libFuzzer harnesses (clang) and run each for
+#                   FUZZ_TIME seconds
 #   make fig04 ...  one experiment (short names: fig04 .. fig11, table1, ...)
 #   make deps       install the Debian packages (as root) or name them
 #   make clean      remove everything generated
@@ -25,11 +28,19 @@ LDLIBS   = -lopenblas -lm
 # SAN=1: the sanitizer build (AddressSanitizer with leak checking, and
 # UndefinedBehaviorSanitizer, every report fatal) in build-san/; `make check
 # SAN=1` rebuilds the results with it and runs every test.
+# Every report also goes to a file under build-san/sanitizer-reports/, which
+# tests/run.sh turns into FAIL lines: a report from a program whose exit status
+# a test does not look at (a leak found at exit) is a failure all the same.
+SAN_REPORTS := $(CURDIR)/build-san/sanitizer-reports
 ifeq ($(SAN),1)
 override CFLAGS += -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=all
 override LDFLAGS += -fsanitize=address,undefined
-export ASAN_OPTIONS := detect_leaks=1:abort_on_error=0:exitcode=86
-export UBSAN_OPTIONS := print_stacktrace=1:halt_on_error=1:exitcode=87
+export ASAN_OPTIONS := detect_leaks=1:abort_on_error=0:exitcode=86:log_path=$(SAN_REPORTS)/asan
+export UBSAN_OPTIONS := print_stacktrace=1:halt_on_error=1:exitcode=87:log_path=$(SAN_REPORTS)/ubsan
+export PC_SAN_REPORTS := $(SAN_REPORTS)
+# The directory must exist before the first sanitized program runs; a new
+# top-level make starts it empty.
+$(shell $(if $(filter 0,$(MAKELEVEL)),rm -rf $(SAN_REPORTS);) mkdir -p $(SAN_REPORTS))
 endif
 
 # One BLAS thread: results bit-identical for a given seed whatever the
@@ -47,6 +58,8 @@ endif
 
 B := $(if $(filter 1,$(SAN)),build-san,build)
 export B
+# The shell tests take the tools from here (test_pcfit.sh reads PCFIT).
+export PCFIT := $(B)/bin/pcfit
 
 # $(call timed,EXPERIMENT) prefixes a command: its wall time goes to
 # $(B)/timing/EXPERIMENT/TARGET.s; `make readmes` sums them into each
@@ -110,6 +123,37 @@ $(B)/bin/%: src/tools/%.c $(CLILIB) $(LIB)
 # ---- tests ---------------------------------------------------------------------
 TEST_SRC  := $(wildcard tests/test_*.c)
 TEST_BINS := $(TEST_SRC:tests/%.c=$(B)/tests/%)
+
+# Failure injection: tests/oom/shim.c, linked with --wrap so that every
+# allocation of the package's own code can be made to fail (tests/oom/shim.h);
+# the library test, and the tools for tests/test_oom_tools.sh.
+OOM_WRAP := -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free,--wrap=strdup,--wrap=getline
+OOM_TOOLS := $(TOOL_SRC:src/tools/%.c=$(B)/oom/%)
+$(B)/oom/shim.o: tests/oom/shim.c tests/oom/shim.h | $(B)/deps-build.ok
+	$(call msg,CC,$<)
+	$(Q)mkdir -p $(@D)
+	$(Q)$(CC) $(CPPFLAGS) $(CFLAGS) -c $< -o $@
+$(B)/oom/test_oom: tests/oom/test_oom.c tests/oom/shim.h tests/pc_test.h $(B)/oom/shim.o $(LIB)
+	$(call msg,LINK,$@)
+	$(Q)$(CC) $(CPPFLAGS) -Itests -Itests/oom -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $(B)/oom/shim.o $(LIB) $(LDLIBS) $(OOM_WRAP) -o $@.tmp && mv $@.tmp $@
+$(B)/oom/%: src/tools/%.c $(B)/oom/shim.o $(CLILIB) $(LIB)
+	$(call msg,LINK,$@)
+	$(Q)$(CC) $(CPPFLAGS) -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $(B)/oom/shim.o $(CLILIB) $(LIB) $(LDLIBS) $(OOM_WRAP) -o $@.tmp && mv $@.tmp $@
+TEST_BINS += $(B)/oom/test_oom
+
+# Fuzz harnesses (tests/fuzz/fuzz_NAME.c, corpus tests/fuzz/NAME/): in the
+# ordinary build each is linked with tests/fuzz/replay.c instead of libFuzzer,
+# and tests/test_fuzz_replay.sh feeds it every file of its corpus.
+#   >>> The saved-model reader (src/pc_model.c) gets its harness here: add
+#   >>> tests/fuzz/fuzz_model.c and a seed corpus in tests/fuzz/model/; the
+#   >>> wildcard picks both up for make check, make fuzz and .ci/run.
+FUZZ_SRC    := $(wildcard tests/fuzz/fuzz_*.c)
+FUZZ_NAMES  := $(FUZZ_SRC:tests/fuzz/fuzz_%.c=%)
+REPLAY_BINS := $(FUZZ_NAMES:%=$(B)/fuzz/replay-%)
+$(B)/fuzz/replay-%: tests/fuzz/fuzz_%.c tests/fuzz/replay.c tests/fuzz/fuzz.h $(LIB)
+	$(call msg,LINK,$@)
+	$(Q)mkdir -p $(@D)
+	$(Q)$(CC) $(CPPFLAGS) -Itests/fuzz -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< tests/fuzz/replay.c $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
 
 $(B)/tests/%: tests/%.c tests/pc_test.h $(LIB)
 	$(call msg,LINK,$@)
@@ -224,6 +268,56 @@ readmes: $(EXP_INDEX)
 	$(Q)sh tools/expindex.sh readmes $(EXP_INDEX) $(B)/timing
 .PHONY: list readmes
 
+# ---- fuzzing --------------------------------------------------------------------
+# make fuzz: the library and the harnesses built by clang with libFuzzer, ASan
+# and UBSan in build-fuzz/; each harness runs FUZZ_TIME seconds from its seed
+# corpus tests/fuzz/NAME/ (new inputs go to build-fuzz/corpus/NAME/, never to
+# the repository).  A crash stops the run and leaves its input in
+# build-fuzz/crashes/; fix the bug and copy the input into tests/fuzz/NAME/,
+# where make check replays it from then on.
+FUZZ_TIME ?= 10
+FUZZ_B    := build-fuzz
+FUZZ_CC   := clang
+FUZZ_CFLAGS := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined \
+	-fno-sanitize-recover=all -std=c11 -ffp-contract=off -fno-fast-math -Wall -Wextra
+FUZZ_OBJ  := $(LIB_SRC:src/%.c=$(FUZZ_B)/obj/%.o)
+FUZZ_BINS := $(FUZZ_NAMES:%=$(FUZZ_B)/fuzz-%)
+
+$(FUZZ_B)/deps-fuzz.ok: tools/deps.sh
+	$(call msg,DEPS,fuzz tools)
+	$(Q)sh tools/deps.sh check fuzz
+	$(Q)mkdir -p $(@D) && touch $@
+
+$(FUZZ_B)/obj/%.o: src/%.c | $(FUZZ_B)/deps-fuzz.ok
+	$(call msg,CC,$< (fuzz))
+	$(Q)mkdir -p $(@D)
+	$(Q)$(FUZZ_CC) $(CPPFLAGS) $(FUZZ_CFLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
+
+$(FUZZ_B)/libpc.a: $(FUZZ_OBJ)
+	$(call msg,AR,$@)
+	$(Q)rm -f $@.tmp && ar rcs $@.tmp $^ && mv $@.tmp $@
+
+$(FUZZ_B)/fuzz-%: tests/fuzz/fuzz_%.c tests/fuzz/fuzz.h $(FUZZ_B)/libpc.a
+	$(call msg,LINK,$@)
+	$(Q)$(FUZZ_CC) $(CPPFLAGS) -Itests/fuzz -MF $@.d -MT $@ $(FUZZ_CFLAGS) -fsanitize=fuzzer $< $(FUZZ_B)/libpc.a $(LDLIBS) -o $@.tmp && mv $@.tmp $@
+
+fuzz: $(FUZZ_BINS)
+	$(Q)mkdir -p $(FUZZ_B)/crashes
+	$(Q)for n in $(FUZZ_NAMES); do \
+	  mkdir -p $(FUZZ_B)/corpus/$$n; \
+	  log=$(FUZZ_B)/fuzz-$$n.log; \
+	  if ! ASAN_OPTIONS=detect_leaks=1 $(FUZZ_B)/fuzz-$$n -max_total_time=$(FUZZ_TIME) -timeout=10 \
+	      -rss_limit_mb=1024 -print_final_stats=1 -artifact_prefix=$(FUZZ_B)/crashes/$$n- \
+	      $(FUZZ_B)/corpus/$$n tests/fuzz/$$n > $$log 2>&1; then \
+	    tail -n 30 $$log; \
+	    echo "fuzz: $$n failed; its input is in $(FUZZ_B)/crashes/ (fix, then copy it into tests/fuzz/$$n/)"; \
+	    exit 1; \
+	  fi; \
+	  runs=$$(sed -n 's/^stat::number_of_executed_units: *//p' $$log); \
+	  printf '  FUZZ  %-7s %s s, %s runs, corpus %s inputs, no crash\n' $$n $(FUZZ_TIME) "$$runs" \
+	    "$$(ls $(FUZZ_B)/corpus/$$n tests/fuzz/$$n | grep -vc ':$$')"; \
+	done
+
 # ---- report --------------------------------------------------------------------
 $(B)/deps-paper.ok: tools/deps.sh
 	$(call msg,DEPS,report tools)
@@ -261,7 +355,7 @@ paper: paper/report.pdf $(STANDALONE)
 
 # ---- check, bench, clean --------------------------------------------------------
 CHECK_DEPS += paper/report.pdf
-check: $(TEST_BINS) $(TOOLS) $(CHECK_DEPS)
+check: $(TEST_BINS) $(TOOLS) $(OOM_TOOLS) $(REPLAY_BINS) $(CHECK_DEPS)
 	$(Q)sh tests/run.sh $(TEST_BINS)
 
 bench: $(BENCH_BINS) $(TOOLS)
@@ -272,10 +366,10 @@ deps:
 	$(Q)sh tools/deps.sh install
 
 clean:
-	rm -rf build build-san results/* figures/fig*.pdf figures/fig*.tex paper/report.pdf \
+	rm -rf build build-san build-fuzz results/* figures/fig*.pdf figures/fig*.tex paper/report.pdf \
 	  $(filter-out figures/style.gp figures/standalone.tex,$(wildcard figures/*))
 
 FORCE:
-.PHONY: all check bench paper deps clean FORCE
+.PHONY: all check bench paper deps clean fuzz FORCE
 
--include $(shell find $(B) -name '*.d' 2>/dev/null)
+-include $(shell find $(B) $(FUZZ_B) -name '*.d' 2>/dev/null)

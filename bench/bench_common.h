@@ -5,7 +5,9 @@
 #ifndef BENCH_COMMON_H
 #define BENCH_COMMON_H
 
+#ifndef _POSIX_C_SOURCE
 #define _POSIX_C_SOURCE 199309L
+#endif
 #include <stdlib.h>
 #include <time.h>
 #include "pc_rng.h"
@@ -42,7 +44,7 @@ static void bench_series(double *u, double *y, size_t n, uint64_t seed)
 
 /* NARX-R regressor rows (n_rows x 91) and targets for the paper's sizes;
  * returns the number of rows (1255) or 0 on failure. X and d are malloc'ed. */
-static size_t bench_narx_rows(double **X, double **d, double **u_out, double **y_out)
+__attribute__((unused)) static size_t bench_narx_rows(double **X, double **d, double **u_out, double **y_out)
 {
     pc_tdl tdl;
     pc_tdl_init(&tdl, 0, BENCH_R, BENCH_Q);

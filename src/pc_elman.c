@@ -9,9 +9,24 @@
 #define PC_ELMAN_PI 3.14159265358979323846
 #include "pc_nn.h"
 #include <cblas.h>
+#include <limits.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+
+/* n_hid small enough that the n_hid^2 + 2 n_hid sensitivity columns (a BLAS
+ * leading dimension) and the n_hid^2 + 3 n_hid + 1 parameters fit in an int:
+ * n (n + 3) + 1 <= INT_MAX. */
+static int hid_fits(size_t nh) { return nh > 0 && nh <= (size_t)(INT_MAX - 1) / (nh + 3); }
+
+/* a * b * size bytes, or 0 if that overflows a size_t. */
+static size_t bytes3(size_t a, size_t b, size_t size)
+{
+    if (b && a > SIZE_MAX / b) return 0;
+    if (a * b > SIZE_MAX / size) return 0;
+    return a * b * size;
+}
 
 struct pc_elman_workspace {
     size_t n_hid, n; /* capacities */
@@ -34,15 +49,17 @@ size_t pc_elman_nparam(const pc_elman *net)
 
 pc_elman_workspace *pc_elman_workspace_alloc(size_t n_hid, size_t n)
 {
-    if (n_hid == 0 || n == 0) return NULL;
+    if (n_hid == 0 || n == 0 || !hid_fits(n_hid) || n == SIZE_MAX) return NULL;
+    const size_t nph = n_hid * n_hid + 2 * n_hid;
+    const size_t bH = bytes3(n + 1, n_hid, sizeof(double)), bS = bytes3(n_hid, nph, sizeof(double));
+    if (!bH || !bS) return NULL;
     pc_elman_workspace *ws = calloc(1, sizeof *ws);
     if (!ws) return NULL;
-    const size_t nph = n_hid * n_hid + 2 * n_hid;
     ws->n_hid = n_hid;
     ws->n = n;
-    ws->H = malloc((n + 1) * n_hid * sizeof(double));
-    ws->S0 = malloc(n_hid * nph * sizeof(double));
-    ws->S1 = malloc(n_hid * nph * sizeof(double));
+    ws->H = malloc(bH);
+    ws->S0 = malloc(bS);
+    ws->S1 = malloc(bS);
     if (!ws->H || !ws->S0 || !ws->S1) {
         pc_elman_workspace_free(ws);
         return NULL;
@@ -161,9 +178,10 @@ int pc_elman_init_nw(const pc_elman *net, double *w, double u_lo, double u_hi,
 {
     if (!net || !w || !rng || !isfinite(u_lo) || !isfinite(u_hi) || !(u_lo < u_hi))
         return PC_EINVAL;
+    if (!hid_fits(net->n_hid)) return PC_ENOMEM;
     const size_t nh = net->n_hid, ni = nh + 1, nph = nh * nh + 2 * nh;
     double *lo = malloc(ni * sizeof *lo), *hi = malloc(ni * sizeof *hi);
-    double *W = malloc(nh * ni * sizeof *W);
+    double *W = malloc(nh * ni * sizeof *W); /* < n_hid^2 + 3 n_hid + 1 doubles */
     if (!lo || !hi || !W) { free(lo); free(hi); free(W); return PC_ENOMEM; }
     lo[0] = u_lo;
     hi[0] = u_hi;
@@ -232,6 +250,8 @@ int pc_elman_init_spectral(const pc_elman *net, double *w, double radius, double
     if (!net || !w || !rng || !isfinite(radius) || !(radius > 0.0) ||
         !scales_ok(in_scale, out_scale))
         return PC_EINVAL;
+    /* dgeev's n and lwork = 4 n are ints; checked before anything is drawn. */
+    if (!hid_fits(net->n_hid) || net->n_hid > (size_t)INT_MAX / 4) return PC_ENOMEM;
     const size_t nh = net->n_hid;
     double *Wc = w + nh;
     draw_in(net, w, in_scale, rng);

@@ -111,6 +111,8 @@ void pc_out_abort(pc_out *o)
 }
 
 static void seterr(char *err, size_t errlen, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+static void seterr(char *err, size_t errlen, const char *fmt, ...)
 {
     if (!err || errlen == 0) return;
     va_list ap;
@@ -146,6 +148,43 @@ int pc_io_macrof(FILE *fp, const char *name, const char *fmt, ...)
     return pc_io_macro(fp, name, buf);
 }
 
+int pc_io_getline(FILE *fp, char **line, size_t *cap, size_t *len)
+{
+    errno = 0;
+    ssize_t n = getline(line, cap, fp);
+    if (n >= 0) {
+        *len = (size_t)n;
+        return 1;
+    }
+    /* glibc marks an allocation failure as a stream error with errno ENOMEM;
+     * anything but a clean end of file is an error. */
+    if (errno == ENOMEM) return PC_ENOMEM;
+    if (ferror(fp) || !feof(fp)) return PC_EIO;
+    return 0;
+}
+
+void pc_io_show(char *out, size_t n, const char *s, size_t len)
+{
+    if (n == 0) return;
+    size_t k = 0;
+    for (size_t i = 0; i < len; i++) {
+        if (i == 40) {
+            if (k + 4 <= n) memcpy(out + k, "...", 3), k += 3;
+            break;
+        }
+        unsigned char c = (unsigned char)s[i];
+        if (c >= 0x20 && c < 0x7f) {
+            if (k + 2 > n) break;
+            out[k++] = (char)c;
+        } else {
+            if (k + 5 > n) break;
+            snprintf(out + k, 5, "\\x%02X", c);
+            k += 4;
+        }
+    }
+    out[k] = '\0';
+}
+
 int pc_io_kv_get(const char *path, const char *key, double *val, char *err,
                  size_t errlen)
 {
@@ -154,31 +193,55 @@ int pc_io_kv_get(const char *path, const char *key, double *val, char *err,
         seterr(err, errlen, "%s: cannot open: %s", path, strerror(errno));
         return PC_EIO;
     }
+    int rc = pc_io_kv_get_fp(fp, path, key, val, err, errlen);
+    fclose(fp);
+    return rc;
+}
+
+static int kv_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+
+int pc_io_kv_get_fp(FILE *fp, const char *name, const char *key, double *val, char *err,
+                    size_t errlen)
+{
     char *line = NULL;
-    size_t cap = 0, lineno = 0, klen = strlen(key);
-    int rc = PC_EINVAL;
-    while (getline(&line, &cap, fp) != -1) {
+    size_t cap = 0, len = 0, lineno = 0, klen = strlen(key);
+    int rc = PC_EINVAL, got;
+    while ((got = pc_io_getline(fp, &line, &cap, &len)) == 1) {
         lineno++;
+        if (memchr(line, '\0', len)) {
+            seterr(err, errlen, "%s: line %zu: contains a NUL byte", name, lineno);
+            rc = PC_EPARSE;
+            break;
+        }
         char *s = line, *hash = strchr(line, '#');
         if (hash) *hash = '\0';
-        while (isspace((unsigned char)*s)) s++;
-        if (strncmp(s, key, klen) != 0) continue;
+        while (kv_blank(*s)) s++;
+        if (klen == 0 || strncmp(s, key, klen) != 0) continue;
         char *e = s + klen;
         while (*e == ' ' || *e == '\t') e++;
         if (*e != '=') continue;
         char *v = e + 1, *ve = v + strlen(v);
-        while (*v == ' ' || *v == '\t') v++;
-        while (ve > v && isspace((unsigned char)ve[-1])) *--ve = '\0';
-        if (pc_parse_double(v, val) != PC_OK) {
-            seterr(err, errlen, "%s: line %zu: value of '%s' is not a number", path, lineno, key);
+        while (kv_blank(*v)) v++;
+        while (ve > v && kv_blank(ve[-1])) *--ve = '\0';
+        double x;
+        if (pc_parse_double(v, &x) != PC_OK) {
+            char shown[200];
+            pc_io_show(shown, sizeof shown, v, (size_t)(ve - v));
+            seterr(err, errlen, "%s: line %zu: value of '%s' is not a number: '%s'", name,
+                   lineno, key, shown);
             rc = PC_EPARSE;
         } else {
+            *val = x;
             rc = PC_OK;
         }
         break;
     }
-    if (rc == PC_EINVAL) seterr(err, errlen, "%s: no key '%s'", path, key);
+    if (got < 0) {
+        rc = got;
+        seterr(err, errlen, "%s: %s", name, got == PC_ENOMEM ? "out of memory" : "read error");
+    } else if (rc == PC_EINVAL) {
+        seterr(err, errlen, "%s: no key '%s'", name, key);
+    }
     free(line);
-    fclose(fp);
     return rc;
 }

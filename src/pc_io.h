@@ -56,10 +56,30 @@ int pc_io_macro(FILE *fp, const char *name, const char *value);
 int pc_io_macrof(FILE *fp, const char *name, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
-/* Look up `key` in a file of "key = number" lines ('#' starts a comment) and
- * store its value in *val.  Returns 0, PC_EIO (cannot open), PC_EPARSE (the
- * value is not a number) or PC_EINVAL (key absent), with one line in err. */
+/* Look up `key` in a file of "key = number" lines ('#' starts a comment;
+ * blanks around the key and the value are ignored; the first line with the key
+ * counts) and store its value in *val (unchanged on failure).  Returns 0,
+ * PC_EIO (cannot open or read), PC_EPARSE (the value is not a number, or a
+ * line holds a NUL byte), PC_EINVAL (key absent) or PC_ENOMEM, with one line
+ * in err. */
 int pc_io_kv_get(const char *path, const char *key, double *val, char *err,
                  size_t errlen);
+
+/* pc_io_kv_get on an open stream; `name` stands for the file in messages. */
+int pc_io_kv_get_fp(FILE *fp, const char *name, const char *key, double *val, char *err,
+                    size_t errlen);
+
+/* Read one line of `fp` into *line (getline: *line and *cap grown as needed,
+ * the caller frees *line).  Returns 1 and sets *len to the bytes read (line
+ * end included; the line may hold NUL bytes, which *len counts); 0 at the end
+ * of the file; PC_ENOMEM or PC_EIO when getline fails, which it reports like
+ * the end of the file (-1), so that a reader never takes an allocation
+ * failure or a read error for a shorter file. */
+int pc_io_getline(FILE *fp, char **line, size_t *cap, size_t *len);
+
+/* A printable rendering of the `len` bytes at `s` for a message, into out
+ * (n bytes, always terminated): printable ASCII as is, other bytes as \xHH,
+ * cut after 40 bytes with "...".  Keeps every message on one line. */
+void pc_io_show(char *out, size_t n, const char *s, size_t len);
 
 #endif

@@ -4,6 +4,7 @@
 #include "pc_lm.h"
 #include "pc_err.h"
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -30,6 +31,7 @@ void pc_lm_param_default(pc_lm_param *p)
 pc_lm_workspace *pc_lm_workspace_alloc(size_t n, size_t p, size_t n_val)
 {
     if (n == 0 || p == 0) return NULL;
+    if (n_val > SIZE_MAX / sizeof(double) || p > SIZE_MAX / sizeof(double)) return NULL;
     pc_lm_workspace *ws = calloc(1, sizeof *ws);
     if (!ws) return NULL;
     ws->n_val = n_val;

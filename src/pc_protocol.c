@@ -6,6 +6,7 @@
 #include "pc_io.h"
 #include "pc_metrics.h"
 #include "pc_table.h"
+#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -117,56 +118,81 @@ void pc_scores_write(FILE *fp, const pc_scores *s)
 
 int pc_scores_read(const char *path, pc_scores *s, char *err, size_t errlen)
 {
-    /* The file mixes a name column with numbers: read it line by line, every
-     * non-comment line exactly "NAME<blanks>NUMBER" (pc_parse_double). */
     FILE *fp = fopen(path, "r");
     if (!fp) {
-        snprintf(err, errlen, "%s: cannot open", path);
+        snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
         return PC_EIO;
     }
-    memset(s, 0, sizeof *s);
-    int seen = 0, rc = PC_OK;
-    char *line = NULL;
-    size_t cap = 0, lineno = 0;
-    ssize_t len;
-    while ((len = getline(&line, &cap, fp)) != -1) {
+    int rc = pc_scores_read_fp(fp, path, s, err, errlen);
+    fclose(fp);
+    return rc;
+}
+
+static int blank(char c) { return c == ' ' || c == '\t'; }
+
+int pc_scores_read_fp(FILE *fp, const char *path, pc_scores *s, char *err, size_t errlen)
+{
+    /* The file mixes a name column with numbers: read it line by line, every
+     * non-comment line exactly "NAME<blanks>NUMBER" (pc_parse_double).  The
+     * values go to a copy, so that *s changes only on success. */
+    pc_scores r;
+    memset(&r, 0, sizeof r);
+    int seen = 0, rc = PC_OK, got;
+    size_t seen_line[8] = {0};
+    char *line = NULL, shown[200], shown2[200];
+    size_t cap = 0, len = 0, lineno = 0;
+    while ((got = pc_io_getline(fp, &line, &cap, &len)) == 1) {
         lineno++;
-        if (memchr(line, '\0', (size_t)len)) {
-            snprintf(err, errlen, "%s: line %zu: contains a NUL byte", path, lineno);
+        if (memchr(line, '\0', len)) {
+            snprintf(err, errlen, "%s: line %zu: contains a NUL byte (byte %zu)", path, lineno,
+                     (size_t)((char *)memchr(line, '\0', len) - line) + 1);
             rc = PC_EPARSE;
             break;
         }
-        line[strcspn(line, "\r\n")] = '\0';
+        while (len > 0 && (line[len - 1] == '\n' || line[len - 1] == '\r')) line[--len] = '\0';
         char *p = line;
-        while (*p == ' ' || *p == '\t') p++;
+        while (blank(*p)) p++;
         if (*p == '#' || *p == '\0') continue;
         char *name = p;
         p += strcspn(p, " \t");
+        size_t nlen = (size_t)(p - name);
+        while (blank(*p)) p++;
         if (*p == '\0') {
-            snprintf(err, errlen, "%s: line %zu: expected 'NAME VALUE'", path, lineno);
+            pc_io_show(shown, sizeof shown, name, strlen(name));
+            snprintf(err, errlen, "%s: line %zu: expected 'NAME VALUE', got '%s'", path, lineno,
+                     shown);
             rc = PC_EPARSE;
             break;
         }
-        *p++ = '\0';
-        while (*p == ' ' || *p == '\t') p++;
+        name[nlen] = '\0';
         char *val = p, *end = p + strlen(p);
-        while (end > val && (end[-1] == ' ' || end[-1] == '\t')) *--end = '\0';
+        while (end > val && blank(end[-1])) *--end = '\0';
         double v;
         if (pc_parse_double(val, &v) != PC_OK) {
-            snprintf(err, errlen, "%s: line %zu: value of '%.40s' is not a finite number: '%.40s'",
-                     path, lineno, name, val);
+            pc_io_show(shown, sizeof shown, name, nlen);
+            pc_io_show(shown2, sizeof shown2, val, (size_t)(end - val));
+            snprintf(err, errlen, "%s: line %zu: value of '%s' is not a finite number: '%s'",
+                     path, lineno, shown, shown2);
             rc = PC_EPARSE;
             break;
         }
         for (int i = 0; i < 8; i++)
-            if (strcmp(name, NAMES[i]) == 0) *field(s, i) = v, seen |= 1 << i;
+            if (strcmp(name, NAMES[i]) == 0) {
+                if (seen & 1 << i) {
+                    snprintf(err, errlen, "%s: line %zu: metric '%s' given again (first on "
+                             "line %zu)", path, lineno, NAMES[i], seen_line[i]);
+                    rc = PC_EPARSE;
+                    break;
+                }
+                *field(&r, i) = v, seen |= 1 << i, seen_line[i] = lineno;
+            }
+        if (rc != PC_OK) break;
     }
-    if (rc == PC_OK && ferror(fp)) {
-        snprintf(err, errlen, "%s: read error", path);
-        rc = PC_EIO;
+    if (rc == PC_OK && got < 0) {
+        rc = got;
+        snprintf(err, errlen, "%s: %s", path, got == PC_ENOMEM ? "out of memory" : "read error");
     }
     free(line);
-    fclose(fp);
     if (rc == PC_OK && seen != 0xff) {
         for (int i = 0; i < 8; i++)
             if (!(seen & 1 << i)) {
@@ -175,5 +201,6 @@ int pc_scores_read(const char *path, pc_scores *s, char *err, size_t errlen)
             }
         rc = PC_EINVAL;
     }
+    if (rc == PC_OK) *s = r;
     return rc;
 }

@@ -83,9 +83,15 @@ void pc_scores_write(FILE *fp, const pc_scores *s);
 /* Read a metrics file written by pc_scores_write: '#' and blank lines are
  * skipped, every other line is "NAME VALUE" (blanks between; VALUE a finite
  * decimal as pc_parse_double takes it; lines of any length; names other than
- * the eight metrics are ignored).  Returns 0; PC_EIO (cannot open or read),
- * PC_EPARSE (a malformed line, a NUL byte, nan, inf, trailing junk) or
- * PC_EINVAL (a metric missing), with one line in err. */
+ * the eight metrics are ignored; each of the eight exactly once).  *s is set
+ * only on success (n_train and n_test to 0: the file does not hold them).
+ * Returns 0; PC_EIO (cannot open or read), PC_EPARSE (a malformed line, a NUL
+ * byte, nan, inf, trailing junk, a metric given twice), PC_EINVAL (a metric
+ * missing) or PC_ENOMEM, with one line in err. */
 int pc_scores_read(const char *path, pc_scores *s, char *err, size_t errlen);
+
+/* pc_scores_read from the open stream `fp` (not closed), `path` standing for
+ * it in messages. */
+int pc_scores_read_fp(FILE *fp, const char *path, pc_scores *s, char *err, size_t errlen);
 
 #endif

@@ -4,7 +4,10 @@
  * (see tests/test_sim.c for the order and the tight-tolerance cross-check). */
 #include "pc_sim.h"
 #include "pc_err.h"
+#include "pc_io.h"
+#include <errno.h>
 #include <math.h>
+#include <stdlib.h>
 #include <stddef.h>
 #include <string.h>
 
@@ -295,4 +298,75 @@ int pc_sim_param_set(pc_sim_params *p, const char *name, double value)
 double pc_sim_param_get(const pc_sim_params *p, size_t i)
 {
     return *(const double *)((const char *)p + pc_sim_param_table[i].offset);
+}
+
+int pc_sim_params_read(const char *path, pc_sim_params *p, char *err, size_t errlen)
+{
+    FILE *fp = fopen(path, "r");
+    if (!fp) {
+        snprintf(err, errlen, "%s: cannot open parameter file: %s", path, strerror(errno));
+        return PC_EIO;
+    }
+    int rc = pc_sim_params_read_fp(fp, path, p, err, errlen);
+    fclose(fp);
+    return rc;
+}
+
+static int par_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+
+int pc_sim_params_read_fp(FILE *fp, const char *path, pc_sim_params *p, char *err,
+                          size_t errlen)
+{
+    pc_sim_params q = *p; /* applied to a copy: all or nothing */
+    char *line = NULL, shown[200];
+    size_t cap = 0, len = 0, lineno = 0;
+    int rc = PC_OK, got;
+    while ((got = pc_io_getline(fp, &line, &cap, &len)) == 1) {
+        lineno++;
+        const char *nul = memchr(line, '\0', len);
+        if (nul) {
+            snprintf(err, errlen, "%s: line %zu: contains a NUL byte (byte %zu)", path, lineno,
+                     (size_t)(nul - line) + 1);
+            rc = PC_EPARSE;
+            break;
+        }
+        char *s = line, *hash = strchr(s, '#');
+        if (hash) *hash = '\0';
+        while (par_blank(*s)) s++;
+        if (*s == '\0') continue;
+        char *eq = strchr(s, '=');
+        char *name = s, *e = eq;
+        if (eq)
+            while (e > name && par_blank(e[-1])) e--;
+        if (!eq || e == name) {
+            snprintf(err, errlen, "%s: line %zu: expected 'name = value'", path, lineno);
+            rc = PC_EPARSE;
+            break;
+        }
+        *e = '\0';
+        char *val = eq + 1, *ve = val + strlen(val);
+        while (par_blank(*val)) val++;
+        while (ve > val && par_blank(ve[-1])) *--ve = '\0';
+        double v;
+        if (pc_parse_double(val, &v) != PC_OK) {
+            pc_io_show(shown, sizeof shown, val, (size_t)(ve - val));
+            snprintf(err, errlen, "%s: line %zu: '%s' is not a number", path, lineno, shown);
+            rc = PC_EPARSE;
+            break;
+        }
+        if (strcmp(name, "speed_kmh") == 0) name = "v";
+        if (pc_sim_param_set(&q, name, v) != PC_OK) {
+            pc_io_show(shown, sizeof shown, name, strlen(name));
+            snprintf(err, errlen, "%s: line %zu: unknown parameter '%s'", path, lineno, shown);
+            rc = PC_EINVAL;
+            break;
+        }
+    }
+    if (rc == PC_OK && got < 0) {
+        rc = got;
+        snprintf(err, errlen, "%s: %s", path, got == PC_ENOMEM ? "out of memory" : "read error");
+    }
+    free(line);
+    if (rc == PC_OK) *p = q;
+    return rc;
 }

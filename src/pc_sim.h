@@ -7,6 +7,7 @@
 #define PC_SIM_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 /* Number of state variables: z1, z2, z3 (m) then z1', z2', z3' (m/s). */
 #define PC_SIM_NSTATE 6
@@ -99,5 +100,21 @@ int pc_sim_param_set(pc_sim_params *p, const char *name, double value);
 
 /* Value of parameter table entry `i`. */
 double pc_sim_param_get(const pc_sim_params *p, size_t i);
+
+/* Apply a parameter file to *p: '#' starts a comment, blank lines are
+ * skipped, every other line is "NAME = VALUE" (blanks around both; NAME from
+ * the parameter table, or speed_kmh for v; VALUE a finite decimal as
+ * pc_parse_double takes it).  All or nothing: *p changes only if every line
+ * is good (range checks stay pc_sim_params_check's).  Returns 0; PC_EIO
+ * ("PATH: cannot open parameter file: REASON", or a read error), PC_EPARSE
+ * ("PATH: line N: expected 'name = value'", "... 'V' is not a number", a NUL
+ * byte), PC_EINVAL ("PATH: line N: unknown parameter 'NAME'") or PC_ENOMEM,
+ * with that one line in err (errlen bytes). */
+int pc_sim_params_read(const char *path, pc_sim_params *p, char *err, size_t errlen);
+
+/* pc_sim_params_read from the open stream `fp` (not closed), `path` standing
+ * for it in messages. */
+int pc_sim_params_read_fp(FILE *fp, const char *path, pc_sim_params *p, char *err,
+                          size_t errlen);
 
 #endif

@@ -1,7 +1,7 @@
 /* pc_table.c -- the strict table reader of pc_table.h.  One pass over the
  * lines (getline, so line length is bounded only by memory and an embedded
  * NUL is seen), rows appended to a doubling buffer: time linear in the file's
- * size, memory about 8 bytes per value plus one line. */
+ * size, memory about 8 bytes per value and 8 per row plus one line. */
 #define _POSIX_C_SOURCE 200809L
 #include "pc_table.h"
 #include "pc_err.h"
@@ -109,18 +109,23 @@ static char **make_names(const field *fv, size_t n)
     return names;
 }
 
-/* A short printable rendering of a field for a message. */
-static void show(char *out, size_t n, const field *f)
+/* The field (1-based, counted as `split` counts them) that byte `off` of
+ * `s` falls in, for a message about a byte rather than a field. */
+static size_t column_of(const char *s, size_t off, int csv)
 {
-    size_t k = 0;
-    for (size_t i = 0; i < f->len && k + 5 < n; i++) {
-        unsigned char c = (unsigned char)f->s[i];
-        if (isprint(c)) out[k++] = (char)c;
-        else k += (size_t)snprintf(out + k, n - k, "\\x%02X", c);
-        if (i == 39 && f->len > 40) { snprintf(out + k, n - k, "..."); k += 3; break; }
+    size_t col = 0;
+    for (size_t i = 0; i <= off; i++) {
+        if (csv) {
+            if (i == 0) col = 1;
+            else if (s[i - 1] == ',') col++;
+        } else if (!blank(s[i]) && (i == 0 || blank(s[i - 1]))) {
+            col++;
+        }
     }
-    out[k < n ? k : n - 1] = '\0';
+    return col ? col : 1;
 }
+
+static const char *UTF8_BOM = "\xEF\xBB\xBF";
 
 int pc_table_read(const char *path, pc_table *t, char *err, size_t errlen)
 {
@@ -131,29 +136,38 @@ int pc_table_read(const char *path, pc_table *t, char *err, size_t errlen)
         seterr(err, errlen, "%s: cannot open: %s", path, strerror(errno));
         return PC_EIO;
     }
+    int rc = pc_table_read_fp(fp, path, t, err, errlen);
+    if (!use_stdin) fclose(fp);
+    return rc;
+}
+
+int pc_table_read_fp(FILE *fp, const char *path, pc_table *t, char *err, size_t errlen)
+{
+    memset(t, 0, sizeof *t);
     char *line = NULL, *comment = NULL;
-    size_t cap_line = 0, lineno = 0, comment_line = 0, cap_rows = 0, fcap = 0;
+    size_t cap_line = 0, lineno = 0, comment_line = 0, cap_rows = 0, fcap = 0, len = 0;
     size_t header_line = 0;
     field *fv = NULL;
     char **header = NULL;
     size_t nheader = 0;
     double *row = NULL;
-    int csv = -1, rc = PC_OK;
+    int csv = -1, rc = PC_OK, got;
     char num[512], shown[200];
-    ssize_t len;
-    while ((len = getline(&line, &cap_line, fp)) != -1) {
+    while ((got = pc_io_getline(fp, &line, &cap_line, &len)) == 1) {
         lineno++;
-        size_t n = (size_t)len;
-        if (memchr(line, '\0', n)) {
-            seterr(err, errlen, "%s: line %zu: contains a NUL byte", path, lineno);
+        size_t n = len;
+        char *s = line;
+        if (lineno == 1 && n >= 3 && memcmp(s, UTF8_BOM, 3) == 0) s += 3, n -= 3;
+        const char *nul = memchr(s, '\0', n);
+        if (nul) {
+            int c = csv >= 0 ? csv : memchr(s, ',', n) != NULL;
+            size_t off = (size_t)(nul - s);
+            seterr(err, errlen, "%s: line %zu: contains a NUL byte (column %zu, byte %zu)",
+                   path, lineno, column_of(s, off, c), off + 1 + (size_t)(s - line));
             rc = PC_EPARSE;
             goto done;
         }
-        while (n > 0 && (line[n - 1] == '\n' || line[n - 1] == '\r')) line[--n] = '\0';
-        char *s = line;
-        if (lineno == 1 && (unsigned char)s[0] == 0xEF && (unsigned char)s[1] == 0xBB &&
-            (unsigned char)s[2] == 0xBF)
-            s += 3; /* UTF-8 byte-order mark */
+        while (n > 0 && (s[n - 1] == '\n' || s[n - 1] == '\r')) s[--n] = '\0';
         while (blank(*s)) s++;
         if (*s == '\0') continue;
         if (*s == '#') {
@@ -180,8 +194,8 @@ int pc_table_read(const char *path, pc_table *t, char *err, size_t errlen)
             if (!any_number) {
                 for (size_t i = 0; i < nf; i++)
                     if (fv[i].len == 0) {
-                        seterr(err, errlen, "%s: line %zu, column %zu: empty name in the header row",
-                               path, lineno, i + 1);
+                        seterr(err, errlen, "%s: line %zu: empty name in the header row "
+                               "(column %zu)", path, lineno, i + 1);
                         rc = PC_EPARSE;
                         goto done;
                     }
@@ -193,40 +207,49 @@ int pc_table_read(const char *path, pc_table *t, char *err, size_t errlen)
             }
         }
         if (t->nrow == 0) {
-            t->ncol = nf;
             if (header && nheader != nf) {
+                size_t c = (nheader < nf ? nheader : nf) + 1;
                 seterr(err, errlen, "%s: line %zu: the header row (line %zu) has %zu names, "
-                       "the data %zu fields", path, lineno, header_line, nheader, nf);
+                       "the data %zu fields (column %zu %s)", path, lineno, header_line,
+                       nheader, nf, c, nheader < nf ? "has no name" : "has a name but no data");
                 rc = PC_EPARSE;
                 goto done;
             }
-            row = malloc((nf ? nf : 1) * sizeof *row);
+            row = malloc(nf * sizeof *row); /* nf >= 1: the line is not blank */
             if (!row) { rc = PC_ENOMEM; goto done; }
+            t->ncol = nf;
         } else if (nf != t->ncol) {
-            seterr(err, errlen, "%s: line %zu: %zu fields, expected %zu as on line %zu", path,
-                   lineno, nf, t->ncol, t->line[0]);
+            size_t c = (nf < t->ncol ? nf : t->ncol) + 1;
+            seterr(err, errlen, "%s: line %zu: %zu fields, expected %zu as on line %zu "
+                   "(column %zu %s)", path, lineno, nf, t->ncol, t->line[0], c,
+                   nf < t->ncol ? "is missing" : "is extra");
             rc = PC_EPARSE;
             goto done;
         }
         for (size_t i = 0; i < nf; i++) {
             if (fv[i].len == 0) {
-                seterr(err, errlen, "%s: line %zu, column %zu: empty field (missing value)",
+                seterr(err, errlen, "%s: line %zu: empty field, a missing value (column %zu)",
                        path, lineno, i + 1);
                 rc = PC_EPARSE;
                 goto done;
             }
             if (number(&fv[i], &row[i], num, sizeof num) != PC_OK) {
-                show(shown, sizeof shown, &fv[i]);
-                seterr(err, errlen, "%s: line %zu, column %zu: '%s' is not a number", path,
-                       lineno, i + 1, shown);
+                pc_io_show(shown, sizeof shown, fv[i].s, fv[i].len);
+                seterr(err, errlen, "%s: line %zu: '%s' is not a number (column %zu)", path,
+                       lineno, shown, i + 1);
                 rc = PC_EPARSE;
                 goto done;
             }
         }
         if (t->nrow == cap_rows) {
+            /* Doubling: amortised O(1) per row; glibc grows blocks this large
+             * by remapping, so the data is not copied. */
             size_t nc = cap_rows ? 2 * cap_rows : 1024;
-            if (t->ncol && nc > SIZE_MAX / sizeof(double) / t->ncol) { rc = PC_ENOMEM; goto done; }
-            double *nd = realloc(t->data, nc * (t->ncol ? t->ncol : 1) * sizeof *nd);
+            if (nc > SIZE_MAX / sizeof(double) / t->ncol || nc > SIZE_MAX / sizeof(size_t)) {
+                rc = PC_ENOMEM;
+                goto done;
+            }
+            double *nd = realloc(t->data, nc * t->ncol * sizeof *nd);
             if (!nd) { rc = PC_ENOMEM; goto done; }
             t->data = nd;
             size_t *nl = realloc(t->line, nc * sizeof *nl);
@@ -238,9 +261,9 @@ int pc_table_read(const char *path, pc_table *t, char *err, size_t errlen)
         t->line[t->nrow] = lineno;
         t->nrow++;
     }
-    if (ferror(fp)) {
-        seterr(err, errlen, "%s: read error", path);
-        rc = PC_EIO;
+    if (got < 0) {
+        rc = got;
+        if (rc == PC_EIO) seterr(err, errlen, "%s: read error", path);
     } else if (t->nrow == 0) {
         seterr(err, errlen, "%s: no data rows", path);
         rc = PC_ESHORT;
@@ -267,7 +290,6 @@ done:
     free(fv);
     free(comment);
     free_names(header, nheader);
-    if (!use_stdin) fclose(fp);
     if (rc != PC_OK) pc_table_free(t);
     return rc;
 }
@@ -283,6 +305,9 @@ long pc_table_column(const pc_table *t, const char *name)
 long pc_table_find(const pc_table *t, const char *path, const char *spec, char *err,
                    size_t errlen)
 {
+    /* A name first, so that a column whose name is all digits can be had. */
+    long c = pc_table_column(t, spec);
+    if (c >= 0) return c;
     if (spec[0] && strspn(spec, "0123456789") == strlen(spec)) {
         errno = 0;
         unsigned long long k = strtoull(spec, NULL, 10);
@@ -290,8 +315,6 @@ long pc_table_find(const pc_table *t, const char *path, const char *spec, char *
         seterr(err, errlen, "%s: no column %s (the table has %zu)", path, spec, t->ncol);
         return -1;
     }
-    long c = pc_table_column(t, spec);
-    if (c >= 0) return c;
     if (!t->names) {
         seterr(err, errlen, "%s: no column named '%s': the columns are unnamed (%s); "
                "give a header row or choose a column by number",

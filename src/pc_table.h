@@ -9,14 +9,18 @@
  *     (the provenance-headed files this package writes);
  *   - LF or CRLF line ends, a UTF-8 byte-order mark at the start;
  *   - numbers as pc_parse_double takes them (finite decimals).
- * Refused, with one line "PATH: line N[, column C]: reason": a NUL byte, an
- * empty field (a missing value), a field that is not a number (NA, nan, inf,
- * hexadecimal), a row whose field count differs from the first data row's, a
- * header row whose name count differs from the data's, a file with no data. */
+ * Refused, with one line "PATH: line N: reason (column C ...)" (the column
+ * counted from 1 as the fields are): a NUL byte, an empty field (a missing
+ * value), a field that is not a number (NA, nan, inf, hexadecimal, blanks
+ * inside, more than 511 bytes), a row whose field count differs from the
+ * first data row's, a header row whose name count differs from the data's
+ * (the column is the first one without a partner); without a column: a file
+ * with no data, a read error. */
 #ifndef PC_TABLE_H
 #define PC_TABLE_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 /* A numeric table. */
 typedef struct {
@@ -34,8 +38,12 @@ typedef struct {
  * PC_ENOMEM, each with one line in err (errlen bytes) and *t left empty. */
 int pc_table_read(const char *path, pc_table *t, char *err, size_t errlen);
 
-/* Find the column `spec` of the table read from `path`: a 1-based column
- * number (all digits) or a column name.  Returns its 0-based index, or -1 with
+/* pc_table_read from the open stream `fp` (not closed), `path` standing for
+ * it in messages. */
+int pc_table_read_fp(FILE *fp, const char *path, pc_table *t, char *err, size_t errlen);
+
+/* Find the column `spec` of the table read from `path`: a column name, or
+ * else a 1-based column number (all digits; a name made of digits wins).  Returns its 0-based index, or -1 with
  * one line in err naming the file, the spec and the columns there are (or why
  * the columns are unnamed). */
 long pc_table_find(const pc_table *t, const char *path, const char *spec, char *err,

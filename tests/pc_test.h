@@ -24,14 +24,14 @@ static void pc_test_ok(int ok, const char *fmt, ...)
 }
 
 /* Check |got - want| <= tol (absolute). */
-static void pc_test_abs(double got, double want, double tol, const char *name)
+__attribute__((unused)) static void pc_test_abs(double got, double want, double tol, const char *name)
 {
     int ok = isfinite(got) && fabs(got - want) <= tol;
     pc_test_ok(ok, "%s got=%.10g want=%.10g tol=%.3g", name, got, want, tol);
 }
 
 /* Check |got - want| <= tol * max(|want|, tiny) (relative). */
-static void pc_test_rel(double got, double want, double tol, const char *name)
+__attribute__((unused)) static void pc_test_rel(double got, double want, double tol, const char *name)
 {
     double scale = fabs(want) > 1e-300 ? fabs(want) : 1e-300;
     int ok = isfinite(got) && fabs(got - want) <= tol * scale;
@@ -39,7 +39,7 @@ static void pc_test_rel(double got, double want, double tol, const char *name)
 }
 
 /* Check lo <= got <= hi. */
-static void pc_test_range(double got, double lo, double hi, const char *name)
+__attribute__((unused)) static void pc_test_range(double got, double lo, double hi, const char *name)
 {
     int ok = isfinite(got) && got >= lo && got <= hi;
     pc_test_ok(ok, "%s got=%.10g want=[%.6g,%.6g]", name, got, lo, hi);

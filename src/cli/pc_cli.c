@@ -20,10 +20,31 @@ static pc_out outputs[PC_CLI_MAX_OUTPUTS];
 static const char *volatile tmp_paths[PC_CLI_MAX_OUTPUTS];
 static volatile sig_atomic_t n_pending;
 
+static const int SIGS[] = {SIGINT, SIGTERM, SIGHUP};
+
+/* Block (or restore) the signals the handler serves, around every change of
+ * the pending list, so that the handler never sees an entry whose file has
+ * been opened but not yet published, or whose path has been freed. */
+static void block_signals(sigset_t *old)
+{
+    sigset_t set;
+    sigemptyset(&set);
+    for (size_t i = 0; i < sizeof SIGS / sizeof SIGS[0]; i++) sigaddset(&set, SIGS[i]);
+    sigprocmask(SIG_BLOCK, &set, old);
+}
+
+static void restore_signals(const sigset_t *old) { sigprocmask(SIG_SETMASK, old, NULL); }
+
 static void remove_pending(void)
 {
-    for (int i = 0; i < n_pending; i++) pc_out_abort(&outputs[i]);
+    sigset_t old;
+    block_signals(&old);
+    for (int i = 0; i < n_pending; i++) {
+        tmp_paths[i] = NULL;
+        pc_out_abort(&outputs[i]);
+    }
     n_pending = 0;
+    restore_signals(&old);
 }
 
 static void on_signal(int sig)
@@ -39,13 +60,12 @@ void pc_cli_init(const char *name)
 {
     prog = name;
     pc_blas_pin_threads();
-    static const int sigs[] = {SIGINT, SIGTERM, SIGHUP};
-    for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++) {
+    for (size_t i = 0; i < sizeof SIGS / sizeof SIGS[0]; i++) {
         struct sigaction sa;
         memset(&sa, 0, sizeof sa);
         sa.sa_handler = on_signal;
         sigemptyset(&sa.sa_mask);
-        sigaction(sigs[i], &sa, NULL);
+        sigaction(SIGS[i], &sa, NULL);
     }
 }
 
@@ -83,11 +103,16 @@ FILE *pc_cli_create(const char *path)
 {
     if (n_pending == PC_CLI_MAX_OUTPUTS) pc_cli_die("more than %d output files", PC_CLI_MAX_OUTPUTS);
     int k = n_pending;
+    sigset_t old;
+    block_signals(&old); /* the .tmp file exists from fopen on */
     int rc = pc_out_open(&outputs[k], path);
+    if (rc == PC_OK) {
+        tmp_paths[k] = outputs[k].tmp; /* NULL for standard output */
+        n_pending = k + 1;
+    }
+    restore_signals(&old);
     if (rc == PC_ENOMEM) pc_cli_die("out of memory");
     if (rc != PC_OK) pc_cli_die("%s: cannot open for writing", path);
-    tmp_paths[k] = outputs[k].tmp; /* NULL for standard output */
-    n_pending = k + 1;
     return outputs[k].fp;
 }
 
@@ -103,12 +128,16 @@ void pc_cli_finish(void)
     while (n_pending > 0) {
         char path[1024];
         snprintf(path, sizeof path, "%s", outputs[0].path ? outputs[0].path : "standard output");
+        sigset_t old;
+        block_signals(&old); /* commit frees the path the handler would read */
         int rc = pc_out_commit(&outputs[0]);
         for (int i = 1; i < n_pending; i++) {
             outputs[i - 1] = outputs[i];
             tmp_paths[i - 1] = tmp_paths[i];
         }
         n_pending--;
+        tmp_paths[n_pending] = NULL;
+        restore_signals(&old);
         if (rc != PC_OK) pc_cli_die("%s: write failed", path);
     }
 }

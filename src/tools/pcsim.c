@@ -62,42 +62,11 @@ static void usage(FILE *fp)
 }
 
 
-/* Apply a `name = value` parameter file. */
+/* Apply a `name = value` parameter file (pc_sim_params_read), or die. */
 static void read_params(config *c, const char *path)
 {
-    FILE *fp = fopen(path, "r");
-    if (!fp) pc_cli_die("%s: cannot open parameter file", path);
-    char *line = NULL;
-    size_t cap = 0, lineno = 0;
-    while (getline(&line, &cap, fp) != -1) {
-        lineno++;
-        char *s = line;
-        char *hash = strchr(s, '#');
-        if (hash) *hash = '\0';
-        while (*s == ' ' || *s == '\t') s++;
-        if (*s == '\0' || *s == '\n' || *s == '\r') continue;
-        char *eq = strchr(s, '=');
-        if (!eq) pc_cli_die("%s: line %zu: expected 'name = value'", path, lineno);
-        *eq = '\0';
-        char *name = s, *val = eq + 1, *e = eq;
-        while (e > name && (e[-1] == ' ' || e[-1] == '\t')) *--e = '\0';
-        double v;
-        while (*val == ' ' || *val == '\t') val++;
-        /* the strict parser takes the number alone: drop the blanks and the
-         * line end (LF or CRLF) after it */
-        size_t vl = strlen(val);
-        while (vl > 0 && (val[vl - 1] == ' ' || val[vl - 1] == '\t' || val[vl - 1] == '\r' ||
-                          val[vl - 1] == '\n'))
-            val[--vl] = '\0';
-        if (pc_parse_double(val, &v) != PC_OK) {
-            pc_cli_die("%s: line %zu: '%s' is not a number", path, lineno, val);
-        }
-        if (strcmp(name, "speed_kmh") == 0) name = "v";
-        if (pc_sim_param_set(&c->p, name, v) != PC_OK)
-            pc_cli_die("%s: line %zu: unknown parameter '%s'", path, lineno, name);
-    }
-    free(line);
-    fclose(fp);
+    char err[512];
+    if (pc_sim_params_read(path, &c->p, err, sizeof err) != PC_OK) pc_cli_die("%s", err);
 }
 
 static void parse(config *c, int argc, char **argv)

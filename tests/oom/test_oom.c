@@ -1,0 +1,541 @@
+/* test_oom.c -- failure injection (SQLite's way): every library entry point
+ * that allocates is run with its k-th allocation failing, for k = 1, 2, ...
+ * until a run makes fewer than k allocations and succeeds.  Each failing run
+ * must return the out-of-memory error (PC_ENOMEM, or NULL for an _alloc),
+ * leave no block allocated (the shim's live count is back where it was) and
+ * leave its outputs as its header promises (unchanged, or empty).  Entry
+ * points documented to allocate nothing (the trainers, the simulator) are run
+ * the same way and must make no allocation at all.  Linked with shim.c and
+ * the --wrap flags of shim.h. */
+#define _POSIX_C_SOURCE 200809L
+#include "pc_data.h"
+#include "pc_elman.h"
+#include "pc_err.h"
+#include "pc_fit.h"
+#include "pc_gn.h"
+#include "pc_io.h"
+#include "pc_lm.h"
+#include "pc_nn.h"
+#include "pc_protocol.h"
+#include "pc_rng.h"
+#include "pc_sgdreg.h"
+#include "pc_sim.h"
+#include "pc_table.h"
+#include "pc_tdl.h"
+#include "pc_test.h"
+#include "pc_trainbr.h"
+#include "shim.h"
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+/* The largest k tried: far above any entry point's allocation count here, a
+ * guard against a routine that allocates without end. */
+#define K_MAX 100000UL
+
+static unsigned long k_now;         /* the allocation to fail in this attempt */
+static unsigned long total_points;  /* failing runs exercised, over all entry points */
+static char dir[64];                /* scratch directory of the input files */
+
+/* An attempt arms the shim with ARM(), calls the entry point, disarms with
+ * DISARM(), sets *kept to whether the outputs are as promised when the call
+ * failed, frees whatever the call made when it succeeded, and returns the
+ * call's code (PC_ENOMEM for an _alloc that returned NULL). */
+#define ARM() pc_oom_arm(k_now)
+#define DISARM() pc_oom_disarm()
+typedef int (*attempt_fn)(int *kept);
+
+static void run_case(const char *name, attempt_fn attempt)
+{
+    unsigned long points = 0, bad = 0;
+    for (k_now = 1; k_now <= K_MAX; k_now++) {
+        long live0 = pc_oom_live();
+        int kept = 1;
+        int rc = attempt(&kept);
+        long leaked = pc_oom_live() - live0;
+        if (!pc_oom_fired()) {
+            pc_test_ok(rc == PC_OK && leaked == 0 && bad == 0,
+                       "oom_%s points=%lu allocations=%lu rc=%d leaked=%ld bad_runs=%lu", name,
+                       points, k_now - 1, rc, leaked, bad);
+            total_points += points;
+            return;
+        }
+        points++;
+        if (rc != PC_ENOMEM || leaked != 0 || !kept) {
+            if (bad++ < 5)
+                pc_test_ok(0, "oom_%s k=%lu rc=%d want=%d leaked=%ld outputs_as_promised=%d",
+                           name, k_now, rc, PC_ENOMEM, leaked, kept);
+        }
+    }
+    pc_test_ok(0, "oom_%s never succeeded up to k=%lu", name, K_MAX);
+}
+
+/* ---- inputs --------------------------------------------------------------- */
+static char table_path[96], csv_path[96], scores_path[96], kv_path[96], params_path[96],
+    out_path[96];
+
+static void write_file(const char *path, const char *text)
+{
+    FILE *fp = fopen(path, "w");
+    if (!fp || fputs(text, fp) < 0 || fclose(fp) != 0) {
+        printf("FAIL oom_setup cannot write %s\n", path);
+        exit(1);
+    }
+}
+
+static void make_inputs(void)
+{
+    snprintf(dir, sizeof dir, "/tmp/pc-oom-XXXXXX");
+    if (!mkdtemp(dir)) {
+        printf("FAIL oom_setup mkdtemp\n");
+        exit(1);
+    }
+    snprintf(table_path, sizeof table_path, "%s/record.tsv", dir);
+    snprintf(csv_path, sizeof csv_path, "%s/wide.csv", dir);
+    snprintf(scores_path, sizeof scores_path, "%s/metrics.tsv", dir);
+    snprintf(kv_path, sizeof kv_path, "%s/chosen.txt", dir);
+    snprintf(params_path, sizeof params_path, "%s/model.par", dir);
+    snprintf(out_path, sizeof out_path, "%s/out.tsv", dir);
+    /* 3000 rows: the row buffer grows twice (1024, 2048, 4096 rows); names
+     * from the last '#' line. */
+    FILE *fp = fopen(table_path, "w");
+    if (!fp) exit(1);
+    fprintf(fp, "# program: test_oom\n# u y\n");
+    for (int i = 0; i < 3000; i++) fprintf(fp, "%.6f\t%.6f\n", 0.001 * i * i - 2.385, 1.5 * (i % 17));
+    fclose(fp);
+    /* A header row of 20 names: the field vector grows past 16. */
+    char buf[2048] = "", *p = buf;
+    for (int c = 0; c < 20; c++) p += sprintf(p, "%sc%d", c ? "," : "", c);
+    p += sprintf(p, "\n");
+    for (int r = 0; r < 3; r++) {
+        for (int c = 0; c < 20; c++) p += sprintf(p, "%s%d.25", c ? "," : "", r * c);
+        p += sprintf(p, "\r\n");
+    }
+    write_file(csv_path, buf);
+    write_file(scores_path, "# metric\tvalue\ntrain_rmse\t0.0412\ntest_rmse\t0.0523\n"
+                            "train_r\t0.93\ntest_r\t0.88\ntrain_a\t0.86\ntrain_b\t0.07\n"
+                            "test_a\t0.8\ntest_b\t0.1\n");
+    write_file(kv_path, "# chosen\nnarx_gamma = 0.1\nnarx_eta = 0.0125\n");
+    write_file(params_path, "# model\nk0 = 2000\nm1 = 5.5 # comment\nspeed_kmh = 300\n");
+}
+
+/* ---- workspaces ------------------------------------------------------------- */
+#define WS_ATTEMPT(fname, alloc_expr, free_fn)                                   \
+    static int fname(int *kept)                                                   \
+    {                                                                             \
+        (void)kept;                                                               \
+        ARM();                                                                    \
+        void *ws = alloc_expr;                                                    \
+        DISARM();                                                                 \
+        if (!ws) return PC_ENOMEM;                                                \
+        free_fn(ws);                                                              \
+        return PC_OK;                                                             \
+    }
+WS_ATTEMPT(try_gn_ws, pc_gn_workspace_alloc(50, 7), pc_gn_workspace_free)
+WS_ATTEMPT(try_lm_ws, pc_lm_workspace_alloc(50, 7, 10), pc_lm_workspace_free)
+WS_ATTEMPT(try_trainbr_ws, pc_trainbr_workspace_alloc(50, 7), pc_trainbr_workspace_free)
+WS_ATTEMPT(try_elman_ws, pc_elman_workspace_alloc(3, 40), pc_elman_workspace_free)
+WS_ATTEMPT(try_sgdreg_ws, pc_sgdreg_workspace_alloc(4, 40), pc_sgdreg_workspace_free)
+
+/* ---- readers ------------------------------------------------------------------ */
+static int table_empty(const pc_table *t)
+{
+    return t->nrow == 0 && t->ncol == 0 && !t->data && !t->line && !t->names;
+}
+
+static int try_table_read(int *kept)
+{
+    pc_table t;
+    char err[256] = "";
+    ARM();
+    int rc = pc_table_read(table_path, &t, err, sizeof err);
+    DISARM();
+    if (rc == PC_OK) {
+        *kept = t.nrow == 3000 && t.names && strcmp(t.names[1], "y") == 0;
+        if (!*kept) rc = PC_EINVAL;
+    } else {
+        *kept = table_empty(&t) && strstr(err, "out of memory") != NULL;
+    }
+    pc_table_free(&t);
+    return rc;
+}
+
+static int try_table_read_header(int *kept)
+{
+    pc_table t;
+    char err[256] = "";
+    ARM();
+    int rc = pc_table_read(csv_path, &t, err, sizeof err);
+    DISARM();
+    if (rc == PC_OK) {
+        if (!(t.nrow == 3 && t.ncol == 20 && t.names && strcmp(t.names[19], "c19") == 0))
+            rc = PC_EINVAL;
+    } else {
+        *kept = table_empty(&t) && strstr(err, "out of memory") != NULL;
+    }
+    pc_table_free(&t);
+    return rc;
+}
+
+static int try_dataset_load(int *kept)
+{
+    pc_dataset ds;
+    char err[256] = "";
+    ARM();
+    int rc = pc_dataset_load(table_path, "u", "y", 2000, &ds, err, sizeof err);
+    DISARM();
+    if (rc != PC_OK) *kept = ds.n == 0 && !ds.u && !ds.y && strstr(err, "out of memory");
+    pc_dataset_free(&ds);
+    return rc;
+}
+
+static int try_scores_read(int *kept)
+{
+    pc_scores s, before;
+    memset(&s, 0, sizeof s);
+    s.test_r = 2.385;
+    before = s;
+    char err[256] = "";
+    ARM();
+    int rc = pc_scores_read(scores_path, &s, err, sizeof err);
+    DISARM();
+    if (rc != PC_OK) *kept = memcmp(&s, &before, sizeof s) == 0 && strstr(err, "out of memory");
+    return rc;
+}
+
+static int try_kv_get(int *kept)
+{
+    double v = 2.385;
+    char err[256] = "";
+    ARM();
+    int rc = pc_io_kv_get(kv_path, "narx_eta", &v, err, sizeof err);
+    DISARM();
+    if (rc == PC_OK && v != 0.0125) rc = PC_EINVAL;
+    if (rc != PC_OK) *kept = v == 2.385 && strstr(err, "out of memory");
+    return rc;
+}
+
+static int try_params_read(int *kept)
+{
+    pc_sim_params p, before;
+    pc_sim_params_default(&p);
+    before = p;
+    char err[256] = "";
+    ARM();
+    int rc = pc_sim_params_read(params_path, &p, err, sizeof err);
+    DISARM();
+    if (rc == PC_OK && !(p.k0 == 2000 && p.m1 == 5.5 && p.v_kmh == 300)) rc = PC_EINVAL;
+    if (rc != PC_OK) *kept = memcmp(&p, &before, sizeof p) == 0 && strstr(err, "out of memory");
+    return rc;
+}
+
+static int try_out_open(int *kept)
+{
+    pc_out o;
+    ARM();
+    int rc = pc_out_open(&o, out_path);
+    DISARM();
+    char tmp[128];
+    snprintf(tmp, sizeof tmp, "%s.tmp", out_path);
+    if (rc == PC_OK) {
+        fputs("x\n", o.fp);
+        rc = pc_out_commit(&o);
+        unlink(out_path);
+    } else {
+        *kept = access(tmp, F_OK) != 0 && access(out_path, F_OK) != 0 && !o.fp && !o.path && !o.tmp;
+    }
+    return rc;
+}
+
+/* ---- fitting ------------------------------------------------------------------- */
+enum { NS = 200 };
+static double su[NS], sy[NS];
+
+static void make_series(void)
+{
+    pc_rng r;
+    pc_rng_seed(&r, 2385);
+    double y1 = 0.5;
+    for (int t = 0; t < NS; t++) {
+        su[t] = pc_rng_uniform(&r);
+        y1 = 0.5 + 0.7 * (y1 - 0.5) + 0.2 * (su[t] - 0.5) + 0.01 * pc_rng_gauss(&r);
+        sy[t] = y1;
+    }
+}
+
+static int same(const double *a, const double *b, size_t n) { return memcmp(a, b, n * sizeof *a) == 0; }
+
+static int try_fit_narx(int *kept)
+{
+    pc_tdl tdl;
+    pc_nn net;
+    pc_tdl_init(&tdl, 0, 3, 3);
+    pc_nn_init(&net, pc_tdl_ncols(&tdl), 3, 2.0);
+    double w[64], w0[64];
+    pc_rng r;
+    pc_rng_seed(&r, 7);
+    pc_nn_init_uniform(&net, w, 0.5, &r);
+    memcpy(w0, w, sizeof w);
+    pc_sgdreg_param sp;
+    pc_sgdreg_param_default(&sp);
+    sp.epochs = 2;
+    ARM();
+    int rc = pc_fit_narx_sgdreg(&net, &tdl, su, sy, NS, 3, 150, &sp, NULL, w, NULL);
+    DISARM();
+    if (rc != PC_OK) *kept = same(w, w0, pc_nn_nparam(&net));
+    return rc;
+}
+
+static int try_fit_ff_lm(int *kept)
+{
+    pc_tdl tdl;
+    pc_nn net;
+    pc_tdl_init(&tdl, 0, 2, 0);
+    pc_nn_init(&net, pc_tdl_ncols(&tdl), 3, 2.0);
+    double w[64], w0[64];
+    pc_rng r;
+    pc_rng_seed(&r, 8);
+    pc_nn_init_nw(&net, w, 0.0, 1.0, &r);
+    memcpy(w0, w, sizeof w);
+    pc_lm_param lp;
+    pc_lm_param_default(&lp);
+    lp.epochs = 3;
+    ARM();
+    int rc = pc_fit_ff_lm(&net, &tdl, su, sy, NS, 2, 120, 30, &lp, w, NULL);
+    DISARM();
+    if (rc != PC_OK) *kept = same(w, w0, pc_nn_nparam(&net));
+    return rc;
+}
+
+static int try_fit_elman(int *kept)
+{
+    pc_elman net;
+    pc_elman_init(&net, 3, 2.0);
+    double w[64], w0[64];
+    pc_rng r;
+    pc_rng_seed(&r, 9);
+    pc_elman_init_uniform(&net, w, 0.3, &r);
+    memcpy(w0, w, sizeof w);
+    pc_lm_param lp;
+    pc_lm_param_default(&lp);
+    lp.epochs = 3;
+    ARM();
+    int rc = pc_fit_elman_lm(&net, su, sy, 120, PC_ELMAN_JAC_EXACT, &lp, w, NULL);
+    DISARM();
+    if (rc != PC_OK) *kept = same(w, w0, pc_elman_nparam(&net));
+    return rc;
+}
+
+static int try_fit_arx(int *kept)
+{
+    pc_tdl tdl;
+    pc_tdl_init(&tdl, 0, 3, 3);
+    double beta[16], b0[16];
+    for (int i = 0; i < 16; i++) beta[i] = b0[i] = 2.385;
+    ARM();
+    int rc = pc_fit_arx_ls(&tdl, su, sy, NS, 3, 150, beta);
+    DISARM();
+    if (rc != PC_OK) *kept = same(beta, b0, 16);
+    return rc;
+}
+
+static int try_fit_ls(int *kept)
+{
+    double X[50 * 4], d[50], beta[4], b0[4] = {2.385, 2.385, 2.385, 2.385};
+    for (int k = 0; k < 50; k++) {
+        for (int j = 0; j < 4; j++) X[k * 4 + j] = su[k + j];
+        d[k] = sy[k];
+    }
+    memcpy(beta, b0, sizeof beta);
+    ARM();
+    int rc = pc_fit_ls(X, 50, 4, d, beta);
+    DISARM();
+    if (rc != PC_OK) *kept = same(beta, b0, 4);
+    return rc;
+}
+
+static int try_arx_predict(int *kept)
+{
+    pc_tdl tdl;
+    pc_tdl_init(&tdl, 0, 3, 3);
+    double beta[8] = {0.1, 0.2, -0.1, 0.05, 0.6, 0.1, 0.05, 0.02}, out[40], o0[40];
+    for (int i = 0; i < 40; i++) out[i] = o0[i] = 2.385;
+    ARM();
+    int rc = pc_fit_arx_predict(&tdl, beta, su, sy, NS, 3, 40, out);
+    DISARM();
+    if (rc != PC_OK) *kept = same(out, o0, 40);
+    return rc;
+}
+
+static int try_elman_init_nw(int *kept)
+{
+    pc_elman net;
+    pc_elman_init(&net, 4, 2.0);
+    double w[64], w0[64];
+    for (int i = 0; i < 64; i++) w[i] = w0[i] = 2.385;
+    pc_rng r, r0;
+    pc_rng_seed(&r, 10);
+    r0 = r;
+    ARM();
+    int rc = pc_elman_init_nw(&net, w, 0.0, 1.0, &r);
+    DISARM();
+    if (rc != PC_OK) *kept = same(w, w0, 64) && memcmp(&r, &r0, sizeof r) == 0;
+    return rc;
+}
+
+/* pc_elman.h promises PC_ENOMEM only; the weights are drawn before the
+ * eigensolver's scratch is allocated, so they are not checked here. */
+static int try_elman_init_spectral(int *kept)
+{
+    (void)kept;
+    pc_elman net;
+    pc_elman_init(&net, 4, 2.0);
+    double w[64];
+    pc_rng r;
+    pc_rng_seed(&r, 11);
+    ARM();
+    int rc = pc_elman_init_spectral(&net, w, 1.0, 0.1, 0.1, &r);
+    DISARM();
+    return rc;
+}
+
+/* ---- entry points that must not allocate --------------------------------------- */
+static int try_sim_run(int *kept)
+{
+    (void)kept;
+    pc_sim_params p;
+    pc_sim_params_default(&p);
+    double u[50], fc[50], st[300];
+    for (int i = 0; i < 50; i++) u[i] = 1e-4 * su[i];
+    ARM();
+    int rc = pc_sim_run(&p, u, 50, 100.0, 10, fc, st);
+    DISARM();
+    return rc;
+}
+
+typedef struct {
+    pc_nn net;
+    pc_nn_lm_ctx c;
+    double X[150 * 7], d[150], hid[8];
+} nnfit;
+
+static void nnfit_init(nnfit *f)
+{
+    pc_tdl tdl;
+    pc_tdl_init(&tdl, 0, 3, 3);
+    pc_nn_init(&f->net, 7, 3, 2.0);
+    pc_tdl_build(&tdl, su, sy, NS, 3, 150, f->X, f->d);
+    pc_nn_lm_ctx c = {&f->net, f->X, f->d, 150, f->hid};
+    f->c = c;
+}
+
+static int try_lm_train(int *kept)
+{
+    (void)kept;
+    static nnfit f;
+    nnfit_init(&f);
+    f.c.net = &f.net;
+    size_t P = pc_nn_nparam(&f.net);
+    double w[64];
+    pc_rng r;
+    pc_rng_seed(&r, 12);
+    pc_nn_init_uniform(&f.net, w, 0.5, &r);
+    pc_lm_workspace *ws = pc_lm_workspace_alloc(120, P, 30);
+    pc_lm_param lp;
+    pc_lm_param_default(&lp);
+    lp.epochs = 4;
+    pc_nn_lm_ctx fit = f.c, val = f.c;
+    fit.n = 120;
+    val.X = f.X + 120 * 7, val.d = f.d + 120, val.n = 30;
+    double hid2[8];
+    val.hid = hid2;
+    ARM();
+    int rc = pc_lm_train(pc_nn_lm_fn, &fit, 120, P, w, &lp, pc_nn_lm_fn, &val, 30, ws, NULL);
+    DISARM();
+    pc_lm_workspace_free(ws);
+    return rc;
+}
+
+static int try_trainbr_train(int *kept)
+{
+    (void)kept;
+    static nnfit f;
+    nnfit_init(&f);
+    f.c.net = &f.net;
+    size_t P = pc_nn_nparam(&f.net);
+    double w[64];
+    pc_rng r;
+    pc_rng_seed(&r, 13);
+    pc_nn_init_uniform(&f.net, w, 0.5, &r);
+    pc_trainbr_workspace *ws = pc_trainbr_workspace_alloc(150, P);
+    pc_trainbr_param bp;
+    pc_trainbr_param_default(&bp);
+    bp.epochs = 4;
+    ARM();
+    int rc = pc_trainbr_train(pc_nn_lm_fn, &f.c, 150, P, w, &bp, ws, NULL);
+    DISARM();
+    pc_trainbr_workspace_free(ws);
+    return rc;
+}
+
+static int try_sgdreg_train(int *kept)
+{
+    (void)kept;
+    static nnfit f;
+    nnfit_init(&f);
+    double w[64];
+    pc_rng r;
+    pc_rng_seed(&r, 14);
+    pc_nn_init_uniform(&f.net, w, 0.5, &r);
+    pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(3, 150);
+    pc_sgdreg_param sp;
+    pc_sgdreg_param_default(&sp);
+    sp.epochs = 3;
+    sp.shuffle = 1;
+    double curve[3];
+    ARM();
+    int rc = pc_sgdreg_train(&f.net, w, f.X, f.d, 150, &sp, &r, ws, curve);
+    DISARM();
+    pc_sgdreg_workspace_free(ws);
+    return rc;
+}
+
+static void cleanup(void)
+{
+    unlink(table_path), unlink(csv_path), unlink(scores_path), unlink(kv_path);
+    unlink(params_path), unlink(out_path);
+    rmdir(dir);
+}
+
+int main(void)
+{
+    make_inputs();
+    make_series();
+    run_case("gn_workspace_alloc", try_gn_ws);
+    run_case("lm_workspace_alloc", try_lm_ws);
+    run_case("trainbr_workspace_alloc", try_trainbr_ws);
+    run_case("elman_workspace_alloc", try_elman_ws);
+    run_case("sgdreg_workspace_alloc", try_sgdreg_ws);
+    run_case("table_read_comment_names", try_table_read);
+    run_case("table_read_header_row", try_table_read_header);
+    run_case("dataset_load", try_dataset_load);
+    run_case("scores_read", try_scores_read);
+    run_case("io_kv_get", try_kv_get);
+    run_case("sim_params_read", try_params_read);
+    run_case("out_open", try_out_open);
+    run_case("fit_narx_sgdreg", try_fit_narx);
+    run_case("fit_ff_lm", try_fit_ff_lm);
+    run_case("fit_elman_lm", try_fit_elman);
+    run_case("fit_arx_ls", try_fit_arx);
+    run_case("fit_ls", try_fit_ls);
+    run_case("fit_arx_predict", try_arx_predict);
+    run_case("elman_init_nw", try_elman_init_nw);
+    run_case("elman_init_spectral", try_elman_init_spectral);
+    run_case("sim_run_allocates_nothing", try_sim_run);
+    run_case("lm_train_allocates_nothing", try_lm_train);
+    run_case("trainbr_train_allocates_nothing", try_trainbr_train);
+    run_case("sgdreg_train_allocates_nothing", try_sgdreg_train);
+    pc_test_ok(total_points > 0, "oom_library_points_total got=%lu", total_points);
+    cleanup();
+    return pc_test_summary();
+}
