@@ -315,7 +315,7 @@ fuzz: $(FUZZ_BINS)
 	  fi; \
 	  runs=$$(sed -n 's/^stat::number_of_executed_units: *//p' $$log); \
 	  printf '  FUZZ  %-7s %s s, %s runs, corpus %s inputs, no crash\n' $$n $(FUZZ_TIME) "$$runs" \
-	    "$$(ls $(FUZZ_B)/corpus/$$n tests/fuzz/$$n | grep -vc ':$$')"; \
+	    "$$(find $(FUZZ_B)/corpus/$$n tests/fuzz/$$n -type f | wc -l)"; \
 	done
 
 # ---- report --------------------------------------------------------------------

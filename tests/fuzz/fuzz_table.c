@@ -24,10 +24,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     FUZZ_CHECK(t.nrow > 0 && t.ncol > 0 && t.data && t.line);
     for (size_t i = 0; i < t.nrow * t.ncol; i++) FUZZ_CHECK(isfinite(t.data[i]));
     for (size_t r = 0; r < t.nrow; r++) FUZZ_CHECK(t.line[r] >= 1 && (r == 0 || t.line[r] > t.line[r - 1]));
-    FUZZ_CHECK(pc_table_find(&t, "fuzz.tsv", "1", err, sizeof err) == 0);
+    /* "1" is column 1 unless a column is named "1" (a name wins). */
+    long named1 = pc_table_column(&t, "1");
+    FUZZ_CHECK(pc_table_find(&t, "fuzz.tsv", "1", err, sizeof err) == (named1 >= 0 ? named1 : 0));
     char spec[32];
     snprintf(spec, sizeof spec, "%zu", t.ncol + 1);
-    FUZZ_CHECK(pc_table_find(&t, "fuzz.tsv", spec, err, sizeof err) == -1 && fuzz_one_line(err));
+    if (pc_table_column(&t, spec) < 0)
+        FUZZ_CHECK(pc_table_find(&t, "fuzz.tsv", spec, err, sizeof err) == -1 && fuzz_one_line(err));
     long c = pc_table_find(&t, "fuzz.tsv", "no such column", err, sizeof err);
     FUZZ_CHECK(c == -1 ? fuzz_one_line(err) : (t.names && strcmp(t.names[c], "no such column") == 0));
     if (t.names) {
