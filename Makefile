@@ -58,8 +58,6 @@ endif
 
 B := $(if $(filter 1,$(SAN)),build-san,build)
 export B
-# The shell tests take the tools from here (test_pcfit.sh reads PCFIT).
-export PCFIT := $(B)/bin/pcfit
 
 # $(call timed,EXPERIMENT) prefixes a command: its wall time goes to
 # $(B)/timing/EXPERIMENT/TARGET.s; `make readmes` sums them into each

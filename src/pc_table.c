@@ -162,7 +162,7 @@ int pc_table_read_fp(FILE *fp, const char *path, pc_table *t, char *err, size_t 
         if (nul) {
             int c = csv >= 0 ? csv : memchr(s, ',', n) != NULL;
             size_t off = (size_t)(nul - s);
-            seterr(err, errlen, "%s: line %zu: contains a NUL byte (column %zu, byte %zu)",
+            seterr(err, errlen, "%s: line %zu, column %zu: contains a NUL byte (byte %zu)",
                    path, lineno, column_of(s, off, c), off + 1 + (size_t)(s - line));
             rc = PC_EPARSE;
             goto done;
@@ -194,8 +194,8 @@ int pc_table_read_fp(FILE *fp, const char *path, pc_table *t, char *err, size_t 
             if (!any_number) {
                 for (size_t i = 0; i < nf; i++)
                     if (fv[i].len == 0) {
-                        seterr(err, errlen, "%s: line %zu: empty name in the header row "
-                               "(column %zu)", path, lineno, i + 1);
+                        seterr(err, errlen, "%s: line %zu, column %zu: empty name in the header row",
+                               path, lineno, i + 1);
                         rc = PC_EPARSE;
                         goto done;
                     }
@@ -209,9 +209,10 @@ int pc_table_read_fp(FILE *fp, const char *path, pc_table *t, char *err, size_t 
         if (t->nrow == 0) {
             if (header && nheader != nf) {
                 size_t c = (nheader < nf ? nheader : nf) + 1;
-                seterr(err, errlen, "%s: line %zu: the header row (line %zu) has %zu names, "
-                       "the data %zu fields (column %zu %s)", path, lineno, header_line,
-                       nheader, nf, c, nheader < nf ? "has no name" : "has a name but no data");
+                seterr(err, errlen, "%s: line %zu, column %zu: the header row (line %zu) has %zu "
+                       "name%s, the data %zu field%s (%s)", path, lineno, c, header_line, nheader,
+                       nheader == 1 ? "" : "s", nf, nf == 1 ? "" : "s",
+                       nheader < nf ? "a field without a name" : "a name without data");
                 rc = PC_EPARSE;
                 goto done;
             }
@@ -220,23 +221,23 @@ int pc_table_read_fp(FILE *fp, const char *path, pc_table *t, char *err, size_t 
             t->ncol = nf;
         } else if (nf != t->ncol) {
             size_t c = (nf < t->ncol ? nf : t->ncol) + 1;
-            seterr(err, errlen, "%s: line %zu: %zu fields, expected %zu as on line %zu "
-                   "(column %zu %s)", path, lineno, nf, t->ncol, t->line[0], c,
-                   nf < t->ncol ? "is missing" : "is extra");
+            seterr(err, errlen, "%s: line %zu, column %zu: %zu field%s, expected %zu as on line "
+                   "%zu (%s)", path, lineno, c, nf, nf == 1 ? "" : "s", t->ncol, t->line[0],
+                   nf < t->ncol ? "a missing field" : "an extra field");
             rc = PC_EPARSE;
             goto done;
         }
         for (size_t i = 0; i < nf; i++) {
             if (fv[i].len == 0) {
-                seterr(err, errlen, "%s: line %zu: empty field, a missing value (column %zu)",
+                seterr(err, errlen, "%s: line %zu, column %zu: empty field (missing value)",
                        path, lineno, i + 1);
                 rc = PC_EPARSE;
                 goto done;
             }
             if (number(&fv[i], &row[i], num, sizeof num) != PC_OK) {
                 pc_io_show(shown, sizeof shown, fv[i].s, fv[i].len);
-                seterr(err, errlen, "%s: line %zu: '%s' is not a number (column %zu)", path,
-                       lineno, shown, i + 1);
+                seterr(err, errlen, "%s: line %zu, column %zu: '%s' is not a number", path,
+                       lineno, i + 1, shown);
                 rc = PC_EPARSE;
                 goto done;
             }

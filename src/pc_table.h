@@ -9,8 +9,8 @@
  *     (the provenance-headed files this package writes);
  *   - LF or CRLF line ends, a UTF-8 byte-order mark at the start;
  *   - numbers as pc_parse_double takes them (finite decimals).
- * Refused, with one line "PATH: line N: reason (column C ...)" (the column
- * counted from 1 as the fields are): a NUL byte, an empty field (a missing
+ * Refused, with one line "PATH: line N, column C: reason" (the column counted
+ * from 1 as the fields are): a NUL byte, an empty field (a missing
  * value), a field that is not a number (NA, nan, inf, hexadecimal, blanks
  * inside, more than 511 bytes), a row whose field count differs from the
  * first data row's, a header row whose name count differs from the data's

@@ -79,23 +79,23 @@ static void test_table(void)
 
     /* An embedded NUL is refused, not silently cut ("1 2\0 3" is not two fields). */
     table_refused("nul_refused", file_n("nul.tsv", "1 2\0 3\n", 7), PC_EPARSE,
-                  "line 1: contains a NUL byte (column 2, byte 4)");
+                  "line 1, column 2: contains a NUL byte (byte 4)");
     table_refused("nul_after_bom", file_n("nul-bom.tsv", "\xEF\xBB\xBF\0\n", 5), PC_EPARSE,
-                  "line 1: contains a NUL byte (column 1, byte 4)");
+                  "line 1, column 1: contains a NUL byte (byte 4)");
 
     /* Numbers are finite decimals only. */
     table_refused("hex_refused", file("hex.tsv", "0x10 1\n"), PC_EPARSE,
-                  "line 1: '0x10' is not a number (column 1)");
+                  "line 1, column 1: '0x10' is not a number");
     table_refused("inf_refused", file("inf.tsv", "1 inf\n"), PC_EPARSE,
-                  "line 1: 'inf' is not a number (column 2)");
+                  "line 1, column 2: 'inf' is not a number");
     table_refused("nan_refused", file("nan.csv", "1,2\n3, nan\n"), PC_EPARSE,
-                  "line 2: 'nan' is not a number (column 2)");
+                  "line 2, column 2: 'nan' is not a number");
     table_refused("na_refused", file("na.tsv", "1 2\n3 NA\n"), PC_EPARSE,
-                  "line 2: 'NA' is not a number (column 2)");
+                  "line 2, column 2: 'NA' is not a number");
     table_refused("control_byte_shown", file("ctl.tsv", "1 2\x01\n"), PC_EPARSE,
-                  "line 1: '2\\x01' is not a number (column 2)");
+                  "line 1, column 2: '2\\x01' is not a number");
     table_refused("empty_field_refused", file("empty.csv", "1,,3\n"), PC_EPARSE,
-                  "line 1: empty field, a missing value (column 2)");
+                  "line 1, column 2: empty field (missing value)");
     table_refused("no_data", file("nodata.tsv", "# only a comment\n\n"), PC_ESHORT, "no data rows");
 
     /* Subnormals are accepted as the nearest double; below half the
@@ -110,19 +110,19 @@ static void test_table(void)
     /* A field count that changes names the line, the count it should have
      * and the first column in question. */
     table_refused("row_short", file("short.tsv", "1 2\n3\n"), PC_EPARSE,
-                  "line 2: 1 fields, expected 2 as on line 1 (column 2 is missing)");
+                  "line 2, column 2: 1 field, expected 2 as on line 1 (a missing field)");
     table_refused("row_long", file("long.tsv", "# a b\n1 2\n\n3 4 5\n"), PC_EPARSE,
-                  "line 4: 3 fields, expected 2 as on line 2 (column 3 is extra)");
+                  "line 4, column 3: 3 fields, expected 2 as on line 2 (an extra field)");
 
     /* A header row whose names do not match the data. */
     table_refused("header_more_names", file("hdr3.csv", "x,y,z\n1,2\n"), PC_EPARSE,
-                  "line 2: the header row (line 1) has 3 names, the data 2 fields "
-                  "(column 3 has a name but no data)");
+                  "line 2, column 3: the header row (line 1) has 3 names, the data 2 fields "
+                  "(a name without data)");
     table_refused("header_fewer_names", file("hdr2.tsv", "x y\n1 2 3\n"), PC_EPARSE,
-                  "line 2: the header row (line 1) has 2 names, the data 3 fields "
-                  "(column 3 has no name)");
+                  "line 2, column 3: the header row (line 1) has 2 names, the data 3 fields "
+                  "(a field without a name)");
     table_refused("header_empty_name", file("hdr-empty.csv", "x,,z\n1,2,3\n"), PC_EPARSE,
-                  "line 1: empty name in the header row (column 2)");
+                  "line 1, column 2: empty name in the header row");
 
     /* The last '#' line with another field count leaves the columns
      * unnamed, and asking for a name then says why. */
@@ -180,7 +180,7 @@ static void test_long_lines(void)
     text[k++] = '\n';
     p = file_n("longfield.tsv", text, k);
     table_refused("1MiB_field_refused", p, PC_EPARSE,
-                  "line 2: '7777777777777777777777777777777777777777...' is not a number (column 1)");
+                  "line 2, column 1: '7777777777777777777777777777777777777777...' is not a number");
     /* A 1-MiB comment line before the data is skipped whole. */
     k = 0;
     text[k++] = '#';

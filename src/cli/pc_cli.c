@@ -16,9 +16,10 @@ static const char *prog = "pc";
 /* Pending outputs.  The signal handler reads only `tmp_paths` and
  * `n_pending`, and calls only unlink and raise (async-signal-safe): a path is
  * stored before the count that publishes it is raised. */
-static pc_out outputs[PC_CLI_MAX_OUTPUTS];
-static const char *volatile tmp_paths[PC_CLI_MAX_OUTPUTS];
+static pc_out *outputs;
+static const char **volatile tmp_paths;
 static volatile sig_atomic_t n_pending;
+static int cap_pending; /* capacity of both arrays, grown with signals blocked */
 
 static const int SIGS[] = {SIGINT, SIGTERM, SIGHUP};
 
@@ -101,10 +102,19 @@ double pc_cli_double(const char *what, const char *s)
 
 FILE *pc_cli_create(const char *path)
 {
-    if (n_pending == PC_CLI_MAX_OUTPUTS) pc_cli_die("more than %d output files", PC_CLI_MAX_OUTPUTS);
     int k = n_pending;
     sigset_t old;
     block_signals(&old); /* the .tmp file exists from fopen on */
+    if (k == cap_pending) {
+        int nc = cap_pending ? 2 * cap_pending : 16;
+        pc_out *no = realloc(outputs, (size_t)nc * sizeof *no);
+        if (no) outputs = no;
+        const char **np = no ? realloc((void *)tmp_paths, (size_t)nc * sizeof *np) : NULL;
+        if (np) tmp_paths = np, cap_pending = nc;
+        restore_signals(&old);
+        if (!no || !np) pc_cli_die("out of memory");
+        block_signals(&old);
+    }
     int rc = pc_out_open(&outputs[k], path);
     if (rc == PC_OK) {
         tmp_paths[k] = outputs[k].tmp; /* NULL for standard output */

@@ -37,9 +37,8 @@ uint64_t pc_cli_u64(const char *what, const char *s);
 double pc_cli_double(const char *what, const char *s);
 
 /* Create the output `path` ("-" = standard output) as PATH.tmp, to appear
- * under its name at pc_cli_finish; or die.  At most PC_CLI_MAX_OUTPUTS files
- * may be pending at once. */
-#define PC_CLI_MAX_OUTPUTS 64
+ * under its name at pc_cli_finish; or die.  Any number of files may be
+ * pending at once (each holds an open file until pc_cli_finish). */
 FILE *pc_cli_create(const char *path);
 
 /* Flush every pending output and rename each into place; on any write error
