@@ -142,14 +142,19 @@ static void parse(config *c, int argc, char **argv)
     if (ns > MAX_SAMPLES) pc_cli_die("--duration x --rate gives %.0f samples, more than %.0f", ns, MAX_SAMPLES);
 }
 
+/* The record's arrays, at file scope so that they stay reachable on every
+ * exit through pc_cli_die (no leak for a leak checker to report); freed at
+ * the end of main. */
+static double *u_mm, *u_m, *fc, *fcn;
+
 int main(int argc, char **argv)
 {
     pc_cli_init("pcsim");
     config c;
     parse(&c, argc, argv);
     size_t n = (size_t)floor(c.duration * c.rate + 0.5);
-    double *u_mm = malloc(n * sizeof *u_mm), *u_m = malloc(n * sizeof *u_m);
-    double *fc = malloc(n * sizeof *fc), *fcn = malloc(n * sizeof *fcn);
+    u_mm = malloc(n * sizeof *u_mm), u_m = malloc(n * sizeof *u_m);
+    fc = malloc(n * sizeof *fc), fcn = malloc(n * sizeof *fcn);
     if (!u_mm || !u_m || !fc || !fcn) pc_cli_die("out of memory for %zu samples", n);
 
     pc_rng r;
@@ -157,13 +162,14 @@ int main(int argc, char **argv)
         pc_table t;
         char err[512];
         if (pc_table_read(c.ufile, &t, err, sizeof err) != PC_OK) pc_cli_die("%s", err);
-        if (t.ncol != 1)
-            pc_cli_die("%s: expected one value per line, found %zu columns", c.ufile, t.ncol);
-        if (t.nrow < n)
-            pc_cli_die("%s: has %zu values, the record needs %zu (duration x rate)", c.ufile,
-                t.nrow, n);
-        memcpy(u_mm, t.data, n * sizeof *u_mm);
+        size_t ncol = t.ncol, nrow = t.nrow;
+        if (ncol == 1 && nrow >= n) memcpy(u_mm, t.data, n * sizeof *u_mm);
         pc_table_free(&t);
+        if (ncol != 1)
+            pc_cli_die("%s: expected one value per line, found %zu columns", c.ufile, ncol);
+        if (nrow < n)
+            pc_cli_die("%s: has %zu values, the record needs %zu (duration x rate)", c.ufile,
+                nrow, n);
     } else {
         pc_rng_seed_stream(&r, c.seed, PC_STREAM_IRREGULARITY);
         pc_data_irregularity(&r, c.amplitude_mm, n, u_mm);
