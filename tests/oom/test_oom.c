@@ -17,6 +17,7 @@
 #include "pc_lm.h"
 #include "pc_nn.h"
 #include "pc_protocol.h"
+#include "pc_records.h"
 #include "pc_rng.h"
 #include "pc_sgdreg.h"
 #include "pc_sim.h"
@@ -135,7 +136,7 @@ WS_ATTEMPT(try_gn_ws, pc_gn_workspace_alloc(50, 7), pc_gn_workspace_free)
 WS_ATTEMPT(try_lm_ws, pc_lm_workspace_alloc(50, 7, 10), pc_lm_workspace_free)
 WS_ATTEMPT(try_trainbr_ws, pc_trainbr_workspace_alloc(50, 7), pc_trainbr_workspace_free)
 WS_ATTEMPT(try_elman_ws, pc_elman_workspace_alloc(3, 40), pc_elman_workspace_free)
-WS_ATTEMPT(try_sgdreg_ws, pc_sgdreg_workspace_alloc(4, 40), pc_sgdreg_workspace_free)
+WS_ATTEMPT(try_sgdreg_ws, pc_sgdreg_workspace_alloc(7, 4, 40), pc_sgdreg_workspace_free)
 
 /* ---- readers ------------------------------------------------------------------ */
 static int table_empty(const pc_table *t)
@@ -186,6 +187,19 @@ static int try_dataset_load(int *kept)
     DISARM();
     if (rc != PC_OK) *kept = ds.n == 0 && !ds.u && !ds.y && strstr(err, "out of memory");
     pc_dataset_free(&ds);
+    return rc;
+}
+
+static int try_record_read(int *kept)
+{
+    pc_record r;
+    char err[256] = "";
+    ARM();
+    int rc = pc_record_read(table_path, "u", "y", &r, err, sizeof err);
+    DISARM();
+    if (rc == PC_OK && r.n != 3000) rc = PC_EINVAL;
+    if (rc != PC_OK) *kept = r.n == 0 && !r.u && !r.y && !r.path && strstr(err, "out of memory");
+    pc_record_free(&r);
     return rc;
 }
 
@@ -367,6 +381,22 @@ static int try_arx_predict(int *kept)
     return rc;
 }
 
+static int try_fit_elman_readout(int *kept)
+{
+    pc_elman net;
+    pc_elman_init(&net, 3, 2.0);
+    double w[64], w0[64];
+    pc_rng r;
+    pc_rng_seed(&r, 15);
+    pc_elman_init_uniform(&net, w, 0.5, &r);
+    memcpy(w0, w, sizeof w);
+    ARM();
+    int rc = pc_fit_elman_readout(&net, su, sy, 120, w);
+    DISARM();
+    if (rc != PC_OK) *kept = same(w, w0, pc_elman_nparam(&net));
+    return rc;
+}
+
 static int try_elman_init_nw(int *kept)
 {
     pc_elman net;
@@ -487,7 +517,7 @@ static int try_sgdreg_train(int *kept)
     pc_rng r;
     pc_rng_seed(&r, 14);
     pc_nn_init_uniform(&f.net, w, 0.5, &r);
-    pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(3, 150);
+    pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(7, 3, 150);
     pc_sgdreg_param sp;
     pc_sgdreg_param_default(&sp);
     sp.epochs = 3;
@@ -519,6 +549,7 @@ int main(void)
     run_case("table_read_comment_names", try_table_read);
     run_case("table_read_header_row", try_table_read_header);
     run_case("dataset_load", try_dataset_load);
+    run_case("record_read", try_record_read);
     run_case("scores_read", try_scores_read);
     run_case("io_kv_get", try_kv_get);
     run_case("sim_params_read", try_params_read);
@@ -529,6 +560,7 @@ int main(void)
     run_case("fit_arx_ls", try_fit_arx);
     run_case("fit_ls", try_fit_ls);
     run_case("fit_arx_predict", try_arx_predict);
+    run_case("fit_elman_readout", try_fit_elman_readout);
     run_case("elman_init_nw", try_elman_init_nw);
     run_case("elman_init_spectral", try_elman_init_spectral);
     run_case("sim_run_allocates_nothing", try_sim_run);
