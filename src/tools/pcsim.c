@@ -62,42 +62,11 @@ static void usage(FILE *fp)
 }
 
 
-/* Apply a `name = value` parameter file. */
+/* Apply a `name = value` parameter file (pc_sim_params_read), or die. */
 static void read_params(config *c, const char *path)
 {
-    FILE *fp = fopen(path, "r");
-    if (!fp) pc_cli_die("%s: cannot open parameter file", path);
-    char *line = NULL;
-    size_t cap = 0, lineno = 0;
-    while (getline(&line, &cap, fp) != -1) {
-        lineno++;
-        char *s = line;
-        char *hash = strchr(s, '#');
-        if (hash) *hash = '\0';
-        while (*s == ' ' || *s == '\t') s++;
-        if (*s == '\0' || *s == '\n' || *s == '\r') continue;
-        char *eq = strchr(s, '=');
-        if (!eq) pc_cli_die("%s: line %zu: expected 'name = value'", path, lineno);
-        *eq = '\0';
-        char *name = s, *val = eq + 1, *e = eq;
-        while (e > name && (e[-1] == ' ' || e[-1] == '\t')) *--e = '\0';
-        double v;
-        while (*val == ' ' || *val == '\t') val++;
-        /* the strict parser takes the number alone: drop the blanks and the
-         * line end (LF or CRLF) after it */
-        size_t vl = strlen(val);
-        while (vl > 0 && (val[vl - 1] == ' ' || val[vl - 1] == '\t' || val[vl - 1] == '\r' ||
-                          val[vl - 1] == '\n'))
-            val[--vl] = '\0';
-        if (pc_parse_double(val, &v) != PC_OK) {
-            pc_cli_die("%s: line %zu: '%s' is not a number", path, lineno, val);
-        }
-        if (strcmp(name, "speed_kmh") == 0) name = "v";
-        if (pc_sim_param_set(&c->p, name, v) != PC_OK)
-            pc_cli_die("%s: line %zu: unknown parameter '%s'", path, lineno, name);
-    }
-    free(line);
-    fclose(fp);
+    char err[512];
+    if (pc_sim_params_read(path, &c->p, err, sizeof err) != PC_OK) pc_cli_die("%s", err);
 }
 
 static void parse(config *c, int argc, char **argv)
@@ -173,14 +142,19 @@ static void parse(config *c, int argc, char **argv)
     if (ns > MAX_SAMPLES) pc_cli_die("--duration x --rate gives %.0f samples, more than %.0f", ns, MAX_SAMPLES);
 }
 
+/* The record's arrays, at file scope so that they stay reachable on every
+ * exit through pc_cli_die (no leak for a leak checker to report); freed at
+ * the end of main. */
+static double *u_mm, *u_m, *fc, *fcn;
+
 int main(int argc, char **argv)
 {
     pc_cli_init("pcsim");
     config c;
     parse(&c, argc, argv);
     size_t n = (size_t)floor(c.duration * c.rate + 0.5);
-    double *u_mm = malloc(n * sizeof *u_mm), *u_m = malloc(n * sizeof *u_m);
-    double *fc = malloc(n * sizeof *fc), *fcn = malloc(n * sizeof *fcn);
+    u_mm = malloc(n * sizeof *u_mm), u_m = malloc(n * sizeof *u_m);
+    fc = malloc(n * sizeof *fc), fcn = malloc(n * sizeof *fcn);
     if (!u_mm || !u_m || !fc || !fcn) pc_cli_die("out of memory for %zu samples", n);
 
     pc_rng r;
@@ -188,13 +162,14 @@ int main(int argc, char **argv)
         pc_table t;
         char err[512];
         if (pc_table_read(c.ufile, &t, err, sizeof err) != PC_OK) pc_cli_die("%s", err);
-        if (t.ncol != 1)
-            pc_cli_die("%s: expected one value per line, found %zu columns", c.ufile, t.ncol);
-        if (t.nrow < n)
-            pc_cli_die("%s: has %zu values, the record needs %zu (duration x rate)", c.ufile,
-                t.nrow, n);
-        memcpy(u_mm, t.data, n * sizeof *u_mm);
+        size_t ncol = t.ncol, nrow = t.nrow;
+        if (ncol == 1 && nrow >= n) memcpy(u_mm, t.data, n * sizeof *u_mm);
         pc_table_free(&t);
+        if (ncol != 1)
+            pc_cli_die("%s: expected one value per line, found %zu columns", c.ufile, ncol);
+        if (nrow < n)
+            pc_cli_die("%s: has %zu values, the record needs %zu (duration x rate)", c.ufile,
+                nrow, n);
     } else {
         pc_rng_seed_stream(&r, c.seed, PC_STREAM_IRREGULARITY);
         pc_data_irregularity(&r, c.amplitude_mm, n, u_mm);
