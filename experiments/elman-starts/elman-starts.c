@@ -190,6 +190,7 @@ static int cmd_report(int argc, char **argv)
             if (!rows) pc_cli_die("out of memory");
         }
         run_row *r = &rows[nr++];
+        memset(r, 0, sizeof *r);
         snprintf(r->start, sizeof r->start, "%s", f[0]);
         snprintf(r->input, sizeof r->input, "%s", f[1]);
         r->seed = pc_cli_u64("seed", f[2]);
@@ -199,6 +200,7 @@ static int cmd_report(int argc, char **argv)
                         &r->s.train_a, &r->s.train_b, &r->s.test_a, &r->s.test_b};
         for (int k = 0; k < 8; k++) *v[k] = pc_cli_double("metric", f[6 + k]);
     }
+    if (ferror(in)) pc_cli_die("%s: read error", argv[2]);
     free(line);
     fclose(in);
     for (size_t i = 0; i < nr; i++) {
