@@ -200,7 +200,7 @@ static int cmd_report(int argc, char **argv)
                         &r->s.train_a, &r->s.train_b, &r->s.test_a, &r->s.test_b};
         for (int k = 0; k < 8; k++) *v[k] = pc_cli_double("metric", f[6 + k]);
     }
-    if (ferror(in)) pc_cli_die("%s: read error", argv[2]);
+    if (ferror(in) || !feof(in)) pc_cli_die("%s: read error or out of memory", argv[2]);
     free(line);
     fclose(in);
     for (size_t i = 0; i < nr; i++) {
