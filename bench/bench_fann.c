@@ -28,7 +28,7 @@ int main(void)
     const size_t ni = 91, nh = 17;
 
     pc_nn net;
-    pc_nn_init(&net, ni, nh, PC_NN_LAMBDA_TANSIG);
+    pc_nn_shape(&net, ni, nh, PC_NN_LAMBDA_TANSIG);
     const size_t P = pc_nn_nparam(&net);
     double *w = malloc(P * sizeof *w), *w0 = malloc(P * sizeof *w0);
     pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(ni, nh, n);

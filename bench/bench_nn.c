@@ -19,7 +19,7 @@
 static int bench_sgd(const double *X, const double *d, size_t n)
 {
     pc_nn net;
-    pc_nn_init(&net, 91, 17, PC_NN_LAMBDA_TANSIG);
+    pc_nn_shape(&net, 91, 17, PC_NN_LAMBDA_TANSIG);
     double *w = malloc(pc_nn_nparam(&net) * sizeof *w), *w0 = malloc(pc_nn_nparam(&net) * sizeof *w);
     pc_sgdreg_param p;
     pc_sgdreg_param_default(&p);
@@ -74,7 +74,7 @@ static int time_lm(pc_lm_fn fn, void *ctx, size_t n, size_t P, double *w, const 
 static int bench_elman(const double *u, const double *y, int mode, const char *name)
 {
     pc_elman net;
-    pc_elman_init(&net, 20, PC_NN_LAMBDA_TANSIG);
+    pc_elman_shape(&net, 20, PC_NN_LAMBDA_TANSIG);
     const size_t P = pc_elman_nparam(&net);
     double *w = malloc(P * sizeof *w);
     pc_elman_workspace *ews = pc_elman_workspace_alloc(20, BENCH_NS);
@@ -94,7 +94,7 @@ static int bench_bp(const double *u, const double *y)
     pc_tdl_init(&tdl, 0, BENCH_R, 0);
     const size_t t0 = BENCH_R, n = BENCH_NS - t0, nc = pc_tdl_ncols(&tdl);
     pc_nn net;
-    pc_nn_init(&net, nc, 10, PC_NN_LAMBDA_TANSIG);
+    pc_nn_shape(&net, nc, 10, PC_NN_LAMBDA_TANSIG);
     const size_t P = pc_nn_nparam(&net);
     double *X = malloc(n * nc * sizeof *X), *d = malloc(n * sizeof *d), *w = malloc(P * sizeof *w);
     double hid[10];

@@ -34,7 +34,7 @@ struct pc_elman_workspace {
     double *S0, *S1; /* n_hid x n_ph sensitivities dh/dw_hidden (previous, current) */
 };
 
-int pc_elman_init(pc_elman *net, size_t n_hid, double lambda)
+int pc_elman_shape(pc_elman *net, size_t n_hid, double lambda)
 {
     if (!net || n_hid == 0 || !isfinite(lambda) || !(lambda > 0.0)) return PC_EINVAL;
     net->n_hid = n_hid;
@@ -250,30 +250,32 @@ int pc_elman_init_spectral(const pc_elman *net, double *w, double radius, double
     if (!net || !w || !rng || !isfinite(radius) || !(radius > 0.0) ||
         !scales_ok(in_scale, out_scale))
         return PC_EINVAL;
-    /* dgeev's n and lwork = 4 n are ints; checked before anything is drawn. */
-    if (!hid_fits(net->n_hid) || net->n_hid > (size_t)INT_MAX / 4) return PC_ENOMEM;
     const size_t nh = net->n_hid;
+    /* The scratch first, so that an allocation failure changes neither w nor
+     * the generator. */
+    const int n = (int)nh;
+    int lwork = 4 * n, info = 0, one = 1;
+    double *A = malloc(nh * nh * sizeof *A), *wr = malloc(nh * sizeof *wr),
+           *wi = malloc(nh * sizeof *wi), *work = malloc((size_t)lwork * sizeof *work);
+    if (!A || !wr || !wi || !work) {
+        free(A), free(wr), free(wi), free(work);
+        return PC_ENOMEM;
+    }
     double *Wc = w + nh;
     draw_in(net, w, in_scale, rng);
     for (size_t i = 0; i < nh * nh; i++) Wc[i] = pc_rng_uniform_range(rng, -1.0, 1.0);
     draw_out(net, w, out_scale, rng);
     /* Spectral radius of W_ctx (the transpose has the same eigenvalues, so the
      * row-major copy can go to LAPACK as it is). */
-    const int n = (int)nh;
-    int lwork = 4 * n, info = 0, one = 1;
-    double *A = malloc(nh * nh * sizeof *A), *wr = malloc(nh * sizeof *wr),
-           *wi = malloc(nh * sizeof *wi), *work = malloc((size_t)lwork * sizeof *work);
-    int rc = (!A || !wr || !wi || !work) ? PC_ENOMEM : PC_OK;
-    if (rc == PC_OK) {
-        memcpy(A, Wc, nh * nh * sizeof *A);
-        double dummy = 0.0;
-        dgeev_("N", "N", &n, A, &n, wr, wi, &dummy, &one, &dummy, &one, work, &lwork, &info, 1, 1);
-        double rho = 0.0;
-        for (size_t i = 0; info == 0 && i < nh; i++) rho = fmax(rho, hypot(wr[i], wi[i]));
-        if (info != 0 || !(rho > 0.0) || !isfinite(rho)) rc = PC_ENUMERIC;
-        else
-            for (size_t i = 0; i < nh * nh; i++) Wc[i] *= radius / rho;
-    }
+    memcpy(A, Wc, nh * nh * sizeof *A);
+    double dummy = 0.0;
+    dgeev_("N", "N", &n, A, &n, wr, wi, &dummy, &one, &dummy, &one, work, &lwork, &info, 1, 1);
+    double rho = 0.0;
+    for (size_t i = 0; info == 0 && i < nh; i++) rho = fmax(rho, hypot(wr[i], wi[i]));
+    int rc = PC_OK;
+    if (info != 0 || !(rho > 0.0) || !isfinite(rho)) rc = PC_ENUMERIC;
+    else
+        for (size_t i = 0; i < nh * nh; i++) Wc[i] *= radius / rho;
     free(A), free(wr), free(wi), free(work);
     return rc;
 }

@@ -33,8 +33,9 @@ enum {
     PC_ELMAN_JAC_EXACT = 1   /* forward-mode sensitivities through time */
 };
 
-/* Fill `net`; PC_EINVAL if n_hid is 0 or lambda is not finite and > 0. */
-int pc_elman_init(pc_elman *net, size_t n_hid, double lambda);
+/* Set the shape of `net` (the weights are set by the pc_elman_init_* routines);
+ * PC_EINVAL unless n_hid > 0 and lambda is finite and > 0. */
+int pc_elman_shape(pc_elman *net, size_t n_hid, double lambda);
 
 /* Number of parameters P = n_hid^2 + 3 n_hid + 1. */
 size_t pc_elman_nparam(const pc_elman *net);

@@ -215,7 +215,8 @@ int pc_fit_arx_ls_segments(const pc_tdl *tdl, const pc_narx_segment *seg, size_t
     int rc = check_segments(seg, n_seg, &n_rows);
     if (rc) return rc;
     if (n_rows < p) return PC_ESHORT;
-    if (!fits(n_rows, p) || p > (size_t)INT_MAX || n_rows > (size_t)INT_MAX) return PC_ENOMEM;
+    if (!fits(n_rows, p) || !fits(p, p) || p > (size_t)INT_MAX || n_rows > (size_t)INT_MAX)
+        return PC_ENOMEM;
     double *X = malloc(n_rows * nc * sizeof *X), *d = malloc(n_rows * sizeof *d),
            *A = malloc(p * p * sizeof *A), *Xi = malloc(n_rows * p * sizeof *Xi);
     rc = (!X || !d || !A || !Xi) ? PC_ENOMEM : PC_OK;
@@ -297,7 +298,7 @@ int pc_fit_arx_predict(const pc_tdl *tdl, const double *beta, const double *u,
                        const double *y, size_t n_series, size_t t0, size_t n, double *out)
 {
     size_t nc = pc_tdl_ncols(tdl);
-    if (t0 < pc_tdl_maxdelay(tdl) || t0 + n > n_series) return PC_ESHORT;
+    if (t0 < pc_tdl_maxdelay(tdl) || t0 > n_series || n > n_series - t0) return PC_ESHORT;
     double *row = malloc(nc * sizeof *row);
     if (!row) return PC_ENOMEM;
     for (size_t k = 0; k < n; k++) {

@@ -69,10 +69,16 @@ pc_gn_workspace *pc_gn_workspace_alloc(size_t n, size_t p)
     int info = 0, lw = 20 * ip;
     double q = 0.0, dummy = 0.0;
     dsytrd_("L", &ip, &dummy, &ip, &dummy, &dummy, &dummy, &q, &query, &info, 1);
-    if (info == 0 && q > lw) lw = (int)q;
+    if (info == 0 && q > lw) {
+        if (q > (double)INT_MAX) { free(ws); return NULL; }
+        lw = (int)q;
+    }
     dormtr_("L", "L", "T", &ip, &one, &dummy, &ip, &dummy, &dummy, &ip, &q, &query, &info,
             1, 1, 1);
-    if (info == 0 && q > lw) lw = (int)q;
+    if (info == 0 && q > lw) {
+        if (q > (double)INT_MAX) { free(ws); return NULL; }
+        lw = (int)q;
+    }
     ws->lwork = lw;
     ws->liwork = 10 * ip;
     ws->J = malloc(bJ);

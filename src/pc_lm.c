@@ -82,12 +82,12 @@ static int hook(void *hctx, const pc_gn_state *st, double *beta, double *alpha, 
     for (size_t k = 0; k < h->n_val; k++) v += h->ws->r_val[k] * h->ws->r_val[k];
     v /= (double)h->n_val;
     if (h->rec && h->rec->val_mse) h->rec->val_mse[st->epoch] = v;
-    if (st->epoch == 0 || v < h->best_vperf) {
+    if (v < h->best_vperf || (st->epoch == 0 && !isnan(v))) {
         h->best_vperf = v;
         h->best_epoch = st->epoch;
         memcpy(h->ws->w_best, st->w, st->p * sizeof(double));
         h->fail = 0;
-    } else if (v > h->best_vperf) {
+    } else if (!(v <= h->best_vperf)) { /* rose, or not a number: a failure */
         h->fail++;
     }
     *stop = h->fail >= h->max_fail;

@@ -523,7 +523,7 @@ int pc_model_predict(const pc_model *m, const double *u, const double *y, size_t
     if (t0 > n_series || n > n_series - t0) return PC_ESHORT;
     if (m->kind == PC_MODEL_ELMAN) {
         pc_elman net;
-        if (pc_elman_init(&net, m->n_hid, m->lambda)) return PC_EINVAL;
+        if (pc_elman_shape(&net, m->n_hid, m->lambda)) return PC_EINVAL;
         pc_elman_workspace *ws = pc_elman_workspace_alloc(m->n_hid, n);
         if (!ws) return PC_ENOMEM;
         int rc = pc_elman_forward(&net, m->w, u + t0, n, NULL, ws, out, NULL);
@@ -535,7 +535,7 @@ int pc_model_predict(const pc_model *m, const double *u, const double *y, size_t
     if (m->kind == PC_MODEL_ARX) {
         pc_narx_predictor_arx(&p, &m->tdl);
     } else {
-        if (pc_nn_init(&net, pc_tdl_ncols(&m->tdl), m->n_hid, m->lambda)) return PC_EINVAL;
+        if (pc_nn_shape(&net, pc_tdl_ncols(&m->tdl), m->n_hid, m->lambda)) return PC_EINVAL;
         pc_narx_predictor_nn(&p, &net);
         if (m->kind == PC_MODEL_BP) horizon = 1; /* no feedback: every horizon is the same */
     }

@@ -5,11 +5,14 @@
 #include "pc_act.h"
 #include "pc_err.h"
 #include <math.h>
+#include <stdint.h>
 
-int pc_nn_init(pc_nn *net, size_t n_in, size_t n_hid, double lambda)
+int pc_nn_shape(pc_nn *net, size_t n_in, size_t n_hid, double lambda)
 {
     if (!net || n_in == 0 || n_hid == 0 || !isfinite(lambda) || !(lambda > 0.0))
         return PC_EINVAL;
+    /* P = n_hid (n_in + 2) + 1 parameters must be countable and addressable. */
+    if (n_in > SIZE_MAX / sizeof(double) / n_hid - 3) return PC_EINVAL;
     net->n_in = n_in;
     net->n_hid = n_hid;
     net->lambda = lambda;

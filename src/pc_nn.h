@@ -26,8 +26,10 @@ typedef struct {
 /* Default steepness: lambda = 2 makes f(x) = tanh(x), MATLAB's tansig. */
 #define PC_NN_LAMBDA_TANSIG 2.0
 
-/* Fill `net` with a shape; PC_EINVAL if a size is 0 or lambda is not finite and > 0. */
-int pc_nn_init(pc_nn *net, size_t n_in, size_t n_hid, double lambda);
+/* Set the shape of `net` (sizes and steepness; the weights are set by the
+ * pc_nn_init_* routines); PC_EINVAL unless both sizes are positive, the
+ * parameter vector's size in bytes fits a size_t, and lambda is finite and > 0. */
+int pc_nn_shape(pc_nn *net, size_t n_in, size_t n_hid, double lambda);
 
 /* Number of parameters P (weights and biases) of the layout above. */
 size_t pc_nn_nparam(const pc_nn *net);

@@ -37,7 +37,7 @@ static double max_absdiff(const double *a, const double *b, size_t n)
 static void test_jacobians(double lambda, const char *tag)
 {
     pc_elman net;
-    pc_elman_init(&net, NH, lambda);
+    pc_elman_shape(&net, NH, lambda);
     const size_t P = pc_elman_nparam(&net);
     double w[64], u[NT], d[NT], h0[NH], r[NT], yp[NT], ym[NT];
     static double Je[NT * 64], Js[NT * 64], Jfd[NT * 64], Jsfd[NT * 64];
@@ -82,7 +82,7 @@ static void test_jacobians(double lambda, const char *tag)
 static void test_continuation(void)
 {
     pc_elman net;
-    pc_elman_init(&net, NH, 2.0);
+    pc_elman_shape(&net, NH, 2.0);
     double w[64], u[NT], y[NT], y2[NT], h[NH];
     pc_rng rng;
     pc_rng_seed(&rng, 42);
@@ -102,7 +102,7 @@ static void test_continuation(void)
     pc_test_ok(pc_elman_residual_jacobian(&net, w, u, y, NT, NULL, 7, ws, r, NULL) == PC_EINVAL, "elman_err_bad_mode");
     pc_test_ok(pc_elman_forward(&net, w, u, NT + 1, NULL, ws, y, NULL) == PC_EINVAL, "elman_err_workspace_too_small");
     pc_test_ok(pc_elman_forward(&net, w, u, 0, NULL, ws, y, NULL) == PC_EINVAL, "elman_err_zero_samples");
-    pc_test_ok(pc_elman_init(&net, 0, 2.0) == PC_EINVAL, "elman_err_zero_hidden");
+    pc_test_ok(pc_elman_shape(&net, 0, 2.0) == PC_EINVAL, "elman_err_zero_hidden");
     pc_test_ok(pc_elman_workspace_alloc(3, 0) == NULL, "elman_err_alloc_zero");
     pc_elman_workspace_free(NULL);
     pc_elman_workspace_free(ws);
@@ -111,7 +111,7 @@ static void test_continuation(void)
 static void test_init_nw(void)
 {
     pc_elman net;
-    pc_elman_init(&net, 5, 2.0);
+    pc_elman_shape(&net, 5, 2.0);
     double w[64];
     pc_rng rng;
     pc_rng_seed(&rng, 77);
@@ -138,8 +138,8 @@ static void test_lm_elman(int mode, const char *tag)
 {
     enum { N = 120, H = 3 };
     pc_elman net, teacher;
-    pc_elman_init(&net, H, 2.0);
-    pc_elman_init(&teacher, H, 2.0);
+    pc_elman_shape(&net, H, 2.0);
+    pc_elman_shape(&teacher, H, 2.0);
     const size_t P = pc_elman_nparam(&net);
     double wt[32], w[32], w2[32], u[N], d[N], mse[101];
     pc_rng rng;

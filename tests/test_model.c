@@ -310,7 +310,7 @@ static void test_predict(void)
     make(&m, PC_MODEL_NARX, w);
     for (size_t p = 0; p < m.n_param; p++) w[p] = pc_rng_uniform_range(&rng, -0.8, 0.8);
     pc_nn net;
-    pc_nn_init(&net, pc_tdl_ncols(&m.tdl), m.n_hid, m.lambda);
+    pc_nn_shape(&net, pc_tdl_ncols(&m.tdl), m.n_hid, m.lambda);
     pc_narx_predictor p;
     pc_narx_predictor_nn(&p, &net);
     int ok = 1;
@@ -326,7 +326,7 @@ static void test_predict(void)
     make(&m, PC_MODEL_ELMAN, w);
     for (size_t q = 0; q < m.n_param; q++) w[q] = pc_rng_uniform_range(&rng, -0.8, 0.8);
     pc_elman el;
-    pc_elman_init(&el, m.n_hid, m.lambda);
+    pc_elman_shape(&el, m.n_hid, m.lambda);
     pc_elman_workspace *ws = pc_elman_workspace_alloc(m.n_hid, N);
     pc_model_predict(&m, u, NULL, N, 5, N - 5, 0, a);
     pc_elman_forward(&el, w, u + 5, N - 5, NULL, ws, b, NULL);

@@ -75,7 +75,7 @@ static void test_simulate(void)
     pc_tdl tdl;
     pc_tdl_init(&tdl, 0, 2, 3);
     pc_nn net;
-    pc_nn_init(&net, pc_tdl_ncols(&tdl), 4, 2.0);
+    pc_nn_shape(&net, pc_tdl_ncols(&tdl), 4, 2.0);
     pc_narx_predictor p;
     pc_narx_predictor_nn(&p, &net);
     double u[NS], y[NS], w[64], a[NS], b[NS], work[64];
@@ -180,7 +180,7 @@ static void test_jacobian(void)
     pc_tdl tdl;
     pc_tdl_init(&tdl, 0, 2, 3);
     pc_nn net;
-    pc_nn_init(&net, pc_tdl_ncols(&tdl), 3, 2.0);
+    pc_nn_shape(&net, pc_tdl_ncols(&tdl), 3, 2.0);
     pc_narx_predictor p;
     pc_narx_predictor_nn(&p, &net);
     double w[64];
@@ -243,7 +243,7 @@ static void test_segments(void)
     pc_test_range(max_abs(g, 6), 0.0, 1e-10, "arx_two_segments_normal_equations");
     /* NARX-R on one segment equals the single-series fit, bit for bit */
     pc_nn net;
-    pc_nn_init(&net, nc, 3, 2.0);
+    pc_nn_shape(&net, nc, 3, 2.0);
     const size_t P = pc_nn_nparam(&net);
     double wa[32], wb[32];
     pc_rng rng;

@@ -42,7 +42,7 @@ static double max_absdiff(const double *a, const double *b, size_t n)
 static void test_ff_fd(double lambda)
 {
     pc_nn net;
-    pc_nn_init(&net, 5, 4, lambda);
+    pc_nn_shape(&net, 5, 4, lambda);
     const size_t P = pc_nn_nparam(&net), N = 7;
     double w[64], X[7 * 5], d[7], hid[4], J[7 * 64], Jfd[7 * 64] = {0}, g[64], gfd[64] = {0}, scratch[64];
     double r[7], rp[7], rm[7];
@@ -83,7 +83,7 @@ static void test_narx_fd(void)
     pc_tdl tdl;
     pc_tdl_init(&tdl, 0, 3, 2);
     pc_nn net;
-    pc_nn_init(&net, pc_tdl_ncols(&tdl), 3, 2.0);
+    pc_nn_shape(&net, pc_tdl_ncols(&tdl), 3, 2.0);
     enum { NS = 20 };
     const size_t P = pc_nn_nparam(&net), t0 = 3, n = NS - 3;
     double u[NS], y[NS], w[32], X[NS * 6], d[NS], hid[3], r[NS], J[NS * 32];
@@ -153,7 +153,7 @@ static void test_sgd_hand(void)
     double w[9] = {w11, w12, w21, w22, b1, b2h, v1, v2, c};
     double X[2] = {x1, x2}, D[1] = {dd}, rm[1];
     pc_nn net;
-    pc_nn_init(&net, 2, 2, lam);
+    pc_nn_shape(&net, 2, 2, lam);
     pc_test_ok(pc_nn_nweight(&net) == 6, "sgd_Nw_counts_weights_only");
     pc_sgdreg_param p = {.gamma = gamma, .eta = eta, .epochs = 1, .shuffle = 0};
     pc_sgdreg_workspace *ws = pc_sgdreg_workspace_alloc(2, 2, 1);
@@ -186,7 +186,7 @@ static void test_sgd_hand(void)
 static double sgd_reference_err(size_t NI, size_t NH, size_t N, size_t EP, uint64_t seed)
 {
     pc_nn net;
-    pc_nn_init(&net, NI, NH, 2.0);
+    pc_nn_shape(&net, NI, NH, 2.0);
     const size_t P = pc_nn_nparam(&net);
     double *w = malloc(P * sizeof *w), *v = malloc(P * sizeof *v), *old = malloc(P * sizeof *old);
     double *X = malloc(N * NI * sizeof *X), *d = malloc(N * sizeof *d), *h = malloc(NH * sizeof *h);
@@ -249,7 +249,7 @@ static void test_sgd_bits(void)
 {
     enum { NI = 23, NH = 17, N = 101, EP = 6 };
     pc_nn net;
-    pc_nn_init(&net, NI, NH, 2.0);
+    pc_nn_shape(&net, NI, NH, 2.0);
     const size_t P = pc_nn_nparam(&net);
     double w0[NH * NI + 2 * NH + 1], wa[sizeof w0 / sizeof *w0], wb[sizeof w0 / sizeof *w0];
     double X[N * NI], d[N], rma[EP], rmb[EP];
@@ -318,7 +318,7 @@ static void test_sgd_bits(void)
 static void test_sgd_misc(void)
 {
     pc_nn net;
-    pc_nn_init(&net, 3, 5, 2.0);
+    pc_nn_shape(&net, 3, 5, 2.0);
     enum { N = 200 };
     double X[N * 3], d[N], w[64], w2[64], rm[100], rm2[100];
     pc_rng rng;
@@ -368,7 +368,7 @@ static void test_sgd_misc(void)
 static void test_init(void)
 {
     pc_nn net;
-    pc_nn_init(&net, 4, 5, 2.0);
+    pc_nn_shape(&net, 4, 5, 2.0);
     double w[64];
     pc_rng rng;
     pc_rng_seed(&rng, 31415);
@@ -393,8 +393,8 @@ static void test_init(void)
     pc_nn_init_uniform(&net, w, 0.25, &rng);
     pc_test_range(max_abs(w, pc_nn_nparam(&net)), 0.0, 0.25, "uniform_init_range");
     pc_test_ok(pc_nn_init_uniform(&net, w, -1.0, &rng) == PC_EINVAL, "uniform_err_negative");
-    pc_test_ok(pc_nn_init(&net, 0, 3, 2.0) == PC_EINVAL, "nn_err_zero_inputs");
-    pc_test_ok(pc_nn_init(&net, 3, 3, -2.0) == PC_EINVAL, "nn_err_negative_lambda");
+    pc_test_ok(pc_nn_shape(&net, 0, 3, 2.0) == PC_EINVAL, "nn_err_zero_inputs");
+    pc_test_ok(pc_nn_shape(&net, 3, 3, -2.0) == PC_EINVAL, "nn_err_negative_lambda");
     volatile double xa = 0.731; /* volatile: compare with libm's tanh, not the
                                    compiler's correctly rounded constant fold */
     /* eq. (5) at lambda = 2 is tanh; the expression rounds differently by ~ulps */
@@ -539,7 +539,7 @@ static int atan_fn(void *c, const double *w, double *r, double *J)
 static void test_lm(void)
 {
     pc_nn net;
-    pc_nn_init(&net, 2, 3, 2.0);
+    pc_nn_shape(&net, 2, 3, 2.0);
     enum { N = 80 };
     const size_t P = pc_nn_nparam(&net);
     double X[N * 2], d[N], wt[16], w[16], w2[16], hid[3], mse[301], mu[301];
@@ -609,7 +609,7 @@ static void test_lm(void)
 static void test_lm_val(void)
 {
     pc_nn net;
-    pc_nn_init(&net, 3, 8, 2.0);
+    pc_nn_shape(&net, 3, 8, 2.0);
     enum { N = 40, NV = 40 };
     const size_t P = pc_nn_nparam(&net);
     double X[N * 3], d[N], XV[NV * 3], dv[NV], w[64], hid[8], vm[201], mse[201], rv[NV];
@@ -647,7 +647,7 @@ static void test_freerun(void)
     pc_tdl tdl;
     pc_tdl_init(&tdl, 0, 2, 2); /* u(t),u(t-1),u(t-2),y(t-1),y(t-2) */
     pc_nn net;
-    pc_nn_init(&net, 5, 3, 2.0);
+    pc_nn_shape(&net, 5, 3, 2.0);
     double u[NS], y[NS], w[32], out[NS], row[5], ref[NS];
     pc_rng rng;
     pc_rng_seed(&rng, 8128);
@@ -680,7 +680,7 @@ static void test_freerun(void)
     pc_test_ok(pc_narx_freerun(&net, w, &tdl, u, y, NS, 1, n, row, out) == PC_ESHORT, "freerun_err_short_history");
     pc_test_ok(pc_narx_freerun(&net, w, &tdl, u, y, NS, t0, NS, row, out) == PC_ESHORT, "freerun_err_past_end");
     pc_nn bad;
-    pc_nn_init(&bad, 4, 3, 2.0);
+    pc_nn_shape(&bad, 4, 3, 2.0);
     pc_test_ok(pc_narx_predict(&bad, w, &tdl, u, y, NS, t0, n, row, out) == PC_EINVAL, "narx_err_width_mismatch");
     double Xb[5];
     pc_test_ok(pc_tdl_build(&tdl, u, y, NS, 1, 1, Xb, NULL) == PC_ESHORT, "tdl_err_short");

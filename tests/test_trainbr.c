@@ -59,7 +59,7 @@ static void test_linear(void)
 static void test_network(void)
 {
     pc_nn net;
-    pc_nn_init(&net, 2, 6, 2.0);
+    pc_nn_shape(&net, 2, 6, 2.0);
     enum { N = 60 };
     const size_t P = pc_nn_nparam(&net);
     double X[N * 2], d[N], w[32], w2[32], hid[6], gam[101], sse[101];

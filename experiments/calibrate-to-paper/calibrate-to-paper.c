@@ -143,7 +143,7 @@ static void run_narx(const sink *k, const pc_dataset *ds, double gamma, double e
     pc_tdl tdl;
     pc_nn net;
     pc_tdl_init(&tdl, 0, NARX_R, NARX_Q);
-    pc_nn_init(&net, pc_tdl_ncols(&tdl), NARX_HID, PC_NN_LAMBDA_TANSIG);
+    pc_nn_shape(&net, pc_tdl_ncols(&tdl), NARX_HID, PC_NN_LAMBDA_TANSIG);
     const size_t t0 = pc_tdl_maxdelay(&tdl), ntr = ds->n_train - t0, nte = ds->n - ds->n_train;
     double *w = malloc(pc_nn_nparam(&net) * sizeof *w), *row = malloc(net.n_in * sizeof *row);
     double *out = malloc((ntr + nte) * sizeof *out);
@@ -236,7 +236,7 @@ static void run_bp(const sink *k, const pc_dataset *ds, size_t window, size_t hi
     pc_tdl tdl;
     pc_nn net;
     pc_tdl_init(&tdl, 0, window, 0);
-    pc_nn_init(&net, pc_tdl_ncols(&tdl), hidden, PC_NN_LAMBDA_TANSIG);
+    pc_nn_shape(&net, pc_tdl_ncols(&tdl), hidden, PC_NN_LAMBDA_TANSIG);
     const size_t ntr = ds->n_train - FIRST_TARGET, nte = ds->n - ds->n_train, nall = ntr + nte;
     const size_t nfit = es ? (size_t)(PC_PROTOCOL_FIT_FRACTION * (double)ntr) : ntr;
     const size_t ncol = pc_tdl_ncols(&tdl), P = pc_nn_nparam(&net);
@@ -296,7 +296,7 @@ static double span_period_samples(void)
 static void run_elman(const sink *k, const pc_dataset *ds, const elman_start *st)
 {
     pc_elman net;
-    pc_elman_init(&net, ELMAN_HID, PC_NN_LAMBDA_TANSIG);
+    pc_elman_shape(&net, ELMAN_HID, PC_NN_LAMBDA_TANSIG);
     const size_t P = pc_elman_nparam(&net);
     double *w = malloc(P * sizeof *w), *wl = malloc(P * sizeof *wl), *out = malloc(ds->n * sizeof *out);
     pc_elman_workspace *ws = pc_elman_workspace_alloc(ELMAN_HID, ds->n);

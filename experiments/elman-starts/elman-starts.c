@@ -94,7 +94,7 @@ static int cmd_run(int argc, char **argv)
     fprintf(out, "# start\tinput\tseed\tpcfit_options\tepochs_run\tstop\ttrain_rmse\ttest_rmse\t"
                  "train_r\ttest_r\ttrain_a\ttrain_b\ttest_a\ttest_b\n");
     pc_elman net;
-    pc_elman_init(&net, N_HID, PC_NN_LAMBDA_TANSIG);
+    pc_elman_shape(&net, N_HID, PC_NN_LAMBDA_TANSIG);
     const size_t P = pc_elman_nparam(&net);
     for (size_t i = 0; i < ns; i++) {
         char path[1024], err[512];

@@ -41,7 +41,7 @@ int main(int argc, char **argv)
     pc_tdl tdl;
     pc_nn net;
     pc_tdl_init(&tdl, 0, R, 0);
-    pc_nn_init(&net, pc_tdl_ncols(&tdl), H, PC_NN_LAMBDA_TANSIG);
+    pc_nn_shape(&net, pc_tdl_ncols(&tdl), H, PC_NN_LAMBDA_TANSIG);
     const size_t ntr = ds.n_train - FIRST_TARGET, nte = ds.n - ds.n_train;
     const size_t nfit = (size_t)(PC_PROTOCOL_FIT_FRACTION * ntr), nval = ntr - nfit;
     const size_t ncol = pc_tdl_ncols(&tdl), P = pc_nn_nparam(&net), nall = ntr + nte;

@@ -39,7 +39,7 @@ int main(int argc, char **argv)
     if (pc_dataset_load(rec, "u_mm", "fc_noisy_N", PC_PROTOCOL_NTRAIN, &ds, err, sizeof err))
         pc_cli_die("%s", err);
     pc_elman net;
-    pc_elman_init(&net, N_HID, 2.0);
+    pc_elman_shape(&net, N_HID, 2.0);
     const size_t P = pc_elman_nparam(&net), ntr = ds.n_train, nte = ds.n - ds.n_train;
     double *w = malloc(P * sizeof *w), *out = malloc(ds.n * sizeof *out);
     double *mse = malloc((EPOCHS + 1) * sizeof *mse), *mu = malloc((EPOCHS + 1) * sizeof *mu),

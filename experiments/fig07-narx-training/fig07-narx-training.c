@@ -40,7 +40,7 @@ int main(int argc, char **argv)
     pc_tdl tdl;
     pc_nn net;
     pc_tdl_init(&tdl, 0, R_DELAYS, Q_DELAYS);
-    pc_nn_init(&net, pc_tdl_ncols(&tdl), N_HID, PC_NN_LAMBDA_TANSIG);
+    pc_nn_shape(&net, pc_tdl_ncols(&tdl), N_HID, PC_NN_LAMBDA_TANSIG);
     const size_t t0 = pc_tdl_maxdelay(&tdl);        /* first target: sample 46 */
     const size_t ntr = ds.n_train - t0, nte = ds.n - ds.n_train;
     const size_t ncol = pc_tdl_ncols(&tdl), P = pc_nn_nparam(&net);

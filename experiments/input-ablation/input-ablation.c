@@ -44,7 +44,7 @@ int main(int argc, char **argv)
     pc_tdl tdl;
     pc_nn net;
     pc_tdl_init(&tdl, 0, R_DELAYS, Q_DELAYS);
-    pc_nn_init(&net, pc_tdl_ncols(&tdl), N_HID, PC_NN_LAMBDA_TANSIG);
+    pc_nn_shape(&net, pc_tdl_ncols(&tdl), N_HID, PC_NN_LAMBDA_TANSIG);
     const size_t t0 = pc_tdl_maxdelay(&tdl), ntr = ds.n_train - t0, nte = ds.n - ds.n_train;
     double *w = malloc(pc_nn_nparam(&net) * sizeof *w), *row = malloc(net.n_in * sizeof *row),
            *out = malloc((ntr + nte) * sizeof *out);

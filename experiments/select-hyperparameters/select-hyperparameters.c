@@ -65,7 +65,7 @@ int main(int argc, char **argv)
     pc_tdl tdl;
     pc_nn net;
     pc_tdl_init(&tdl, 0, NARX_R, NARX_Q);
-    pc_nn_init(&net, pc_tdl_ncols(&tdl), NARX_HID, PC_NN_LAMBDA_TANSIG);
+    pc_nn_shape(&net, pc_tdl_ncols(&tdl), NARX_HID, PC_NN_LAMBDA_TANSIG);
     size_t P = pc_nn_nparam(&net), ncol = pc_tdl_ncols(&tdl);
     double *w = malloc(P * sizeof *w), *curve = malloc(NARX_EPOCHS * sizeof *curve);
     double *row = malloc(ncol * sizeof *row), *pred = malloc(nval * sizeof *pred);
@@ -114,7 +114,7 @@ int main(int argc, char **argv)
             pc_tdl bt;
             pc_nn bn;
             pc_tdl_init(&bt, 0, BP_WINDOWS[iw], 0);
-            pc_nn_init(&bn, pc_tdl_ncols(&bt), BP_HIDDEN[ih], PC_NN_LAMBDA_TANSIG);
+            pc_nn_shape(&bn, pc_tdl_ncols(&bt), BP_HIDDEN[ih], PC_NN_LAMBDA_TANSIG);
             size_t bp = pc_nn_nparam(&bn);
             double *bw_ = malloc(bp * sizeof *bw_), *vm = malloc(1001 * sizeof *vm),
                    *fm = malloc(1001 * sizeof *fm);

@@ -396,13 +396,13 @@ static void model_shape(model_t *m, int kind, const pc_tdl *tdl, size_t hidden, 
     int rc = pc_tdl_init(&m->tdl, tdl->in_first, tdl->in_last, tdl->fb_last);
     if (rc) {
     } else if (kind == PC_MODEL_ELMAN) {
-        rc = pc_elman_init(&m->elman, hidden, lambda);
+        rc = pc_elman_shape(&m->elman, hidden, lambda);
         m->P = pc_elman_nparam(&m->elman);
     } else {
         if (kind == PC_MODEL_ARX) {
             rc = pc_narx_predictor_arx(&m->pred, &m->tdl);
         } else {
-            rc = pc_nn_init(&m->net, pc_tdl_ncols(&m->tdl), hidden, lambda);
+            rc = pc_nn_shape(&m->net, pc_tdl_ncols(&m->tdl), hidden, lambda);
             if (!rc) rc = pc_narx_predictor_nn(&m->pred, &m->net);
         }
         m->P = m->pred.n_param;

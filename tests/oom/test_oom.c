@@ -284,7 +284,7 @@ static int try_fit_narx(int *kept)
     pc_tdl tdl;
     pc_nn net;
     pc_tdl_init(&tdl, 0, 3, 3);
-    pc_nn_init(&net, pc_tdl_ncols(&tdl), 3, 2.0);
+    pc_nn_shape(&net, pc_tdl_ncols(&tdl), 3, 2.0);
     double w[64], w0[64];
     pc_rng r;
     pc_rng_seed(&r, 7);
@@ -305,7 +305,7 @@ static int try_fit_ff_lm(int *kept)
     pc_tdl tdl;
     pc_nn net;
     pc_tdl_init(&tdl, 0, 2, 0);
-    pc_nn_init(&net, pc_tdl_ncols(&tdl), 3, 2.0);
+    pc_nn_shape(&net, pc_tdl_ncols(&tdl), 3, 2.0);
     double w[64], w0[64];
     pc_rng r;
     pc_rng_seed(&r, 8);
@@ -324,7 +324,7 @@ static int try_fit_ff_lm(int *kept)
 static int try_fit_elman(int *kept)
 {
     pc_elman net;
-    pc_elman_init(&net, 3, 2.0);
+    pc_elman_shape(&net, 3, 2.0);
     double w[64], w0[64];
     pc_rng r;
     pc_rng_seed(&r, 9);
@@ -384,7 +384,7 @@ static int try_arx_predict(int *kept)
 static int try_fit_elman_readout(int *kept)
 {
     pc_elman net;
-    pc_elman_init(&net, 3, 2.0);
+    pc_elman_shape(&net, 3, 2.0);
     double w[64], w0[64];
     pc_rng r;
     pc_rng_seed(&r, 15);
@@ -400,7 +400,7 @@ static int try_fit_elman_readout(int *kept)
 static int try_elman_init_nw(int *kept)
 {
     pc_elman net;
-    pc_elman_init(&net, 4, 2.0);
+    pc_elman_shape(&net, 4, 2.0);
     double w[64], w0[64];
     for (int i = 0; i < 64; i++) w[i] = w0[i] = 2.385;
     pc_rng r, r0;
@@ -419,7 +419,7 @@ static int try_elman_init_spectral(int *kept)
 {
     (void)kept;
     pc_elman net;
-    pc_elman_init(&net, 4, 2.0);
+    pc_elman_shape(&net, 4, 2.0);
     double w[64];
     pc_rng r;
     pc_rng_seed(&r, 11);
@@ -453,7 +453,7 @@ static void nnfit_init(nnfit *f)
 {
     pc_tdl tdl;
     pc_tdl_init(&tdl, 0, 3, 3);
-    pc_nn_init(&f->net, 7, 3, 2.0);
+    pc_nn_shape(&f->net, 7, 3, 2.0);
     pc_tdl_build(&tdl, su, sy, NS, 3, 150, f->X, f->d);
     pc_nn_lm_ctx c = {&f->net, f->X, f->d, 150, f->hid};
     f->c = c;
