@@ -3,6 +3,8 @@
 # copy of the source tree (your results/ and build/ are not touched):
 #   paper_from_clean_wall   make -j2 paper from a clean tree (build, every
 #                           experiment, every figure, the report)
+#   experiment_wall_NAME    each experiment's jobs in that build, summed, next to
+#                           the time its README states (make readmes rewrites it)
 #   table1_all_seeds_wall   the Table 1 / Figures 5-11 work alone (all seeds,
 #                           all trainings, all figures), library already built
 # Targets: paper_from_clean_wall at most 240 s (issue 8; issue 11 asked for 45 s
@@ -20,6 +22,8 @@ t0=$(now)
 make -j2 paper > build.log 2>&1 || { tail -n 20 build.log; exit 1; }
 t1=$(now)
 echo "bench paper_from_clean_wall $(awk -v a="$t0" -v b="$t1" "BEGIN{printf \"%.1f\", b - a}") s"
+# Each experiment's time in that build, next to the time its README states.
+sh tools/expindex.sh times results/experiments.tsv build/timing
 rm -rf results figures/*.pdf figures/*.tex
 t0=$(now)
 make -j2 table1 fig05 fig06 fig07 fig08 fig09 fig10 fig11 > table1.log 2>&1 || { tail -n 20 table1.log; exit 1; }

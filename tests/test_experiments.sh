@@ -2,7 +2,7 @@
 # test_experiments.sh -- every experiment directory explains itself: a README.md
 # with the hand-written sections and a generated part (paper item, make target,
 # inputs, outputs, time) that matches the Make rules, whose listed files exist,
-# and whose time agrees with the last build's within a factor of 3.
+# and that states its time (compared with the measured one by make bench, not here).
 set -u
 [ -f results/experiments.tsv ] || { echo "FAIL experiment_index_exists (make check builds it)"; exit 1; }
 n=$(ls -d experiments/*/ | wc -l)
