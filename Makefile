@@ -27,7 +27,11 @@ LDLIBS   = -lopenblas -lm
 
 # SAN=1: the sanitizer build (AddressSanitizer with leak checking, and
 # UndefinedBehaviorSanitizer, every report fatal) in build-san/; `make check
-# SAN=1` rebuilds the results with it and runs every test.
+# SAN=1` runs every test with it and rebuilds with it the results that are
+# missing or older than their sources (.SECONDARY below keeps a result that is
+# newer than its sources even when a program that made it is missing, so
+# .ci/run empties results/ first: every result is rebuilt by the sanitized
+# programs and compared with the ordinary build's).
 # Every report also goes to a file under build-san/sanitizer-reports/, which
 # tests/run.sh turns into FAIL lines: a report from a program whose exit status
 # a test does not look at (a leak found at exit) is a failure all the same.
@@ -91,12 +95,12 @@ $(B)/deps-build.ok: tools/deps.sh
 	$(Q)sh tools/deps.sh check build
 	$(Q)mkdir -p $(@D) && touch $@
 
-$(B)/obj/%.o: src/%.c | $(B)/deps-build.ok
+$(LIB_OBJ): $(B)/obj/%.o: src/%.c | $(B)/deps-build.ok
 	$(call msg,CC,$<)
 	$(Q)mkdir -p $(@D)
 	$(Q)$(CC) $(CPPFLAGS) $(CFLAGS) -c $< -o $@
 
-$(B)/obj/cli/%.o: src/cli/%.c | $(B)/deps-build.ok
+$(CLI_OBJ): $(B)/obj/cli/%.o: src/cli/%.c | $(B)/deps-build.ok
 	$(call msg,CC,$<)
 	$(Q)mkdir -p $(@D)
 	$(Q)$(CC) $(CPPFLAGS) $(CFLAGS) -c $< -o $@
@@ -113,7 +117,7 @@ $(CLILIB): $(CLI_OBJ)
 	$(call msg,AR,$@)
 	$(Q)rm -f $@.tmp && ar rcs $@.tmp $^ && mv $@.tmp $@
 
-$(B)/bin/%: src/tools/%.c $(CLILIB) $(LIB)
+$(TOOLS): $(B)/bin/%: src/tools/%.c $(CLILIB) $(LIB)
 	$(call msg,LINK,$@)
 	$(Q)mkdir -p $(@D) $(B)/obj/tools
 	$(Q)$(CC) $(CPPFLAGS) -MF $(B)/obj/tools/$*.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $(CLILIB) $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
@@ -134,7 +138,7 @@ $(B)/oom/shim.o: tests/oom/shim.c tests/oom/shim.h | $(B)/deps-build.ok
 $(B)/oom/test_oom: tests/oom/test_oom.c tests/oom/shim.h tests/pc_test.h $(B)/oom/shim.o $(LIB)
 	$(call msg,LINK,$@)
 	$(Q)$(CC) $(CPPFLAGS) -Itests -Itests/oom -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $(B)/oom/shim.o $(LIB) $(LDLIBS) $(OOM_WRAP) -o $@.tmp && mv $@.tmp $@
-$(B)/oom/%: src/tools/%.c $(B)/oom/shim.o $(CLILIB) $(LIB)
+$(OOM_TOOLS): $(B)/oom/%: src/tools/%.c $(B)/oom/shim.o $(CLILIB) $(LIB)
 	$(call msg,LINK,$@)
 	$(Q)$(CC) $(CPPFLAGS) -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $(B)/oom/shim.o $(CLILIB) $(LIB) $(LDLIBS) $(OOM_WRAP) -o $@.tmp && mv $@.tmp $@
 TEST_BINS += $(B)/oom/test_oom
@@ -148,12 +152,12 @@ TEST_BINS += $(B)/oom/test_oom
 FUZZ_SRC    := $(wildcard tests/fuzz/fuzz_*.c)
 FUZZ_NAMES  := $(FUZZ_SRC:tests/fuzz/fuzz_%.c=%)
 REPLAY_BINS := $(FUZZ_NAMES:%=$(B)/fuzz/replay-%)
-$(B)/fuzz/replay-%: tests/fuzz/fuzz_%.c tests/fuzz/replay.c tests/fuzz/fuzz.h $(LIB)
+$(REPLAY_BINS): $(B)/fuzz/replay-%: tests/fuzz/fuzz_%.c tests/fuzz/replay.c tests/fuzz/fuzz.h $(LIB)
 	$(call msg,LINK,$@)
 	$(Q)mkdir -p $(@D)
 	$(Q)$(CC) $(CPPFLAGS) -Itests/fuzz -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< tests/fuzz/replay.c $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
 
-$(B)/tests/%: tests/%.c tests/pc_test.h $(LIB)
+$(TEST_SRC:tests/%.c=$(B)/tests/%): $(B)/tests/%: tests/%.c tests/pc_test.h $(LIB)
 	$(call msg,LINK,$@)
 	$(Q)mkdir -p $(@D)
 	$(Q)$(CC) $(CPPFLAGS) -Itests -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
@@ -177,7 +181,7 @@ $(B)/bench/bench_fann: bench/bench_fann.c $(LIB)
 	$(Q)mkdir -p $(@D)
 	$(Q)$(CC) $(CPPFLAGS) -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $(LIB) -ldoublefann $(LDLIBS) -o $@.tmp && mv $@.tmp $@
 
-$(B)/bench/%: bench/%.c $(LIB)
+$(BENCH_SRC:bench/%.c=$(B)/bench/%): $(B)/bench/%: bench/%.c $(LIB)
 	$(call msg,LINK,$@)
 	$(Q)mkdir -p $(@D)
 	$(Q)$(CC) $(CPPFLAGS) -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
@@ -286,7 +290,7 @@ $(FUZZ_B)/deps-fuzz.ok: tools/deps.sh
 	$(Q)sh tools/deps.sh check fuzz
 	$(Q)mkdir -p $(@D) && touch $@
 
-$(FUZZ_B)/obj/%.o: src/%.c | $(FUZZ_B)/deps-fuzz.ok
+$(FUZZ_OBJ): $(FUZZ_B)/obj/%.o: src/%.c | $(FUZZ_B)/deps-fuzz.ok
 	$(call msg,CC,$< (fuzz))
 	$(Q)mkdir -p $(@D)
 	$(Q)$(FUZZ_CC) $(CPPFLAGS) $(FUZZ_CFLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
@@ -295,7 +299,7 @@ $(FUZZ_B)/libpc.a: $(FUZZ_OBJ)
 	$(call msg,AR,$@)
 	$(Q)rm -f $@.tmp && ar rcs $@.tmp $^ && mv $@.tmp $@
 
-$(FUZZ_B)/fuzz-%: tests/fuzz/fuzz_%.c tests/fuzz/fuzz.h $(FUZZ_B)/libpc.a
+$(FUZZ_BINS): $(FUZZ_B)/fuzz-%: tests/fuzz/fuzz_%.c tests/fuzz/fuzz.h $(FUZZ_B)/libpc.a
 	$(call msg,LINK,$@)
 	$(Q)$(FUZZ_CC) $(CPPFLAGS) -Itests/fuzz -MF $@.d -MT $@ $(FUZZ_CFLAGS) -fsanitize=fuzzer $< $(FUZZ_B)/libpc.a $(LDLIBS) -o $@.tmp && mv $@.tmp $@
 

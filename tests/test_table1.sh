@@ -1,8 +1,9 @@
 #!/bin/sh
 # test_table1.sh -- Table 1 against the paper: every entry's seed mean within
 # its tolerance, or, for an entry marked as an expected deviation, outside it
-# (so the mark cannot go stale); the paper's qualitative orderings; at least 20
-# seeds; the canonical record equal to the seed record it stands for.
+# (so the mark cannot go stale), on the principled and the calibrated columns,
+# the calibrated one also on the seeds its search never saw alone; the paper's
+# qualitative orderings; at least 20 seeds; the canonical record equal to the seed record it stands for.
 # Needs results/table1-model-comparison.tsv (make check builds it).
 set -u
 PAPER=experiments/table1-model-comparison/paper-table1.tsv
@@ -19,7 +20,7 @@ BEGIN {
 }
 /^#/ || $1 == "model" { next }
 { key = $1 SUBSEP $2; seen[key] = 1; mean[key] = $5; nseeds[key] = $9; status[key] = $10
-  cmean[key] = $11; cn[key] = $13; cstatus[key] = $14 }
+  cmean[key] = $11; cn[key] = $13; cstatus[key] = $14; umean[key] = $15; un[key] = $16; ustatus[key] = $17 }
 END {
     for (i = 1; i <= n; i++) {
         key = order[i]; split(key, k, SUBSEP)
@@ -59,6 +60,18 @@ END {
         cst_ok = cwithin ? (cstatus[key] == "reproduced") : (cstatus[key] ~ /^not reproduced/)
         print (cst_ok ? "PASS " : "FAIL ") name "_calibrated_status_column " cstatus[key]
         printf "%s %s_calibrated_n_seeds got=%d want>=20\n", (cn[key] >= 20 ? "PASS" : "FAIL"), name, cn[key]
+        # ... and on the seeds the calibration search never saw, alone: the
+        # same expectation as on all the seeds (a setting fitted to the search
+        # seeds must hold on the others).
+        ud = umean[key] - P[key]; if (ud < 0) ud = -ud
+        uwithin = (ud <= T[key] + 0)
+        if (CX[key] == "no")
+            printf "%s %s_calibrated_unsearched got=%.4f want=%.4f tol=%s n=%d\n", (uwithin ? "PASS" : "FAIL"), name, umean[key], P[key], T[key], un[key]
+        else
+            printf "%s %s_calibrated_unsearched expected_deviation got=%.4f paper=%.4f tol=%s n=%d (FAIL means the mark is stale)\n", (!uwithin ? "PASS" : "FAIL"), name, umean[key], P[key], T[key], un[key]
+        ust_ok = uwithin ? (ustatus[key] == "reproduced") : (ustatus[key] ~ /^not reproduced/)
+        print (ust_ok ? "PASS " : "FAIL ") name "_calibrated_unsearched_status_column " ustatus[key]
+        printf "%s %s_calibrated_unsearched_n_seeds got=%d want>=15\n", (un[key] >= 15 ? "PASS" : "FAIL"), name, un[key]
     }
 }' "$TAB"
 # Extra rows are present for every metric.

@@ -13,6 +13,7 @@ results/$(TAB1).tsv results/macros/$(TAB1).tex results/macros/$(TAB1)-rows.tex &
 	  ARX-linear=$(ARX_DIR)/seed-@-metrics.tsv NARX-R-independent-u=$(ABL_DIR)/seed-@-metrics.tsv \
 	  harmonic-time=$(HARM_DIR)/seed-@-metrics.tsv \
 	  $(foreach m,BP Elman-LM NARX-R,cal:$(m)=$(CAL_RUN)/$(m)/seed-@-metrics.tsv) \
+	  unsearched:$(subst $(space),$(comma),$(strip $(filter-out $(CAL_SEEDS),$(SEEDS)))) \
 	  pair:NARX-R:ARX-linear pair:NARX-R:NARX-R-independent-u pair:harmonic-time:NARX-R \
 	  pair:NARX-R:Elman-LM pair:Elman-LM:BP pair:Elman-oscillator:Elman-oscillator-zero-input
 MACROS += results/macros/$(TAB1).tex
