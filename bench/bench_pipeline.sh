@@ -24,7 +24,7 @@ t1=$(now)
 echo "bench paper_from_clean_wall $(awk -v a="$t0" -v b="$t1" "BEGIN{printf \"%.1f\", b - a}") s"
 # Each experiment's time in that build, next to the time its README states.
 sh tools/expindex.sh times results/experiments.tsv build/timing
-rm -rf results figures/*.pdf figures/*.tex
+rm -rf results figures/fig*.pdf figures/fig*.tex
 t0=$(now)
 make -j2 table1 fig05 fig06 fig07 fig08 fig09 fig10 fig11 > table1.log 2>&1 || { tail -n 20 table1.log; exit 1; }
 t1=$(now)
