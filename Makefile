@@ -65,7 +65,8 @@ export B
 
 # $(call timed,EXPERIMENT) prefixes a command: its wall time goes to
 # $(B)/timing/EXPERIMENT/TARGET.s; `make readmes` sums them into each
-# experiment's README (the reference machine's time), `make check` compares.
+# experiment's README (the reference machine's time); `make bench` prints the
+# two side by side (times are benchmarks, never tests).
 timed = sh tools/timed.sh $(B)/timing/$(1)/$(notdir $@).s
 
 # The canonical seed: the single run of Table 1 and the data set of Figure 4.
