@@ -31,9 +31,8 @@ t1=$(now)
 echo "bench table1_all_seeds_wall $(awk -v a="$t0" -v b="$t1" "BEGIN{printf \"%.1f\", b - a}") s"
 # calibrate_wall: the wall time of `make -j2 calibrate` (the calibration search
 # and the Elman start runs), as the run that wrote the committed chosen.tsv
-# recorded it (that run reused the NARX-R screens of an earlier, interrupted
-# start, so a run from nothing takes longer); BENCH_CALIBRATE=1 reruns it here
-# from nothing (well over half an hour).
+# recorded it (a run from a clean clone); BENCH_CALIBRATE=1 reruns it here
+# (about 20 minutes).
 if [ "${BENCH_CALIBRATE:-0}" = 1 ]; then
     t0=$(now)
     make -j2 calibrate > calibrate.log 2>&1 || { tail -n 20 calibrate.log; exit 1; }
@@ -41,5 +40,5 @@ if [ "${BENCH_CALIBRATE:-0}" = 1 ]; then
     echo "bench calibrate_wall $(awk -v a="$t0" -v b="$t1" "BEGIN{printf \"%.1f\", b - a}") s"
 else
     w=$(sed -n 's/^# make calibrate wall time: \([0-9]*\) s.*/\1/p' "$top/experiments/calibrate-to-paper/chosen.tsv")
-    echo "bench calibrate_wall ${w:-NA} s (recorded by the make calibrate that wrote chosen.tsv, its NARX-R screens reused from an earlier start; BENCH_CALIBRATE=1 reruns it)"
+    echo "bench calibrate_wall ${w:-NA} s (recorded by the make calibrate that wrote chosen.tsv; BENCH_CALIBRATE=1 reruns it)"
 fi
