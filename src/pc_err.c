@@ -1,5 +1,7 @@
-/* pc_err.c -- messages for the error codes of pc_err.h. */
+/* pc_err.c -- messages for the error codes of pc_err.h, and pc_err_set. */
 #include "pc_err.h"
+#include <stdarg.h>
+#include <stdio.h>
 
 const char *pc_strerror(int code)
 {
@@ -13,4 +15,13 @@ const char *pc_strerror(int code)
     case PC_ESHORT: return "too few samples";
     default: return "unknown error";
     }
+}
+
+void pc_err_set(char *err, size_t errlen, const char *fmt, ...)
+{
+    if (!err || errlen == 0) return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err, errlen, fmt, ap);
+    va_end(ap);
 }

@@ -4,6 +4,8 @@
 #ifndef PC_ERR_H
 #define PC_ERR_H
 
+#include <stddef.h>
+
 enum {
     PC_OK = 0,        /* success */
     PC_EINVAL = -1,   /* an argument or parameter is out of its valid range */
@@ -16,5 +18,10 @@ enum {
 
 /* A static English sentence describing the error code `code`. */
 const char *pc_strerror(int code);
+
+/* Format a message into err[errlen] (printf-style); a no-op when err is NULL
+ * or errlen is 0.  The readers' way of saying what went wrong. */
+void pc_err_set(char *err, size_t errlen, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
 
 #endif

@@ -110,17 +110,6 @@ void pc_out_abort(pc_out *o)
     memset(o, 0, sizeof *o);
 }
 
-static void seterr(char *err, size_t errlen, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-static void seterr(char *err, size_t errlen, const char *fmt, ...)
-{
-    if (!err || errlen == 0) return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
-
 void pc_io_provenance(FILE *fp, const char *program)
 {
     const char *c = getenv("PC_COMMIT");
@@ -190,7 +179,7 @@ int pc_io_kv_get(const char *path, const char *key, double *val, char *err,
 {
     FILE *fp = fopen(path, "r");
     if (!fp) {
-        seterr(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        pc_err_set(err, errlen, "%s: cannot open: %s", path, strerror(errno));
         return PC_EIO;
     }
     int rc = pc_io_kv_get_fp(fp, path, key, val, err, errlen);
@@ -209,7 +198,7 @@ int pc_io_kv_get_fp(FILE *fp, const char *name, const char *key, double *val, ch
     while ((got = pc_io_getline(fp, &line, &cap, &len)) == 1) {
         lineno++;
         if (memchr(line, '\0', len)) {
-            seterr(err, errlen, "%s: line %zu: contains a NUL byte", name, lineno);
+            pc_err_set(err, errlen, "%s: line %zu: contains a NUL byte", name, lineno);
             rc = PC_EPARSE;
             break;
         }
@@ -227,7 +216,7 @@ int pc_io_kv_get_fp(FILE *fp, const char *name, const char *key, double *val, ch
         if (pc_parse_double(v, &x) != PC_OK) {
             char shown[200];
             pc_io_show(shown, sizeof shown, v, (size_t)(ve - v));
-            seterr(err, errlen, "%s: line %zu: value of '%s' is not a number: '%s'", name,
+            pc_err_set(err, errlen, "%s: line %zu: value of '%s' is not a number: '%s'", name,
                    lineno, key, shown);
             rc = PC_EPARSE;
         } else {
@@ -238,9 +227,9 @@ int pc_io_kv_get_fp(FILE *fp, const char *name, const char *key, double *val, ch
     }
     if (got < 0) {
         rc = got;
-        seterr(err, errlen, "%s: %s", name, got == PC_ENOMEM ? "out of memory" : "read error");
+        pc_err_set(err, errlen, "%s: %s", name, got == PC_ENOMEM ? "out of memory" : "read error");
     } else if (rc == PC_EINVAL) {
-        seterr(err, errlen, "%s: no key '%s'", name, key);
+        pc_err_set(err, errlen, "%s: no key '%s'", name, key);
     }
     free(line);
     return rc;

@@ -20,17 +20,6 @@
 #define MAX_DELAY 1000000u
 #define MAX_HIDDEN 1000000u
 
-static void seterr(char *err, size_t errlen, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-static void seterr(char *err, size_t errlen, const char *fmt, ...)
-{
-    if (!err || errlen == 0) return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
-
 static const char *const KINDS[] = {NULL, "narx", "arx", "bp", "elman"};
 
 const char *pc_model_kind_name(int kind)
@@ -83,52 +72,52 @@ int pc_model_check(const pc_model *m, char *err, size_t errlen)
     if (!m) return PC_EINVAL;
     const char *k = pc_model_kind_name(m->kind);
     if (!k) {
-        seterr(err, errlen, "unknown model kind %d", m->kind);
+        pc_err_set(err, errlen, "unknown model kind %d", m->kind);
         return PC_EINVAL;
     }
     size_t P = pc_model_nparam(m->kind, &m->tdl, m->n_hid);
     if (P == 0) {
-        seterr(err, errlen, "taps %zu..%zu, feedback %zu and %zu hidden nodes do not fit a model of kind %s",
+        pc_err_set(err, errlen, "taps %zu..%zu, feedback %zu and %zu hidden nodes do not fit a model of kind %s",
                m->tdl.in_first, m->tdl.in_last, m->tdl.fb_last, m->n_hid, k);
         return PC_EINVAL;
     }
     if (m->n_param != P) {
-        seterr(err, errlen, "a %s model of this shape has %zu parameters, not %zu", k, P, m->n_param);
+        pc_err_set(err, errlen, "a %s model of this shape has %zu parameters, not %zu", k, P, m->n_param);
         return PC_EINVAL;
     }
     if (m->kind == PC_MODEL_ARX ? m->lambda != 0.0 : !(isfinite(m->lambda) && m->lambda > 0.0)) {
-        seterr(err, errlen, "lambda %.17g is not valid for a %s model", m->lambda, k);
+        pc_err_set(err, errlen, "lambda %.17g is not valid for a %s model", m->lambda, k);
         return PC_EINVAL;
     }
     if (m->first_target < pc_tdl_maxdelay(&m->tdl)) {
-        seterr(err, errlen, "first target %zu precedes the largest delay %zu", m->first_target + 1,
+        pc_err_set(err, errlen, "first target %zu precedes the largest delay %zu", m->first_target + 1,
                pc_tdl_maxdelay(&m->tdl));
         return PC_EINVAL;
     }
     if (m->zero_input != 0 && m->zero_input != 1) {
-        seterr(err, errlen, "zero_input must be 0 or 1");
+        pc_err_set(err, errlen, "zero_input must be 0 or 1");
         return PC_EINVAL;
     }
     if (!name_ok(m->input_column, strlen(m->input_column)) ||
         !name_ok(m->output_column, strlen(m->output_column))) {
-        seterr(err, errlen, "a column name is empty, longer than %d bytes or has control characters",
+        pc_err_set(err, errlen, "a column name is empty, longer than %d bytes or has control characters",
                PC_MODEL_NAME_MAX);
         return PC_EINVAL;
     }
     const pc_minmax *s[2] = {&m->su, &m->sy};
     for (int i = 0; i < 2; i++)
         if (!isfinite(s[i]->min) || !isfinite(s[i]->max) || !(s[i]->min < s[i]->max)) {
-            seterr(err, errlen, "the %s scaling [%.17g, %.17g] is not a finite range with min < max",
+            pc_err_set(err, errlen, "the %s scaling [%.17g, %.17g] is not a finite range with min < max",
                    i ? "output" : "input", s[i]->min, s[i]->max);
             return PC_EINVAL;
         }
     if (!m->w) {
-        seterr(err, errlen, "no parameters");
+        pc_err_set(err, errlen, "no parameters");
         return PC_EINVAL;
     }
     for (size_t p = 0; p < P; p++)
         if (!isfinite(m->w[p])) {
-            seterr(err, errlen, "parameter %zu is not finite", p + 1);
+            pc_err_set(err, errlen, "parameter %zu is not finite", p + 1);
             return PC_EINVAL;
         }
     return PC_OK;
@@ -275,11 +264,11 @@ int pc_model_parse(const char *buf, size_t len, const char *name, pc_model *m, c
     memset(m, 0, sizeof *m);
     if (!buf || !name) return PC_EINVAL;
     if (len == 0) {
-        seterr(err, errlen, "%s: empty file, not a pcfit model", name);
+        pc_err_set(err, errlen, "%s: empty file, not a pcfit model", name);
         return PC_EPARSE;
     }
     if (memchr(buf, '\0', len)) {
-        seterr(err, errlen, "%s: contains a NUL byte, not a pcfit model file", name);
+        pc_err_set(err, errlen, "%s: contains a NUL byte, not a pcfit model file", name);
         return PC_EPARSE;
     }
     lines L = {buf, len, 0, len, 0, NULL, 0};
@@ -296,28 +285,28 @@ int pc_model_parse(const char *buf, size_t len, const char *name, pc_model *m, c
         break;
     }
     if (!found) {
-        seterr(err, errlen, "%s: only comment lines, not a pcfit model file", name);
+        pc_err_set(err, errlen, "%s: only comment lines, not a pcfit model file", name);
         return PC_EPARSE;
     }
     if (!fields(&L, "pcmodel", 1, tok)) {
         show(&L, shown, sizeof shown);
-        seterr(err, errlen, "%s: line %zu: not a pcfit model file (expected 'pcmodel %d', found '%s')",
+        pc_err_set(err, errlen, "%s: line %zu: not a pcfit model file (expected 'pcmodel %d', found '%s')",
                name, L.lineno, PC_MODEL_VERSION, shown);
         return PC_EPARSE;
     }
     size_t version;
     if (!get_u64(tok[0], &version, SIZE_MAX)) {
-        seterr(err, errlen, "%s: line %zu: format version '%s' is not a number", name, L.lineno, tok[0]);
+        pc_err_set(err, errlen, "%s: line %zu: format version '%s' is not a number", name, L.lineno, tok[0]);
         return PC_EPARSE;
     }
     if (version != PC_MODEL_VERSION) {
-        seterr(err, errlen, "%s: line %zu: model format version %zu; this program reads version %d",
+        pc_err_set(err, errlen, "%s: line %zu: model format version %zu; this program reads version %d",
                name, L.lineno, version, PC_MODEL_VERSION);
         return PC_EPARSE;
     }
     /* The checksum line closes the file and covers every byte before it. */
     if (buf[len - 1] != '\n') {
-        seterr(err, errlen, "%s: truncated: the last line has no newline (no checksum line)", name);
+        pc_err_set(err, errlen, "%s: truncated: the last line has no newline (no checksum line)", name);
         return PC_EPARSE;
     }
     size_t last = len - 1;
@@ -325,16 +314,16 @@ int pc_model_parse(const char *buf, size_t len, const char *name, pc_model *m, c
     lines C = {buf, len, last, len, 0, NULL, 0};
     next(&C);
     if (last < L.pos || !fields(&C, "checksum", 2, tok)) {
-        seterr(err, errlen, "%s: truncated or edited: the last line is not 'checksum CRC LENGTH'", name);
+        pc_err_set(err, errlen, "%s: truncated or edited: the last line is not 'checksum CRC LENGTH'", name);
         return PC_EPARSE;
     }
     size_t crc, clen;
     if (!get_u64(tok[0], &crc, 0xFFFFFFFFu) || !get_u64(tok[1], &clen, SIZE_MAX)) {
-        seterr(err, errlen, "%s: the checksum line is malformed", name);
+        pc_err_set(err, errlen, "%s: the checksum line is malformed", name);
         return PC_EPARSE;
     }
     if (clen != last || crc != pc_model_cksum(buf, last)) {
-        seterr(err, errlen, "%s: checksum mismatch: the file was edited, truncated or damaged "
+        pc_err_set(err, errlen, "%s: checksum mismatch: the file was edited, truncated or damaged "
                "(`head -n -1 FILE | cksum` must print the last line's numbers)", name);
         return PC_EPARSE;
     }
@@ -344,13 +333,13 @@ int pc_model_parse(const char *buf, size_t len, const char *name, pc_model *m, c
 #define LINE(key, k)                                                                     \
     do {                                                                                 \
         if (!next(&L)) {                                                                 \
-            seterr(err, errlen, "%s: line %zu: expected '%s', found the checksum line",  \
+            pc_err_set(err, errlen, "%s: line %zu: expected '%s', found the checksum line",  \
                    name, L.lineno + 1, key);                                             \
             goto fail;                                                                   \
         }                                                                                \
         if (!fields(&L, key, k, tok)) {                                                  \
             show(&L, shown, sizeof shown);                                               \
-            seterr(err, errlen, "%s: line %zu: expected '%s' with %d value%s, found '%s'", \
+            pc_err_set(err, errlen, "%s: line %zu: expected '%s' with %d value%s, found '%s'", \
                    name, L.lineno, key, k, k == 1 ? "" : "s", shown);                   \
             goto fail;                                                                   \
         }                                                                                \
@@ -359,7 +348,7 @@ int pc_model_parse(const char *buf, size_t len, const char *name, pc_model *m, c
     do {                                                                                 \
         char msg_[512];                                                                  \
         snprintf(msg_, sizeof msg_, __VA_ARGS__);                                        \
-        seterr(err, errlen, "%s: line %zu: %s", name, L.lineno, msg_);                   \
+        pc_err_set(err, errlen, "%s: line %zu: %s", name, L.lineno, msg_);                   \
         goto fail;                                                                       \
     } while (0)
     LINE("kind", 1);
@@ -391,14 +380,14 @@ int pc_model_parse(const char *buf, size_t len, const char *name, pc_model *m, c
         char *dst = i ? m->output_column : m->input_column;
         size_t kl = strlen(NAMES[i]);
         if (!next(&L)) {
-            seterr(err, errlen, "%s: line %zu: expected '%s', found the checksum line", name,
+            pc_err_set(err, errlen, "%s: line %zu: expected '%s', found the checksum line", name,
                    L.lineno + 1, NAMES[i]);
             goto fail;
         }
         if (L.n < kl + 1 || memcmp(L.s, NAMES[i], kl) != 0 || L.s[kl] != ' ' ||
             !name_ok(L.s + kl + 1, L.n - kl - 1)) {
             show(&L, shown, sizeof shown);
-            seterr(err, errlen, "%s: line %zu: expected '%s NAME' (1-%d printable bytes), found '%s'",
+            pc_err_set(err, errlen, "%s: line %zu: expected '%s NAME' (1-%d printable bytes), found '%s'",
                    name, L.lineno, NAMES[i], PC_MODEL_NAME_MAX, shown);
             goto fail;
         }
@@ -425,13 +414,13 @@ int pc_model_parse(const char *buf, size_t len, const char *name, pc_model *m, c
     if (P > (L.end - L.pos) / 2) BAD("the file is too short for %zu parameters", P);
     m->w = malloc(P * sizeof *m->w);
     if (!m->w) {
-        seterr(err, errlen, "%s: out of memory", name);
+        pc_err_set(err, errlen, "%s: out of memory", name);
         rc = PC_ENOMEM;
         goto fail;
     }
     for (size_t p = 0; p < P; p++) {
         if (!next(&L)) {
-            seterr(err, errlen, "%s: line %zu: %zu of %zu parameters, then the checksum line", name,
+            pc_err_set(err, errlen, "%s: line %zu: %zu of %zu parameters, then the checksum line", name,
                    L.lineno + 1, p, P);
             goto fail;
         }
@@ -449,7 +438,7 @@ int pc_model_parse(const char *buf, size_t len, const char *name, pc_model *m, c
 #undef BAD
     char why[200];
     if (pc_model_check(m, why, sizeof why) != PC_OK) {
-        seterr(err, errlen, "%s: %s", name, why);
+        pc_err_set(err, errlen, "%s: %s", name, why);
         rc = PC_EINVAL;
         goto fail;
     }
@@ -466,7 +455,7 @@ int pc_model_read(const char *path, pc_model *m, char *err, size_t errlen)
     int use_stdin = strcmp(path, "-") == 0;
     FILE *fp = use_stdin ? stdin : fopen(path, "rb");
     if (!fp) {
-        seterr(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        pc_err_set(err, errlen, "%s: cannot open: %s", path, strerror(errno));
         return PC_EIO;
     }
     char *buf = NULL;
@@ -476,14 +465,14 @@ int pc_model_read(const char *path, pc_model *m, char *err, size_t errlen)
         if (len == cap) {
             size_t nc = cap ? 2 * cap : 65536;
             if (cap >= PC_MODEL_MAX_BYTES) {
-                seterr(err, errlen, "%s: larger than %zu bytes, not a pcfit model", path,
+                pc_err_set(err, errlen, "%s: larger than %zu bytes, not a pcfit model", path,
                        PC_MODEL_MAX_BYTES);
                 rc = PC_EIO;
                 break;
             }
             char *nb = realloc(buf, nc);
             if (!nb) {
-                seterr(err, errlen, "%s: out of memory", path);
+                pc_err_set(err, errlen, "%s: out of memory", path);
                 rc = PC_ENOMEM;
                 break;
             }
@@ -493,7 +482,7 @@ int pc_model_read(const char *path, pc_model *m, char *err, size_t errlen)
         len += got;
         if (got == 0) {
             if (ferror(fp)) {
-                seterr(err, errlen, "%s: read error", path);
+                pc_err_set(err, errlen, "%s: read error", path);
                 rc = PC_EIO;
             }
             break;

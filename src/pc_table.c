@@ -14,17 +14,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-static void seterr(char *err, size_t errlen, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-static void seterr(char *err, size_t errlen, const char *fmt, ...)
-{
-    if (!err || errlen == 0) return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
-
 static int blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 
 /* A field of a line: [s, s + len). */
@@ -133,7 +122,7 @@ int pc_table_read(const char *path, pc_table *t, char *err, size_t errlen)
     int use_stdin = strcmp(path, "-") == 0;
     FILE *fp = use_stdin ? stdin : fopen(path, "r");
     if (!fp) {
-        seterr(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        pc_err_set(err, errlen, "%s: cannot open: %s", path, strerror(errno));
         return PC_EIO;
     }
     int rc = pc_table_read_fp(fp, path, t, err, errlen);
@@ -162,7 +151,7 @@ int pc_table_read_fp(FILE *fp, const char *path, pc_table *t, char *err, size_t 
         if (nul) {
             int c = csv >= 0 ? csv : memchr(s, ',', n) != NULL;
             size_t off = (size_t)(nul - s);
-            seterr(err, errlen, "%s: line %zu, column %zu: contains a NUL byte (byte %zu)",
+            pc_err_set(err, errlen, "%s: line %zu, column %zu: contains a NUL byte (byte %zu)",
                    path, lineno, column_of(s, off, c), off + 1 + (size_t)(s - line));
             rc = PC_EPARSE;
             goto done;
@@ -194,7 +183,7 @@ int pc_table_read_fp(FILE *fp, const char *path, pc_table *t, char *err, size_t 
             if (!any_number) {
                 for (size_t i = 0; i < nf; i++)
                     if (fv[i].len == 0) {
-                        seterr(err, errlen, "%s: line %zu, column %zu: empty name in the header row",
+                        pc_err_set(err, errlen, "%s: line %zu, column %zu: empty name in the header row",
                                path, lineno, i + 1);
                         rc = PC_EPARSE;
                         goto done;
@@ -209,7 +198,7 @@ int pc_table_read_fp(FILE *fp, const char *path, pc_table *t, char *err, size_t 
         if (t->nrow == 0) {
             if (header && nheader != nf) {
                 size_t c = (nheader < nf ? nheader : nf) + 1;
-                seterr(err, errlen, "%s: line %zu, column %zu: the header row (line %zu) has %zu "
+                pc_err_set(err, errlen, "%s: line %zu, column %zu: the header row (line %zu) has %zu "
                        "name%s, the data %zu field%s (%s)", path, lineno, c, header_line, nheader,
                        nheader == 1 ? "" : "s", nf, nf == 1 ? "" : "s",
                        nheader < nf ? "a field without a name" : "a name without data");
@@ -221,7 +210,7 @@ int pc_table_read_fp(FILE *fp, const char *path, pc_table *t, char *err, size_t 
             t->ncol = nf;
         } else if (nf != t->ncol) {
             size_t c = (nf < t->ncol ? nf : t->ncol) + 1;
-            seterr(err, errlen, "%s: line %zu, column %zu: %zu field%s, expected %zu as on line "
+            pc_err_set(err, errlen, "%s: line %zu, column %zu: %zu field%s, expected %zu as on line "
                    "%zu (%s)", path, lineno, c, nf, nf == 1 ? "" : "s", t->ncol, t->line[0],
                    nf < t->ncol ? "a missing field" : "an extra field");
             rc = PC_EPARSE;
@@ -229,14 +218,14 @@ int pc_table_read_fp(FILE *fp, const char *path, pc_table *t, char *err, size_t 
         }
         for (size_t i = 0; i < nf; i++) {
             if (fv[i].len == 0) {
-                seterr(err, errlen, "%s: line %zu, column %zu: empty field (missing value)",
+                pc_err_set(err, errlen, "%s: line %zu, column %zu: empty field (missing value)",
                        path, lineno, i + 1);
                 rc = PC_EPARSE;
                 goto done;
             }
             if (number(&fv[i], &row[i], num, sizeof num) != PC_OK) {
                 pc_io_show(shown, sizeof shown, fv[i].s, fv[i].len);
-                seterr(err, errlen, "%s: line %zu, column %zu: '%s' is not a number", path,
+                pc_err_set(err, errlen, "%s: line %zu, column %zu: '%s' is not a number", path,
                        lineno, i + 1, shown);
                 rc = PC_EPARSE;
                 goto done;
@@ -264,9 +253,9 @@ int pc_table_read_fp(FILE *fp, const char *path, pc_table *t, char *err, size_t 
     }
     if (got < 0) {
         rc = got;
-        if (rc == PC_EIO) seterr(err, errlen, "%s: read error", path);
+        if (rc == PC_EIO) pc_err_set(err, errlen, "%s: read error", path);
     } else if (t->nrow == 0) {
-        seterr(err, errlen, "%s: no data rows", path);
+        pc_err_set(err, errlen, "%s: no data rows", path);
         rc = PC_ESHORT;
     } else if (header) {
         t->names = header;
@@ -285,7 +274,7 @@ int pc_table_read_fp(FILE *fp, const char *path, pc_table *t, char *err, size_t 
         }
     }
 done:
-    if (rc == PC_ENOMEM) seterr(err, errlen, "%s: out of memory", path);
+    if (rc == PC_ENOMEM) pc_err_set(err, errlen, "%s: out of memory", path);
     free(line);
     free(row);
     free(fv);
@@ -313,11 +302,11 @@ long pc_table_find(const pc_table *t, const char *path, const char *spec, char *
         errno = 0;
         unsigned long long k = strtoull(spec, NULL, 10);
         if (errno == 0 && k >= 1 && k <= t->ncol) return (long)(k - 1);
-        seterr(err, errlen, "%s: no column %s (the table has %zu)", path, spec, t->ncol);
+        pc_err_set(err, errlen, "%s: no column %s (the table has %zu)", path, spec, t->ncol);
         return -1;
     }
     if (!t->names) {
-        seterr(err, errlen, "%s: no column named '%s': the columns are unnamed (%s); "
+        pc_err_set(err, errlen, "%s: no column named '%s': the columns are unnamed (%s); "
                "give a header row or choose a column by number",
                path, spec, t->unnamed_why[0] ? t->unnamed_why : "no header row or '#' line");
         return -1;
@@ -330,7 +319,7 @@ long pc_table_find(const pc_table *t, const char *path, const char *spec, char *
         k += (size_t)w;
     }
     if (k >= sizeof list) snprintf(list + sizeof list - 4, 4, "...");
-    seterr(err, errlen, "%s: no column named '%s' (columns: %s)", path, spec, list);
+    pc_err_set(err, errlen, "%s: no column named '%s' (columns: %s)", path, spec, list);
     return -1;
 }
 

@@ -422,30 +422,20 @@ static int model_index(const char *m)
     return -1;
 }
 
-static size_t split_tabs(char *line, char **f, size_t n)
-{
-    size_t k = 0;
-    line[strcspn(line, "\r\n")] = '\0';
-    for (char *p = line; k < n;) {
-        f[k++] = p;
-        char *t = strchr(p, '\t');
-        if (!t) break;
-        *t = '\0';
-        p = t + 1;
-    }
-    return k;
-}
-
 static void read_paper(const char *path)
 {
     FILE *fp = fopen(path, "r");
     if (!fp) pc_cli_die("%s: cannot open", path);
     char line[2048];
     int seen = 0;
+    size_t lineno = 0;
     while (fgets(line, sizeof line, fp)) {
+        lineno++;
         if (line[0] == '#' || line[0] == '\n') continue;
-        char *f[8];
-        if (split_tabs(line, f, 8) < 4) continue;
+        char *f[10];
+        /* The same shape table1-model-comparison requires. */
+        if (pc_cli_split_tabs(line, f, 10) != 8)
+            pc_cli_die("%s: line %zu: expected 8 tab-separated fields", path, lineno);
         int m = model_index(f[0]);
         for (int k = 0; m >= 0 && k < 4; k++)
             if (!strcmp(f[1], METRIC[k])) {
@@ -494,7 +484,7 @@ static row *read_rows(int nfiles, char **files, size_t *nrow)
             lineno++;
             if (line[0] == '#' || line[0] == '\n') continue;
             char *f[12];
-            if (split_tabs(line, f, 12) != 9)
+            if (pc_cli_split_tabs(line, f, 12) != 9)
                 pc_cli_die("%s: line %zu: expected 9 tab-separated fields", files[i], lineno);
             if (n == cap) {
                 cap = cap ? 2 * cap : 4096;
@@ -726,7 +716,7 @@ static int cmd_report(int argc, char **argv)
         if (sscanf(line, "# make calibrate wall time: %ld s", &wall) == 1) continue;
         if (line[0] == '#') continue;
         char *f[4];
-        if (split_tabs(line, f, 4) != 3) continue;
+        if (pc_cli_split_tabs(line, f, 4) != 3) continue;
         int m = model_index(f[0]);
         if (m < 0) continue;
         snprintf(sim[m], sizeof sim[m], "%s", f[1]);
@@ -753,7 +743,7 @@ static int cmd_report(int argc, char **argv)
     while (fgets(line, sizeof line, fp)) {
         if (line[0] == '#') continue;
         char *f[20];
-        size_t nf = split_tabs(line, f, 20);
+        size_t nf = pc_cli_split_tabs(line, f, 20);
         if (nf < 6 || !strcmp(f[0], "seed")) continue;
         if (nf != 15) pc_cli_die("%s: a configuration row without 15 fields", argv[4]);
         int m = model_index(f[1]);

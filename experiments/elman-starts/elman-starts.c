@@ -155,21 +155,6 @@ static int cmp_size(const void *a, const void *b)
     return x < y ? -1 : x > y;
 }
 
-/* Split a tab-separated line in place into at most n fields; returns the count. */
-static size_t tabs(char *line, char **f, size_t n)
-{
-    size_t k = 0;
-    line[strcspn(line, "\r\n")] = '\0';
-    for (char *p = line; k < n;) {
-        f[k++] = p;
-        char *t = strchr(p, '\t');
-        if (!t) break;
-        *t = '\0';
-        p = t + 1;
-    }
-    return k;
-}
-
 static int cmd_report(int argc, char **argv)
 {
     if (argc != 5) pc_cli_die("usage: elman-starts report RUNS.tsv OUTDIR MACROS.tex");
@@ -183,7 +168,7 @@ static int cmd_report(int argc, char **argv)
         lineno++;
         if (line[0] == '#' || line[0] == '\n') continue;
         char *f[16];
-        if (tabs(line, f, 16) != 14) pc_cli_die("%s: line %zu: expected 14 tab-separated fields", argv[2], lineno);
+        if (pc_cli_split_tabs(line, f, 16) != 14) pc_cli_die("%s: line %zu: expected 14 tab-separated fields", argv[2], lineno);
         if (nr == cap) {
             cap = cap ? 2 * cap : 256;
             rows = realloc(rows, cap * sizeof *rows);

@@ -44,20 +44,6 @@ typedef struct {
 static entry E[MAX_ENTRIES];
 static size_t nE;
 
-static size_t split_tabs(char *line, char **f, size_t n)
-{
-    size_t k = 0;
-    line[strcspn(line, "\r\n")] = '\0';
-    for (char *p = line; k < n;) {
-        f[k++] = p;
-        char *t = strchr(p, '\t');
-        if (!t) break;
-        *t = '\0';
-        p = t + 1;
-    }
-    return k;
-}
-
 static void read_paper(const char *path)
 {
     FILE *fp = fopen(path, "r");
@@ -70,7 +56,7 @@ static void read_paper(const char *path)
         if (nE == MAX_ENTRIES) pc_cli_die("%s: more than %d entries", path, MAX_ENTRIES);
         entry *e = &E[nE];
         char *f[10];
-        if (split_tabs(line, f, 10) != 8)
+        if (pc_cli_split_tabs(line, f, 10) != 8)
             pc_cli_die("%s: line %zu: expected 8 tab-separated fields", path, lineno);
         snprintf(e->model, sizeof e->model, "%s", f[0]);
         snprintf(e->metric, sizeof e->metric, "%s", f[1]);

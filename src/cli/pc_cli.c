@@ -185,3 +185,17 @@ void pc_cli_template(const char *tmpl, uint64_t seed, char *buf, size_t n)
     int len = snprintf(buf, n, "%.*s%llu%s", (int)(at - tmpl), tmpl, (unsigned long long)seed, at + 1);
     if (len < 0 || (size_t)len >= n) pc_cli_die("template '%s': path too long", tmpl);
 }
+
+size_t pc_cli_split_tabs(char *line, char **f, size_t n)
+{
+    size_t k = 0;
+    line[strcspn(line, "\r\n")] = '\0';
+    for (char *p = line; k < n;) {
+        f[k++] = p;
+        char *t = strchr(p, '\t');
+        if (!t) break;
+        *t = '\0';
+        p = t + 1;
+    }
+    return k;
+}
