@@ -2,19 +2,27 @@
  * training by eqs. (9)-(12) (91-17-1, 1255 samples, 500 epochs; with and without
  * the per-epoch RMSE record, and the baseline code variant alone), and one
  * Levenberg-Marquardt epoch of the Elman (20 hidden, 1300 samples; static and
- * exact Jacobians) and BP (46-10-1, 1255 samples) baselines.
+ * exact Jacobians) and BP (46-10-1, 1255 samples) baselines, each beside its
+ * floor from the same run: the Jacobian and J'J (cblas_dsyrk) on the same J.
+ * The target for the static Elman epoch is 1.5 dsyrk + the Jacobian (the
+ * _over_1.5dsyrk_plus_jacobian line at most 1).
  * Prints "bench NAME VALUE UNIT" lines. */
 #include "bench_common.h"
 #include "pc_elman.h"
 #include "pc_lm.h"
 #include "pc_nn.h"
 #include "pc_sgdreg.h"
+#include <cblas.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-/* LM epochs timed per variant; the per-epoch time is the mean over them. */
+/* LM epochs timed per variant; the per-epoch time is the mean over them, the
+ * best of LM_REPS runs from the same start.  The pieces (the Jacobian call,
+ * cblas_dsyrk on that Jacobian) are the best of PIECE_REPS calls. */
 #define LM_EPOCHS 5
+#define LM_REPS 3
+#define PIECE_REPS 10
 
 static int bench_sgd(const double *X, const double *d, size_t n)
 {
@@ -54,20 +62,54 @@ static int bench_sgd(const double *X, const double *d, size_t n)
     return 0;
 }
 
+/* One LM benchmark: the epoch time, the trials an epoch, and, from the same
+ * run, the two pieces every epoch must pay (the Jacobian and J'J by dsyrk)
+ * with the ratio of the epoch to the target 1.5 dsyrk + Jacobian. */
 static int time_lm(pc_lm_fn fn, void *ctx, size_t n, size_t P, double *w, const char *name)
 {
     pc_lm_param par;
     pc_lm_param_default(&par);
     par.epochs = LM_EPOCHS;
     pc_lm_workspace *ws = pc_lm_workspace_alloc(n, P, 0);
+    double *w0 = malloc(P * sizeof *w0), *r = malloc(n * sizeof *r), *J = malloc(n * P * sizeof *J),
+           *A = malloc(P * P * sizeof *A);
     pc_lm_record rec = {0};
-    if (!ws) return 1;
-    double t = bench_now();
-    int rc = pc_lm_train(fn, ctx, n, P, w, &par, NULL, NULL, 0, ws, &rec);
-    double wall = bench_now() - t;
-    if (rc || rec.n_epochs == 0) return 1;
-    printf("bench %s %.5f s\n", name, wall / (double)rec.n_epochs);
+    if (!ws || !w0 || !r || !J || !A) return 1;
+    memcpy(w0, w, P * sizeof *w);
+    double best = 1e300, trials = 0.0;
+    for (int rep = 0; rep < LM_REPS; rep++) {
+        memcpy(w, w0, P * sizeof *w);
+        memset(&rec, 0, sizeof rec);
+        double t = bench_now();
+        int rc = pc_lm_train(fn, ctx, n, P, w, &par, NULL, NULL, 0, ws, &rec);
+        double per = (bench_now() - t) / (double)rec.n_epochs;
+        if (rc || rec.n_epochs == 0) return 1;
+        if (per < best) best = per;
+#ifdef PC_GN_MAX_TRIALS
+        trials = (double)rec.n_trials / (double)rec.n_epochs;
+#endif
+    }
+    double tjac = 1e300, tsyrk = 1e300;
+    for (int rep = 0; rep < PIECE_REPS; rep++) {
+        double t = bench_now();
+        if (fn(ctx, w0, r, J)) return 1;
+        t = bench_now() - t;
+        if (t < tjac) tjac = t;
+    }
+    for (int rep = 0; rep < PIECE_REPS; rep++) {
+        double t = bench_now();
+        cblas_dsyrk(CblasRowMajor, CblasUpper, CblasTrans, (int)P, (int)n, 1.0, J, (int)P, 0.0,
+                    A, (int)P);
+        t = bench_now() - t;
+        if (t < tsyrk) tsyrk = t;
+    }
+    printf("bench %s %.5f s\n", name, best);
+    if (trials > 0.0) printf("bench %s_trials_per_epoch %.2f 1\n", name, trials);
+    printf("bench %s_jacobian %.5f s\n", name, tjac);
+    printf("bench %s_dsyrk %.5f s\n", name, tsyrk);
+    printf("bench %s_over_1.5dsyrk_plus_jacobian %.3f 1\n", name, best / (1.5 * tsyrk + tjac));
     pc_lm_workspace_free(ws);
+    free(w0), free(r), free(J), free(A);
     return 0;
 }
 

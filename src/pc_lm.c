@@ -1,4 +1,4 @@
-/* pc_lm.c -- trainlm (SPEC 2.4) on the damped Gauss-Newton core of pc_gn.c:
+/* pc_lm.c -- trainlm (the paper's section 4.2 baselines) on the damped Gauss-Newton core of pc_gn.c:
  * beta = 1, alpha = 0, and an epoch hook for trainlm's validation early
  * stopping and the per-epoch record. */
 #include "pc_lm.h"
@@ -90,7 +90,8 @@ static int hook(void *hctx, const pc_gn_state *st, double *beta, double *alpha, 
     } else if (!(v <= h->best_vperf)) { /* rose, or not a number: a failure */
         h->fail++;
     }
-    *stop = h->fail >= h->max_fail;
+    *stop = h->max_fail > 0 && h->fail >= h->max_fail;
+    if (h->max_fail == 0) h->best_epoch = st->epoch; /* validation stopping off */
     return PC_OK;
 }
 
@@ -110,15 +111,20 @@ int pc_lm_train(pc_lm_fn fn, void *ctx, size_t n, size_t p, double *w,
         gr.mu = rec->mu;
         gr.grad = rec->grad;
         gr.n_reject = rec->n_reject;
+        gr.n_fail = rec->n_fail;
     }
     int rc = pc_gn_train(fn, ctx, n, p, w, &gp, 1.0, 0.0, hook, &h, ws->gn, &gr);
     if (rc == PC_EINVAL && gr.stop == 0) return rc; /* rejected before the start */
     /* The best validation weights, once the hook has seen epoch 0. */
-    if (val_fn && isfinite(h.best_vperf)) memcpy(w, ws->w_best, p * sizeof *w);
+    if (val_fn && par->max_fail > 0 && isfinite(h.best_vperf))
+        memcpy(w, ws->w_best, p * sizeof *w);
     if (rec) {
         rec->n_epochs = gr.n_epochs;
         rec->best_epoch = h.best_epoch;
         rec->stop = gr.stop;
+        rec->n_trials = gr.n_trials;
+        rec->n_fail_total = gr.n_fail_total;
+        rec->n_reduced = gr.n_reduced;
     }
     return rc;
 }

@@ -1,11 +1,12 @@
-/* pc_lm.h -- Levenberg-Marquardt with the semantics of MATLAB's trainlm (SPEC
- * 2.4), used for the BP and Elman-LM baselines of the paper's section 4.2 and for
- * any model that can give residuals and a Jacobian.  It is the damped
- * Gauss-Newton core of pc_gn.h with beta = 1 and alpha = 0: each epoch solves
+/* pc_lm.h -- Levenberg-Marquardt with the semantics of MATLAB's trainlm, used
+ * for the BP and Elman-LM baselines of the paper's section 4.2 and for any
+ * model that can give residuals and a Jacobian.  It is the damped Gauss-Newton
+ * core of pc_gn.h with beta = 1 and alpha = 0: each trial solves
  *   (J'J + mu I) dx = -J'r
- * through one eigendecomposition of J'J (so every trial mu gets a step, however
- * badly J'J is scaled) and accepts the step if the MSE falls (mu *= mu_dec),
- * else mu *= mu_inc and retries while mu <= mu_max.  Residuals are r = y - d
+ * (a Cholesky factorisation per trial, a failed one being a rejected trial; an
+ * epoch with many rejections goes on with one tridiagonal reduction of J'J,
+ * see pc_gn.h) and accepts the step if the MSE falls (mu *= mu_dec), else
+ * mu *= mu_inc and retries while mu <= mu_max.  Residuals are r = y - d
  * (model minus target), J is dr/dw = dy/dw.  Optional validation-set early
  * stopping as trainlm: stop once the validation MSE has failed to improve on its
  * best for max_fail epochs (trainlm's val_fail counter: it resets when the
@@ -28,8 +29,10 @@ enum {
     PC_LM_STOP_MU_MAX = PC_GN_STOP_MU_MAX,       /* mu reached mu_max */
     PC_LM_STOP_VAL_FAIL = PC_GN_STOP_HOOK,       /* max_fail validation failures */
     PC_LM_STOP_NONFINITE = PC_GN_STOP_NONFINITE, /* non-finite Jacobian or gradient */
-    PC_LM_STOP_EIGEN = PC_GN_STOP_EIGEN,         /* eigensolver failure */
-    PC_LM_STOP_ERROR = PC_GN_STOP_ERROR          /* a callback returned an error */
+    PC_LM_STOP_TRIALS = PC_GN_STOP_TRIALS,       /* PC_GN_MAX_TRIALS rejected trials in
+                                                    one epoch, mu still below mu_max */
+    PC_LM_STOP_ERROR = PC_GN_STOP_ERROR,         /* a callback returned an error */
+    PC_LM_STOP_LAPACK = PC_GN_STOP_LAPACK        /* LAPACK refused its arguments */
 };
 
 /* Training parameters (defaults are trainlm's). */
@@ -39,13 +42,16 @@ typedef struct {
     double mu0;      /* initial damping (trainlm: 0.001) */
     double mu_dec;   /* damping factor after an accepted step (0.1) */
     double mu_inc;   /* damping factor after a rejected step (10) */
-    double mu_max;   /* stop when mu reaches this (1e10) */
-    double mu_min;   /* floor applied after mu_dec, as trainlm's 1e-20 */
+    double mu_max;   /* stop when mu reaches this (1e10); finite */
+    double mu_min;   /* floor applied after mu_dec, as trainlm's 1e-20; > 0 */
     double min_grad; /* stop when ||J'r|| <= min_grad (1e-7; 1e-5 in the paper's
                         era).  J'r is the gradient of SSE/2, the je of trainlm's
                         calcjejj. */
     size_t max_fail; /* validation failures allowed (trainlm: 6); ignored without
-                        a validation callback */
+                        a validation callback.  0 turns validation stopping off:
+                        the validation MSE is still recorded, training runs to its
+                        other stopping tests and returns the last accepted weights
+                        (trainlm would stop at epoch 0) */
 } pc_lm_param;
 
 /* Fill `p` with the trainlm defaults listed above. */
@@ -58,7 +64,9 @@ typedef struct {
     double *mu;       /* damping after the epoch (entry 0: mu0) */
     double *grad;     /* ||J'r|| at the weights after the epoch (NAN if not computed) */
     double *val_mse;  /* validation MSE (only with a validation callback) */
-    size_t *n_reject; /* rejected trial steps within the epoch (entry 0: 0) */
+    size_t *n_reject; /* rejected trial steps within the epoch, failed
+                         factorisations included (entry 0: 0) */
+    size_t *n_fail;   /* failed factorisations within the epoch (entry 0: 0) */
     /* Optional observer, called at entry 0 and after every epoch with the
      * current weights and training MSE (progress output, checkpoint scoring);
      * a non-zero return stops training with that error (PC_LM_STOP_ERROR). */
@@ -67,6 +75,9 @@ typedef struct {
     size_t n_epochs;  /* output: epochs completed */
     size_t best_epoch;/* output: epoch whose weights were returned */
     int stop;         /* output: a PC_LM_STOP_* reason */
+    size_t n_trials;  /* output: trial steps over all epochs */
+    size_t n_fail_total; /* output: failed factorisations over all epochs */
+    size_t n_reduced; /* output: epochs that went on in the reduced form */
 } pc_lm_record;
 
 /* Scratch for problems of N residuals, P parameters and N_val validation
@@ -87,9 +98,11 @@ void pc_lm_workspace_free(pc_lm_workspace *ws);
  * of the best validation epoch, and rec is filled with its stop reason.
  * Returns 0 for every stop reason but PC_LM_STOP_ERROR; PC_EINVAL on NULL
  * required pointers, zero sizes, a workspace too small or parameters out of
- * range (mu0 <= 0, mu_dec not in (0,1), mu_inc <= 1, mu_max < mu0), with
+ * range (mu0 <= 0, mu_dec not in (0,1), mu_inc <= 1 or not finite, mu_max <
+ * mu0 or not finite, mu_min <= 0, min_grad < 0, goal < 0 or NaN), with
  * nothing changed; PC_ENUMERIC if the initial residuals are not finite (w
- * unchanged); any error of the callbacks (PC_LM_STOP_ERROR). */
+ * unchanged); any error of the callbacks (PC_LM_STOP_ERROR); PC_ENUMERIC for
+ * PC_LM_STOP_LAPACK. */
 int pc_lm_train(pc_lm_fn fn, void *ctx, size_t n, size_t p, double *w,
                 const pc_lm_param *par, pc_lm_fn val_fn, void *val_ctx, size_t n_val,
                 pc_lm_workspace *ws, pc_lm_record *rec);

@@ -1,8 +1,8 @@
 /* pc_trainbr.c -- Bayesian-regularised Levenberg-Marquardt (trainbr; Foresee &
  * Hagan 1997) on the damped Gauss-Newton core: the step on beta*E_D + alpha*E_W
  * is pc_gn's, and its epoch hook does the MacKay update of alpha and beta from
- * the effective number of parameters, the trace taken over the core's
- * eigenvalues of J'J. */
+ * the effective number of parameters, the trace taken by pc_gn_trace_inverse
+ * (a Cholesky factor, or eigenvalues without eigenvectors). */
 #include "pc_trainbr.h"
 #include "pc_err.h"
 #include <math.h>
@@ -69,7 +69,8 @@ static int hook(void *hctx, const pc_gn_state *st, double *beta, double *alpha, 
         /* gamma_eff from the Gauss-Newton Hessian at the epoch's starting
          * weights (the eigenvalues the step was computed with), as trainbr. */
         double tr = 0.0;
-        for (size_t i = 0; i < st->p; i++) tr += 1.0 / (*beta * st->eig[i] + *alpha);
+        int rc = pc_gn_trace_inverse(st, *beta, *alpha, &tr);
+        if (rc) return rc;
         h->gam = p - *alpha * tr;
         *alpha = st->ssw == 0.0 ? 1.0 : h->gam / (2.0 * st->ssw);
         *beta = beta_of(n, h->gam, st->sse);

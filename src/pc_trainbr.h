@@ -8,8 +8,9 @@
  *               at the epoch's starting weights, as trainbr),
  *   alpha = gamma_eff / (2 E_W),   beta = (N - gamma_eff) / (2 E_D).
  * It is the damped Gauss-Newton core of pc_gn.h, whose epoch hook performs the
- * updates: the trace comes from the core's eigenvalues of J'J,
- *   tr((beta J'J + alpha I)^-1) = sum_i 1 / (beta lambda_i + alpha).
+ * updates: the trace comes from pc_gn_trace_inverse, as ||L^-1||_F^2 for the
+ * Cholesky factor L of beta J'J + alpha I, or (not positive definite to working
+ * precision) as sum_i 1 / (beta lambda_i + alpha) over J'J's eigenvalues.
  * Uses the pc_lm callback type for residuals r = y - d and Jacobian dr/dw. */
 #ifndef PC_TRAINBR_H
 #define PC_TRAINBR_H
@@ -23,8 +24,8 @@ typedef struct {
     double mu0;      /* initial damping (trainbr: 0.005) */
     double mu_dec;   /* damping factor after an accepted step (0.1) */
     double mu_inc;   /* damping factor after a rejected step (10) */
-    double mu_max;   /* stop when mu reaches this (1e10) */
-    double mu_min;   /* floor after mu_dec (1e-20) */
+    double mu_max;   /* stop when mu reaches this (1e10); finite */
+    double mu_min;   /* floor after mu_dec (1e-20); > 0 */
     double min_grad; /* stop when ||beta J'r + alpha w|| <= min_grad (1e-7) */
 } pc_trainbr_param;
 
@@ -61,7 +62,8 @@ void pc_trainbr_workspace_free(pc_trainbr_workspace *ws);
  * stop and every error after the start.  PC_EINVAL on NULL required pointers,
  * zero sizes, a workspace too small or parameters out of range (nothing
  * changed); PC_ENUMERIC if the initial residuals are not finite (w unchanged);
- * callback errors (rec->stop = PC_GN_STOP_ERROR). */
+ * callback errors (rec->stop = PC_GN_STOP_ERROR), PC_ENUMERIC when the trace
+ * cannot be formed (rec->stop = PC_GN_STOP_ERROR). */
 int pc_trainbr_train(pc_lm_fn fn, void *ctx, size_t n, size_t p, double *w,
                      const pc_trainbr_param *par, pc_trainbr_workspace *ws,
                      pc_trainbr_record *rec);
