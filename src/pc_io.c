@@ -9,6 +9,8 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 int pc_parse_double(const char *s, double *out)
 {
@@ -59,9 +61,13 @@ int pc_out_open(pc_out *o, const char *path)
         o->fp = stdout;
         return PC_OK;
     }
+    /* A temporary of a name of its own, in the destination's folder (so that
+     * the final rename stays within one file system): two outputs to one path,
+     * in one run or in two, never write into the same temporary. */
+    static const char suffix[] = ".tmp.XXXXXX";
     size_t len = strlen(path);
     o->path = malloc(len + 1);
-    o->tmp = malloc(len + 5);
+    o->tmp = malloc(len + sizeof suffix);
     if (!o->path || !o->tmp) {
         free(o->path);
         free(o->tmp);
@@ -70,8 +76,17 @@ int pc_out_open(pc_out *o, const char *path)
     }
     memcpy(o->path, path, len + 1);
     memcpy(o->tmp, path, len);
-    memcpy(o->tmp + len, ".tmp", 5);
-    o->fp = fopen(o->tmp, "w");
+    memcpy(o->tmp + len, suffix, sizeof suffix);
+    int fd = mkstemp(o->tmp);
+    if (fd >= 0) {
+        /* mkstemp's 0600, widened to what fopen would have created */
+        mode_t mask = umask(0);
+        umask(mask);
+        if (fchmod(fd, 0666 & ~mask) != 0 || !(o->fp = fdopen(fd, "w"))) {
+            close(fd);
+            remove(o->tmp);
+        }
+    }
     if (!o->fp) {
         free(o->path);
         free(o->tmp);

@@ -1,6 +1,6 @@
 /* pc_io.h -- text input and output shared by the tools and experiments: strict
- * number parsing, atomic output files (written to PATH.tmp, renamed into place
- * only when complete), whitespace-separated tables with '#' comment headers, and
+ * number parsing, atomic output files (written to a temporary PATH.tmp.XXXXXX
+ * of a name of its own, renamed into place only when complete), whitespace-separated tables with '#' comment headers, and
  * the provenance header every generated data file starts with. */
 #ifndef PC_IO_H
 #define PC_IO_H
@@ -25,11 +25,15 @@ int pc_parse_u64(const char *s, uint64_t *out);
 typedef struct {
     FILE *fp;      /* stream to write to (stdout when no path was given) */
     char *path;    /* final path, or NULL for stdout */
-    char *tmp;     /* temporary path PATH.tmp, or NULL for stdout */
+    char *tmp;     /* temporary path PATH.tmp.XXXXXX (mkstemp, in the destination's
+                      folder), or NULL for stdout */
 } pc_out;
 
-/* Open `path` for atomic writing (NULL or "-" means standard output).
- * Returns 0, PC_ENOMEM or PC_EIO. */
+/* Open `path` for atomic writing (NULL or "-" means standard output): a new
+ * temporary file (mkstemp) next to it, with the permissions fopen would give.
+ * Two outputs to one path (in one program or in two at once) each write
+ * their own temporary, and the last rename leaves one whole file.  Returns
+ * 0, PC_ENOMEM or PC_EIO. */
 int pc_out_open(pc_out *o, const char *path);
 
 /* Flush and close; on success rename the temporary file onto the final path.

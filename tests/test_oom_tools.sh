@@ -4,12 +4,14 @@
 # k-th allocation of the process) are run for k = 1, 2, ... until a run no
 # longer reaches the k-th allocation.  Every run that failed an allocation
 # must exit non-zero with exactly one line on stderr and leave neither its
-# output file nor the .tmp file.
+# output file nor its temporary.
 set -u
 B=${B:-build}
 PCSIM=$B/bin/pcsim
 T=$(mktemp -d) || exit 1
 trap 'rm -rf "$T"' EXIT
+# has_tmp OUT: true if a temporary of OUT (OUT.tmp.XXXXXX) is left.
+has_tmp() { for f in "$1".tmp*; do [ -e "$f" ] && return 0; done; return 1; }
 total=0
 
 # sweep NAME TOOL ARGS...: the runs for k = 1, 2, ... (output -o $T/out.tsv).
@@ -18,7 +20,7 @@ sweep() {
     if [ ! -x "$tool" ]; then echo "FAIL oom_${name} (no $tool: make check builds it)"; return; fi
     k=1 bad=0
     while [ $k -le 5000 ]; do
-        rm -f "$T/out.tsv" "$T/out.tsv.tmp" "$T/fired" "$T/err"
+        rm -f "$T/out.tsv" "$T/out.tsv".tmp* "$T/fired" "$T/err"
         PC_OOM_FAIL_AT=$k PC_OOM_LOG="$T/fired" "$tool" "$@" -o "$T/out.tsv" > "$T/stdout" 2> "$T/err"
         rc=$?
         if [ ! -e "$T/fired" ]; then
@@ -33,9 +35,9 @@ sweep() {
             return
         fi
         lines=$(wc -l < "$T/err")
-        if [ $rc -eq 0 ] || [ $rc -ge 128 ] || [ "$lines" -ne 1 ] || [ -e "$T/out.tsv" ] || [ -e "$T/out.tsv.tmp" ]; then
+        if [ $rc -eq 0 ] || [ $rc -ge 128 ] || [ "$lines" -ne 1 ] || [ -e "$T/out.tsv" ] || has_tmp "$T/out.tsv"; then
             bad=$((bad + 1))
-            [ $bad -le 3 ] && echo "FAIL oom_${name}_k$k rc=$rc stderr_lines=$lines output_left=$([ -e "$T/out.tsv" ] && echo yes || echo no) tmp_left=$([ -e "$T/out.tsv.tmp" ] && echo yes || echo no) msg=$(head -n 1 "$T/err")"
+            [ $bad -le 3 ] && echo "FAIL oom_${name}_k$k rc=$rc stderr_lines=$lines output_left=$([ -e "$T/out.tsv" ] && echo yes || echo no) tmp_left=$(has_tmp "$T/out.tsv" && echo yes || echo no) msg=$(head -n 1 "$T/err")"
         fi
         k=$((k + 1))
     done

@@ -7,6 +7,8 @@ export OPENBLAS_NUM_THREADS=1 # the experiments' setting: bit-identical BLAS sum
 PCFIT=${PCFIT:-${B:-build}/bin/pcfit}
 T=$(mktemp -d) || exit 1
 trap 'rm -rf "$T"' EXIT
+# has_tmp OUT: true if a temporary of OUT (OUT.tmp.XXXXXX) is left.
+has_tmp() { for f in "$1".tmp*; do [ -e "$f" ] && return 0; done; return 1; }
 C=results/select-hyperparameters-chosen.txt
 val() { sed -n "s/^$1 = //p" "$C"; }
 metrics() { grep -v '^#' "$1" | head -4; }
@@ -38,7 +40,7 @@ bad() {
     name=$1 pat=$2; shift 2
     rm -f "$T/o.tsv"
     "$PCFIT" "$@" -o "$T/o.tsv" > /dev/null 2> "$T/err"; rc=$?
-    if [ $rc -ne 0 ] && [ "$(wc -l < "$T/err")" -eq 1 ] && grep -q -- "$pat" "$T/err" && [ ! -e "$T/o.tsv" ] && [ ! -e "$T/o.tsv.tmp" ]; then
+    if [ $rc -ne 0 ] && [ "$(wc -l < "$T/err")" -eq 1 ] && grep -q -- "$pat" "$T/err" && [ ! -e "$T/o.tsv" ] && ! has_tmp "$T/o.tsv"; then
         echo "PASS pcfit_bad_$name msg=$(cat "$T/err")"
     else
         echo "FAIL pcfit_bad_$name rc=$rc msg=$(cat "$T/err")"

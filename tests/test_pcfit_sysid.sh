@@ -11,6 +11,8 @@ export OPENBLAS_NUM_THREADS=1
 PCFIT=${PCFIT:-${B:-build}/bin/pcfit}
 T=$(mktemp -d) || exit 1
 trap 'rm -rf "$T"' EXIT
+# has_tmp OUT: true if a temporary of OUT (OUT.tmp.XXXXXX) is left.
+has_tmp() { for f in "$1".tmp*; do [ -e "$f" ] && return 0; done; return 1; }
 pass() { echo "PASS $*"; }
 fail() { echo "FAIL $*"; }
 check() { name=$1; shift; if "$@"; then pass "$name"; else fail "$name"; fi; }
@@ -136,10 +138,10 @@ check pcfit_help_gives_defaults [ "$(grep -c 'default' "$T/help")" -ge 20 ]
 # ---- bad input: exit status, one line, no output file ----
 bad() {
     name=$1 pat=$2; shift 2
-    rm -f "$T/o.tsv" "$T/o.tsv.tmp" "$T/o.model" "$T/o.model.tmp"
+    rm -f "$T/o.tsv" "$T/o.tsv".tmp* "$T/o.model" "$T/o.model".tmp*
     "$PCFIT" "$@" > /dev/null 2> "$T/err"; rc=$?
     if [ $rc -ne 0 ] && [ "$(wc -l < "$T/err")" -eq 1 ] && grep -q -- "$pat" "$T/err" &&
-        [ ! -e "$T/o.tsv" ] && [ ! -e "$T/o.tsv.tmp" ] && [ ! -e "$T/o.model" ] && [ ! -e "$T/o.model.tmp" ]; then
+        [ ! -e "$T/o.tsv" ] && ! has_tmp "$T/o.tsv" && [ ! -e "$T/o.model" ] && ! has_tmp "$T/o.model"; then
         pass "pcfit_bad_$name msg=$(cat "$T/err")"
     else
         fail "pcfit_bad_$name rc=$rc msg=$(cat "$T/err")"

@@ -6,6 +6,8 @@ set -u
 PCSIM=${PCSIM:-${B:-build}/bin/pcsim}
 T=$(mktemp -d) || exit 1
 trap 'rm -rf "$T"' EXIT
+# has_tmp OUT: true if a temporary of OUT (OUT.tmp.XXXXXX) is left.
+has_tmp() { for f in "$1".tmp*; do [ -e "$f" ] && return 0; done; return 1; }
 pass() { echo "PASS $*"; }
 fail() { echo "FAIL $*"; }
 check() { name=$1; shift; if "$@"; then pass "$name"; else fail "$name"; fi; }
@@ -46,12 +48,12 @@ check pcsim_option_overrides_params_file grep -q '^# param m1 = 6 kg' "$T/p.tsv"
 # no output file and no temporary file.
 bad() {
     name=$1 pat=$2; shift 2
-    rm -f "$T/out.tsv" "$T/out.tsv.tmp"
+    rm -f "$T/out.tsv" "$T/out.tsv".tmp*
     "$PCSIM" "$@" -o "$T/out.tsv" 2> "$T/err" > /dev/null
     rc=$?
     lines=$(wc -l < "$T/err")
     if [ $rc -ne 0 ] && [ "$lines" -eq 1 ] && grep -q -- "$pat" "$T/err" &&
-        [ ! -e "$T/out.tsv" ] && [ ! -e "$T/out.tsv.tmp" ]; then
+        [ ! -e "$T/out.tsv" ] && ! has_tmp "$T/out.tsv"; then
         pass "pcsim_bad_$name rc=$rc msg=$(cat "$T/err")"
     else
         fail "pcsim_bad_$name rc=$rc lines=$lines msg=$(cat "$T/err")"

@@ -1,6 +1,6 @@
 /* pc_cli.c -- fatal errors, strict arguments and all-or-nothing outputs for
  * the tools and experiment programs (see pc_cli.h). */
-#define _POSIX_C_SOURCE 200809L
+#define _XOPEN_SOURCE 700 /* realpath */
 #include "pc_cli.h"
 #include "pc_blas.h"
 #include "pc_err.h"
@@ -62,7 +62,11 @@ void pc_cli_init(const char *name)
     prog = name;
     pc_blas_pin_threads();
     for (size_t i = 0; i < sizeof SIGS / sizeof SIGS[0]; i++) {
-        struct sigaction sa;
+        /* A signal ignored at start stays ignored (nohup, `cmd &` from a
+         * non-interactive shell), as coreutils' sort and split do: the
+         * caller asked for the program to survive it. */
+        struct sigaction sa, was;
+        if (sigaction(SIGS[i], NULL, &was) == 0 && was.sa_handler == SIG_IGN) continue;
         memset(&sa, 0, sizeof sa);
         sa.sa_handler = on_signal;
         sigemptyset(&sa.sa_mask);
@@ -100,11 +104,63 @@ double pc_cli_double(const char *what, const char *s)
     return v;
 }
 
+/* The file a path names, for comparing outputs: the real path of its folder
+ * and its last component ("a/../b/f", "./b/f" and "b/f" are one file), or the
+ * path as given when the folder does not resolve.  malloc'ed; NULL if out of
+ * memory. */
+static char *identity(const char *path)
+{
+    if (strcmp(path, "-") == 0) return strdup("-");
+    const char *slash = strrchr(path, '/');
+    const char *base = slash ? slash + 1 : path;
+    char *dir = slash ? strndup(path, (size_t)(slash - path) + (slash == path)) : strdup(".");
+    if (!dir) return NULL;
+    char *real = realpath(dir, NULL);
+    free(dir);
+    if (!real) return strdup(path);
+    size_t n = strlen(real) + strlen(base) + 2;
+    char *id = malloc(n);
+    if (id) snprintf(id, n, "%s/%s", real, base);
+    free(real);
+    return id;
+}
+
+void pc_cli_outputs_distinct(const char *const *paths, size_t n)
+{
+    for (size_t i = 0; i < n; i++) {
+        if (!paths[i]) continue;
+        char *a = identity(paths[i]);
+        if (!a) pc_cli_die("out of memory");
+        for (size_t j = 0; j < i; j++) {
+            if (!paths[j]) continue;
+            char *b = identity(paths[j]);
+            if (!b) free(a), pc_cli_die("out of memory");
+            int same = strcmp(a, b) == 0;
+            free(b);
+            if (same) {
+                free(a);
+                if (strcmp(paths[i], paths[j]) == 0)
+                    pc_cli_die("%s: named twice as an output; give each output its own file", paths[i]);
+                pc_cli_die("%s and %s: the same file named twice as an output; give each output its "
+                           "own file", paths[j], paths[i]);
+            }
+        }
+        free(a);
+    }
+}
+
 FILE *pc_cli_create(const char *path)
 {
+    /* One output per file: two streams into one path would leave only the
+     * last one renamed into place, or interleave on standard output. */
+    if (!path) path = "-";
+    for (int i = 0; i < n_pending; i++) {
+        const char *paths[2] = {outputs[i].path ? outputs[i].path : "-", path};
+        pc_cli_outputs_distinct(paths, 2);
+    }
     int k = n_pending;
     sigset_t old;
-    block_signals(&old); /* the .tmp file exists from fopen on */
+    block_signals(&old); /* the temporary file exists from mkstemp on */
     if (k == cap_pending) {
         int nc = cap_pending ? 2 * cap_pending : 16;
         pc_out *no = realloc(outputs, (size_t)nc * sizeof *no);

@@ -4,21 +4,27 @@
  *   - one-line fatal errors "PROG: message" and exit status 2;
  *   - strict numeric arguments;
  *   - all-or-nothing output files: each file a program writes is created
- *     through pc_cli_create (as PATH.tmp) and renamed into place only by
- *     pc_cli_finish, so a fatal error, a write error or SIGINT/SIGTERM/SIGHUP
- *     before then leaves neither the outputs nor their .tmp files behind;
+ *     through pc_cli_create (as a temporary PATH.tmp.XXXXXX of its own, see
+ *     pc_out_open) and renamed into place only by pc_cli_finish, so a fatal
+ *     error, a write error or SIGINT/SIGTERM/SIGHUP before then leaves
+ *     neither the outputs nor their temporaries behind, and two runs writing
+ *     one path at once leave one of the two whole files; a signal that was
+ *     ignored when the program started (nohup) stays ignored;
+ *   - one output per file: a path named twice is refused;
  *   - the one OpenBLAS thread the results are pinned to.
  * The state (program name, the list of pending outputs) lives in pc_cli.c,
  * one per process; nothing here is per-include. */
 #ifndef PC_CLI_H
 #define PC_CLI_H
 
+#include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
 
 /* Set the program name used in messages, pin OpenBLAS to one thread unless
  * OPENBLAS_NUM_THREADS is set (pc_blas_pin_threads), and install the signal
- * handlers that remove pending outputs.  Call first in main. */
+ * handlers that remove pending outputs, for SIGINT, SIGTERM and SIGHUP
+ * except those ignored at start (they stay ignored).  Call first in main. */
 void pc_cli_init(const char *prog);
 
 /* The name given to pc_cli_init ("pc" before it is called). */
@@ -36,9 +42,17 @@ uint64_t pc_cli_u64(const char *what, const char *s);
  * ("WHAT: 'S' is not a number"). */
 double pc_cli_double(const char *what, const char *s);
 
-/* Create the output `path` ("-" = standard output) as PATH.tmp, to appear
- * under its name at pc_cli_finish; or die.  Any number of files may be
- * pending at once (each holds an open file until pc_cli_finish). */
+/* Die ("PATH: named twice as an output ...") if two of the n output paths
+ * (NULL entries skipped; "-" is standard output) name one file: the same
+ * string, or the same name in the same folder reached another way.  For a
+ * tool to call on its output options before any work. */
+void pc_cli_outputs_distinct(const char *const *paths, size_t n);
+
+/* Create the output `path` ("-" or NULL = standard output) as a temporary of
+ * its own, to appear under its name at pc_cli_finish; or die, also when a
+ * pending output names the same file (pc_cli_outputs_distinct).  Any number
+ * of files may be pending at once (each holds an open file until
+ * pc_cli_finish). */
 FILE *pc_cli_create(const char *path);
 
 /* Flush every pending output and rename each into place; on any write error

@@ -296,6 +296,8 @@ static void parse(config *c, int argc, char **argv)
         if (c->n_val == 0) pc_cli_die("predict needs at least one RECORD (or --validation FILE)");
         return;
     }
+    const char *outs[2] = {c->out, c->model_out};
+    pc_cli_outputs_distinct(outs, 2); /* before any work */
     if (c->record && (c->n_est || c->n_val))
         pc_cli_die("give either RECORD (the paper's split) or --estimation/--validation records, not both");
     if (!c->record && !c->n_est) {
