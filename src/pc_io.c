@@ -3,6 +3,7 @@
 #include "pc_io.h"
 #include "pc_blas.h"
 #include "pc_err.h"
+#include "pc_locale.h"
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
@@ -35,7 +36,9 @@ int pc_parse_double(const char *s, double *out)
     if (*p != '\0') return PC_EPARSE;
     char *end;
     errno = 0;
+    pc_locale_saved loc = pc_locale_c_begin(); /* "0.5" whatever LC_NUMERIC says */
     double v = strtod(s, &end);
+    pc_locale_c_end(loc);
     if (end != p || !isfinite(v)) return PC_EPARSE;
     /* ERANGE with a finite result is underflow: the subnormal or zero strtod
      * returned is the nearest double, which is what was asked for. */
@@ -147,7 +150,9 @@ int pc_io_macrof(FILE *fp, const char *name, const char *fmt, ...)
     char buf[256];
     va_list ap;
     va_start(ap, fmt);
+    pc_locale_saved loc = pc_locale_c_begin();
     vsnprintf(buf, sizeof buf, fmt, ap);
+    pc_locale_c_end(loc);
     va_end(ap);
     return pc_io_macro(fp, name, buf);
 }

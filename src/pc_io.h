@@ -14,6 +14,7 @@
  * (e or E, optional sign, digits).  Nothing else: no blanks, no hexadecimal,
  * no inf or nan.  A value below the smallest normal double is accepted as the
  * nearest subnormal (or zero); one beyond the largest double is refused.
+ * The decimal point is '.' whatever the program's LC_NUMERIC (pc_locale.h).
  * Returns 0, or PC_EPARSE. */
 int pc_parse_double(const char *s, double *out);
 
@@ -56,7 +57,7 @@ void pc_io_provenance(FILE *fp, const char *program);
  * and writes nothing. */
 int pc_io_macro(FILE *fp, const char *name, const char *value);
 
-/* pc_io_macro with a printf-formatted value. */
+/* pc_io_macro with a printf-formatted value (numbers in the C locale). */
 int pc_io_macrof(FILE *fp, const char *name, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 

@@ -6,6 +6,7 @@
 #include "pc_elman.h"
 #include "pc_err.h"
 #include "pc_io.h"
+#include "pc_locale.h"
 #include "pc_narx.h"
 #include "pc_nn.h"
 #include <errno.h>
@@ -156,6 +157,8 @@ int pc_model_write(FILE *fp, const pc_model *m, const char *program,
     size_t len = 0;
     FILE *ms = open_memstream(&buf, &len);
     if (!ms) return PC_ENOMEM;
+    /* %.17g in the C locale: a reader anywhere gets the same doubles back */
+    pc_locale_saved loc = pc_locale_c_begin();
     fprintf(ms, "# pcfit model file, format %d (see src/pc_model.h)\n", PC_MODEL_VERSION);
     pc_io_provenance(ms, program);
     for (size_t i = 0; i < n_notes; i++) fprintf(ms, "# %s\n", notes[i]);
@@ -173,6 +176,7 @@ int pc_model_write(FILE *fp, const pc_model *m, const char *program,
     fprintf(ms, "output_scale %.17g %.17g\n", m->sy.min, m->sy.max);
     fprintf(ms, "parameters %zu\n", m->n_param);
     for (size_t p = 0; p < m->n_param; p++) fprintf(ms, "%.17g\n", m->w[p]);
+    pc_locale_c_end(loc);
     int bad = ferror(ms);
     if (fclose(ms) != 0 || bad || !buf) {
         free(buf);

@@ -29,8 +29,9 @@
  *                                before this line: the output of
  *                                `head -n -1 FILE | cksum`
  *
- * Every number is written with %.17g, which a correctly rounded reader (strtod)
- * turns back into the same double; numbers are read as finite decimals
+ * Every number is written with %.17g in the C locale (a '.' whatever the
+ * program's LC_NUMERIC), which a correctly rounded reader (strtod) turns back
+ * into the same double; numbers are read as finite decimals
  * (pc_parse_double), counts as unsigned decimals.  The reader is strict: the
  * keys in this order, each once; anything else, a NUL byte, a missing final
  * newline, a version other than 1, a checksum that does not match, sizes that

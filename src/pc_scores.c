@@ -3,6 +3,7 @@
 #include "pc_scores.h"
 #include "pc_err.h"
 #include "pc_io.h"
+#include "pc_locale.h"
 #include "pc_metrics.h"
 #include "pc_table.h"
 #include <errno.h>
@@ -38,9 +39,11 @@ static double *field(pc_scores *s, int i)
 void pc_scores_write(FILE *fp, const pc_scores *s)
 {
     pc_scores c = *s;
+    pc_locale_saved loc = pc_locale_c_begin();
     fprintf(fp, "# n_train_targets = %zu\n# n_test_targets = %zu\n# metric\tvalue\n",
             s->n_train, s->n_test);
     for (int i = 0; i < 8; i++) fprintf(fp, "%s\t%.10g\n", NAMES[i], *field(&c, i));
+    pc_locale_c_end(loc);
 }
 
 int pc_scores_read(const char *path, pc_scores *s, char *err, size_t errlen)

@@ -22,7 +22,8 @@ typedef struct {
 int pc_scores_compute(const double *t, const double *out, size_t n_tr, size_t n_te,
                       pc_scores *s);
 
-/* Write scores as "metric<TAB>value" rows under a "# metric value" header. */
+/* Write scores as "metric<TAB>value" rows under a "# metric value" header
+ * (%.10g in the C locale, whatever the program's LC_NUMERIC). */
 void pc_scores_write(FILE *fp, const pc_scores *s);
 
 /* Read a metrics file written by pc_scores_write: '#' and blank lines are
