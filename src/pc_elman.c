@@ -1,6 +1,7 @@
-/* pc_elman.c -- Elman network forward pass and its two Jacobians (SPEC 2.2): the
- * static one of MATLAB's staticderiv, and the exact one by real-time recurrent
- * learning (forward sensitivities), with W_ctx S(t-1) done by cblas_dgemm. */
+/* pc_elman.c -- Elman network forward pass and its two Jacobians (the paper's
+ * section 4.2 baseline): the static one of MATLAB's staticderiv, and the exact
+ * one by real-time recurrent learning (forward sensitivities), with
+ * W_ctx S(t-1) done by cblas_dgemm. */
 #include "pc_elman.h"
 #include "pc_act.h"
 #include "pc_err.h"
@@ -8,6 +9,7 @@
 
 #define PC_ELMAN_PI 3.14159265358979323846
 #include "pc_nn.h"
+#include "pc_size.h"
 #include <cblas.h>
 #include <limits.h>
 #include <math.h>
@@ -19,14 +21,6 @@
  * leading dimension) and the n_hid^2 + 3 n_hid + 1 parameters fit in an int:
  * n (n + 3) + 1 <= INT_MAX. */
 static int hid_fits(size_t nh) { return nh > 0 && nh <= (size_t)(INT_MAX - 1) / (nh + 3); }
-
-/* a * b * size bytes, or 0 if that overflows a size_t. */
-static size_t bytes3(size_t a, size_t b, size_t size)
-{
-    if (b && a > SIZE_MAX / b) return 0;
-    if (a * b > SIZE_MAX / size) return 0;
-    return a * b * size;
-}
 
 struct pc_elman_workspace {
     size_t n_hid, n; /* capacities */
@@ -51,7 +45,7 @@ pc_elman_workspace *pc_elman_workspace_alloc(size_t n_hid, size_t n)
 {
     if (n_hid == 0 || n == 0 || !hid_fits(n_hid) || n == SIZE_MAX) return NULL;
     const size_t nph = n_hid * n_hid + 2 * n_hid;
-    const size_t bH = bytes3(n + 1, n_hid, sizeof(double)), bS = bytes3(n_hid, nph, sizeof(double));
+    const size_t bH = pc_size_prod(n + 1, n_hid, sizeof(double)), bS = pc_size_prod(n_hid, nph, sizeof(double));
     if (!bH || !bS) return NULL;
     pc_elman_workspace *ws = calloc(1, sizeof *ws);
     if (!ws) return NULL;

@@ -4,18 +4,16 @@
 #include "pc_fit.h"
 #include "pc_err.h"
 #include "pc_lapack.h"
-#include <cblas.h>
+#include "pc_size.h"
+#include <float.h>
 #include <limits.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 
-/* n * m * size doubles would fit in a size_t. */
-static int fits(size_t n, size_t m)
-{
-    return m == 0 || n <= SIZE_MAX / sizeof(double) / m;
-}
+/* n * m doubles fit in a size_t. */
+static int fits(size_t n, size_t m) { return m == 0 || pc_size_prod(n, m, sizeof(double)) != 0; }
 
 size_t pc_fit_segments_total(const pc_narx_segment *seg, size_t n_seg)
 {
@@ -215,27 +213,19 @@ int pc_fit_arx_ls_segments(const pc_tdl *tdl, const pc_narx_segment *seg, size_t
     int rc = check_segments(seg, n_seg, &n_rows);
     if (rc) return rc;
     if (n_rows < p) return PC_ESHORT;
-    if (!fits(n_rows, p) || !fits(p, p) || p > (size_t)INT_MAX || n_rows > (size_t)INT_MAX)
-        return PC_ENOMEM;
+    if (!fits(n_rows, p)) return PC_ENOMEM;
     double *X = malloc(n_rows * nc * sizeof *X), *d = malloc(n_rows * sizeof *d),
-           *A = malloc(p * p * sizeof *A), *Xi = malloc(n_rows * p * sizeof *Xi);
-    rc = (!X || !d || !A || !Xi) ? PC_ENOMEM : PC_OK;
+           *Xi = malloc(n_rows * p * sizeof *Xi);
+    rc = (!X || !d || !Xi) ? PC_ENOMEM : PC_OK;
     if (rc == PC_OK) rc = build_rows(tdl, seg, n_seg, X, d);
     if (rc == PC_OK) {
         for (size_t k = 0; k < n_rows; k++) { /* append the intercept column */
-            for (size_t j = 0; j < nc; j++) Xi[k * p + j] = X[k * nc + j];
+            memcpy(Xi + k * p, X + k * nc, nc * sizeof *X);
             Xi[k * p + nc] = 1.0;
         }
-        cblas_dsyrk(CblasRowMajor, CblasUpper, CblasTrans, (int)p, (int)n_rows, 1.0, Xi,
-                    (int)p, 0.0, A, (int)p);
-        cblas_dgemv(CblasRowMajor, CblasTrans, (int)n_rows, (int)p, 1.0, Xi, (int)p, d, 1,
-                    0.0, beta, 1);
-        /* The row-major upper triangle is LAPACK's column-major lower one. */
-        int n = (int)p, one = 1, info = 0;
-        dposv_("L", &n, &one, A, &n, beta, &n, &info, 1);
-        if (info != 0) rc = PC_ENUMERIC;
+        rc = pc_fit_ls(Xi, n_rows, p, d, beta);
     }
-    free(X), free(d), free(A), free(Xi);
+    free(X), free(d), free(Xi);
     return rc;
 }
 
@@ -315,15 +305,36 @@ int pc_fit_ls(const double *X, size_t n, size_t p, const double *d, double *beta
 {
     if (!X || !d || !beta || p == 0) return PC_EINVAL;
     if (n < p) return PC_ESHORT;
-    if (p > INT_MAX || n > INT_MAX || p > SIZE_MAX / sizeof(double) / p) return PC_ENOMEM;
-    double *A = malloc(p * p * sizeof *A);
-    if (!A) return PC_ENOMEM;
-    cblas_dsyrk(CblasRowMajor, CblasUpper, CblasTrans, (int)p, (int)n, 1.0, X, (int)p, 0.0, A,
-                (int)p);
-    cblas_dgemv(CblasRowMajor, CblasTrans, (int)n, (int)p, 1.0, X, (int)p, d, 1, 0.0, beta, 1);
-    /* The row-major upper triangle is LAPACK's column-major lower one. */
-    int ip = (int)p, one = 1, info = 0;
-    dposv_("L", &ip, &one, A, &ip, beta, &ip, &info, 1);
-    free(A);
-    return info == 0 ? PC_OK : PC_ENUMERIC;
+    if (p > INT_MAX || n > INT_MAX || !fits(n, p)) return PC_ENOMEM;
+    /* The row-major n x p X is LAPACK's column-major p x n X': dgels with
+     * TRANS = 'T' solves min ||X b - d|| by the LQ factorisation X' = L Q
+     * (that is, X = Q' L', the QR factorisation of X), never forming X'X,
+     * whose condition is the square of X's. */
+    const int ip = (int)p, in = (int)n, one = 1, query = -1;
+    int info = 0;
+    double q = 0.0, dummy = 0.0;
+    dgels_("T", &ip, &in, &one, &dummy, &ip, &dummy, &in, &q, &query, &info, 1);
+    if (info != 0 || q > (double)INT_MAX) return PC_ENOMEM;
+    int lwork = (int)q > 3 * ip ? (int)q : 3 * ip; /* dtrcon below needs 3p */
+    double *A = malloc(n * p * sizeof *A), *b = malloc(n * sizeof *b),
+           *work = malloc((size_t)lwork * sizeof *work);
+    int *iwork = malloc(p * sizeof *iwork);
+    int rc = (!A || !b || !work || !iwork) ? PC_ENOMEM : PC_OK;
+    if (rc == PC_OK) {
+        memcpy(A, X, n * p * sizeof *A);
+        memcpy(b, d, n * sizeof *b);
+        dgels_("T", &ip, &in, &one, A, &ip, b, &in, work, &lwork, &info, 1);
+        /* info > 0: an exactly zero diagonal of L (rank deficient); below
+         * that, X is rank deficient to working precision when L's reciprocal
+         * condition number is under p eps: the solution would be rounding
+         * noise along the collinear direction. */
+        double rcond = 0.0;
+        /* the factor: L of X' = L Q for n > p; R of X' = Q R when square */
+        if (info == 0)
+            dtrcon_("1", n > p ? "L" : "U", "N", &ip, A, &ip, &rcond, work, iwork, &info, 1, 1, 1);
+        if (info != 0 || !(rcond >= (double)p * DBL_EPSILON)) rc = PC_ENUMERIC;
+        else memcpy(beta, b, p * sizeof *beta);
+    }
+    free(A), free(b), free(work), free(iwork);
+    return rc;
 }

@@ -47,17 +47,20 @@ int pc_fit_elman_lm(const pc_elman *net, const double *u, const double *y, size_
                     int mode, const pc_lm_param *lp, double *w, pc_lm_record *rec);
 
 /* Linear ARX on the same regressor rows (tdl, with an intercept as the last
- * coefficient): least squares on targets t0 .. t0+n_rows-1 through the normal
- * equations (cblas_dsyrk, LAPACK dposv); beta needs pc_tdl_ncols(tdl) + 1
- * entries.  Returns 0, PC_ENOMEM, PC_ENUMERIC (normal equations not positive
- * definite, e.g. a constant column) or an error of pc_tdl_build. */
+ * coefficient): least squares (pc_fit_ls, QR) on targets t0 .. t0+n_rows-1;
+ * beta needs pc_tdl_ncols(tdl) + 1 entries.  Returns 0, PC_ENOMEM,
+ * PC_ENUMERIC (the regressors are collinear to working precision, e.g. a
+ * constant column besides the intercept) or an error of pc_tdl_build. */
 int pc_fit_arx_ls(const pc_tdl *tdl, const double *u, const double *y, size_t n_series,
                   size_t t0, size_t n_rows, double *beta);
 
 /* Ordinary least squares: beta[p] minimising ||X beta - d|| for the n x p
- * row-major X, through the normal equations (cblas_dsyrk, LAPACK dposv).
+ * row-major X, by a QR factorisation of X (LAPACK dgels; X'X is never
+ * formed, so the accuracy goes with X's condition number, not its square).
  * Returns 0, PC_EINVAL (NULL pointers, p == 0), PC_ESHORT (n < p), PC_ENOMEM,
- * or PC_ENUMERIC (X'X not positive definite: collinear or constant columns). */
+ * or PC_ENUMERIC (X rank deficient to working precision: the triangular
+ * factor's reciprocal condition number, dtrcon, below p * DBL_EPSILON; a
+ * constant column besides an intercept, collinear columns), beta unchanged. */
 int pc_fit_ls(const double *X, size_t n, size_t p, const double *d, double *beta);
 
 /* One-step-ahead outputs of that ARX model for targets t0 .. t0+n-1. */
@@ -83,7 +86,7 @@ int pc_fit_ff_lm_segments(const pc_nn *net, const pc_tdl *tdl, const pc_narx_seg
                           size_t n_seg, size_t n_val, const pc_lm_param *lp, double *w,
                           pc_lm_record *rec);
 
-/* pc_fit_arx_ls on the rows of every segment. */
+/* pc_fit_arx_ls on the rows of every segment (one pc_fit_ls on them all). */
 int pc_fit_arx_ls_segments(const pc_tdl *tdl, const pc_narx_segment *seg, size_t n_seg,
                            double *beta);
 

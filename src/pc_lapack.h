@@ -9,10 +9,6 @@
 
 #include <stddef.h>
 
-/* Cholesky factorisation and solve of a symmetric positive definite system. */
-void dposv_(const char *uplo, const int *n, const int *nrhs, double *a, const int *lda,
-            double *b, const int *ldb, int *info, size_t uplo_len);
-
 /* Cholesky factorisation A = L L' of a symmetric positive definite matrix
  * (info > 0: not positive definite), and the solve with that factor. */
 void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *info,

@@ -9,6 +9,7 @@
 #include "pc_locale.h"
 #include "pc_narx.h"
 #include "pc_nn.h"
+#include "pc_size.h"
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -28,13 +29,6 @@ const char *pc_model_kind_name(int kind)
     return kind >= PC_MODEL_NARX && kind <= PC_MODEL_ELMAN ? KINDS[kind] : NULL;
 }
 
-/* a * b + c without overflow, or 0. */
-static size_t muladd(size_t a, size_t b, size_t c)
-{
-    if (b && a > (SIZE_MAX - c) / b) return 0;
-    return a * b + c;
-}
-
 size_t pc_model_nparam(int kind, const pc_tdl *tdl, size_t n_hid)
 {
     if (!tdl || tdl->in_first > 1 || tdl->in_first > tdl->in_last ||
@@ -45,12 +39,12 @@ size_t pc_model_nparam(int kind, const pc_tdl *tdl, size_t n_hid)
     case PC_MODEL_NARX:
     case PC_MODEL_BP:
         if (n_hid == 0 || (kind == PC_MODEL_BP && tdl->fb_last != 0)) return 0;
-        return muladd(n_hid, nc + 2, 1); /* nh*ni + 2nh + 1 */
+        return pc_size_muladd(n_hid, nc + 2, 1); /* nh*ni + 2nh + 1 */
     case PC_MODEL_ARX:
         return n_hid == 0 ? nc + 1 : 0;
     case PC_MODEL_ELMAN:
         if (n_hid == 0 || tdl->in_first != 0 || tdl->in_last != 0 || tdl->fb_last != 0) return 0;
-        return muladd(n_hid, n_hid + 3, 1); /* nh^2 + 3nh + 1 */
+        return pc_size_muladd(n_hid, n_hid + 3, 1); /* nh^2 + 3nh + 1 */
     default:
         return 0;
     }
@@ -217,18 +211,8 @@ static int next(lines *L)
     return 1;
 }
 
-/* A short printable rendering of the current line for a message. */
-static void show(const lines *L, char *out, size_t cap)
-{
-    size_t k = 0;
-    for (size_t i = 0; i < L->n && k + 5 < cap; i++) {
-        unsigned char c = (unsigned char)L->s[i];
-        if (i == 40) { snprintf(out + k, cap - k, "..."); k += 3; break; }
-        if (c >= 0x20 && c < 0x7f) out[k++] = (char)c;
-        else k += (size_t)snprintf(out + k, cap - k, "\\x%02X", c);
-    }
-    out[k < cap ? k : cap - 1] = '\0';
-}
+/* The current line, printable (pc_io_show), for a message. */
+static void show(const lines *L, char *out, size_t cap) { pc_io_show(out, cap, L->s, L->n); }
 
 /* Split the current line "KEY V1 ... Vk" into k tokens (each < 64 bytes, no
  * empty ones) copied to tok[i]; 0 if the line is not exactly that. */
@@ -254,6 +238,13 @@ static int fields(const lines *L, const char *key, size_t k, char tok[][64])
     return 1;
 }
 
+/* The k tokens, printable (pc_io_show: a CR, an escape sequence or any other
+ * control byte as \xHH), for a message. */
+static void show_tokens(char tok[][64], size_t k, char st[][200])
+{
+    for (size_t i = 0; i < k; i++) pc_io_show(st[i], sizeof st[i], tok[i], strlen(tok[i]));
+}
+
 static int get_u64(const char *s, size_t *v, size_t max)
 {
     uint64_t x;
@@ -261,6 +252,12 @@ static int get_u64(const char *s, size_t *v, size_t max)
     *v = (size_t)x;
     return 1;
 }
+
+/* The checksum's message: alone for an edit that keeps every line valid,
+ * appended to a line's message otherwise. */
+#define SUM_MISMATCH                                                                     \
+    "checksum mismatch: the file was edited, truncated or damaged "                     \
+    "(`head -n -1 FILE | cksum` must print the last line's numbers)"
 
 int pc_model_parse(const char *buf, size_t len, const char *name, pc_model *m, char *err,
                    size_t errlen)
@@ -275,8 +272,16 @@ int pc_model_parse(const char *buf, size_t len, const char *name, pc_model *m, c
         pc_err_set(err, errlen, "%s: contains a NUL byte, not a pcfit model file", name);
         return PC_EPARSE;
     }
+    const char *cr = memchr(buf, '\r', len);
+    if (cr && (size_t)(cr - buf) + 1 < len && cr[1] == '\n') {
+        size_t line = 1;
+        for (const char *q = buf; q < cr; q++) line += *q == '\n';
+        pc_err_set(err, errlen, "%s: line %zu: ends in CR LF; a pcfit model file ends its lines in "
+                   "LF only (converted by an editor?)", name, line);
+        return PC_EPARSE;
+    }
     lines L = {buf, len, 0, len, 0, NULL, 0};
-    char shown[200], tok[2][64];
+    char shown[200], tok[2][64], st[2][200];
     /* The magic line, after the comment lines. */
     int found = 0;
     while (L.pos < len) {
@@ -299,8 +304,9 @@ int pc_model_parse(const char *buf, size_t len, const char *name, pc_model *m, c
         return PC_EPARSE;
     }
     size_t version;
+    show_tokens(tok, 1, st);
     if (!get_u64(tok[0], &version, SIZE_MAX)) {
-        pc_err_set(err, errlen, "%s: line %zu: format version '%s' is not a number", name, L.lineno, tok[0]);
+        pc_err_set(err, errlen, "%s: line %zu: format version '%s' is not a number", name, L.lineno, st[0]);
         return PC_EPARSE;
     }
     if (version != PC_MODEL_VERSION) {
@@ -326,11 +332,9 @@ int pc_model_parse(const char *buf, size_t len, const char *name, pc_model *m, c
         pc_err_set(err, errlen, "%s: the checksum line is malformed", name);
         return PC_EPARSE;
     }
-    if (clen != last || crc != pc_model_cksum(buf, last)) {
-        pc_err_set(err, errlen, "%s: checksum mismatch: the file was edited, truncated or damaged "
-               "(`head -n -1 FILE | cksum` must print the last line's numbers)", name);
-        return PC_EPARSE;
-    }
+    /* The checksum is judged after the body, so that a hand edit that breaks
+     * a line is named by its line as well. */
+    const int sum_ok = clen == last && crc == pc_model_cksum(buf, last);
     /* The body, key by key. */
     L.end = last;
     int rc = PC_EPARSE;
@@ -347,37 +351,38 @@ int pc_model_parse(const char *buf, size_t len, const char *name, pc_model *m, c
                    name, L.lineno, key, k, k == 1 ? "" : "s", shown);                   \
             goto fail;                                                                   \
         }                                                                                \
+        show_tokens(tok, k, st);                                                         \
     } while (0)
 #define BAD(...)                                                                         \
     do {                                                                                 \
         char msg_[512];                                                                  \
-        snprintf(msg_, sizeof msg_, __VA_ARGS__);                                        \
+        pc_err_set(msg_, sizeof msg_, __VA_ARGS__);                                      \
         pc_err_set(err, errlen, "%s: line %zu: %s", name, L.lineno, msg_);                   \
         goto fail;                                                                       \
     } while (0)
     LINE("kind", 1);
     for (int k = PC_MODEL_NARX; k <= PC_MODEL_ELMAN; k++)
         if (strcmp(tok[0], KINDS[k]) == 0) m->kind = k;
-    if (!m->kind) BAD("unknown model kind '%s' (narx, arx, bp or elman)", tok[0]);
+    if (!m->kind) BAD("unknown model kind '%s' (narx, arx, bp or elman)", st[0]);
     LINE("input_delays", 2);
     if (!get_u64(tok[0], &m->tdl.in_first, 1) || !get_u64(tok[1], &m->tdl.in_last, MAX_DELAY) ||
         m->tdl.in_first > m->tdl.in_last)
-        BAD("input delays '%s %s' are not A B with A = 0 or 1, A <= B <= %u", tok[0], tok[1], MAX_DELAY);
+        BAD("input delays '%s %s' are not A B with A = 0 or 1, A <= B <= %u", st[0], st[1], MAX_DELAY);
     LINE("feedback_delays", 1);
     if (!get_u64(tok[0], &m->tdl.fb_last, MAX_DELAY))
-        BAD("feedback delays '%s' are not a count up to %u", tok[0], MAX_DELAY);
+        BAD("feedback delays '%s' are not a count up to %u", st[0], MAX_DELAY);
     LINE("hidden", 1);
     if (!get_u64(tok[0], &m->n_hid, MAX_HIDDEN))
-        BAD("hidden '%s' is not a count up to %u", tok[0], MAX_HIDDEN);
+        BAD("hidden '%s' is not a count up to %u", st[0], MAX_HIDDEN);
     LINE("lambda", 1);
-    if (pc_parse_double(tok[0], &m->lambda) != PC_OK) BAD("lambda '%s' is not a number", tok[0]);
+    if (pc_parse_double(tok[0], &m->lambda) != PC_OK) BAD("lambda '%s' is not a number", st[0]);
     LINE("first_target", 1);
     size_t ft;
-    if (!get_u64(tok[0], &ft, SIZE_MAX) || ft == 0) BAD("first target '%s' is not a sample number >= 1", tok[0]);
+    if (!get_u64(tok[0], &ft, SIZE_MAX) || ft == 0) BAD("first target '%s' is not a sample number >= 1", st[0]);
     m->first_target = ft - 1;
     LINE("zero_input", 1);
     size_t z;
-    if (!get_u64(tok[0], &z, 1)) BAD("zero_input '%s' is not 0 or 1", tok[0]);
+    if (!get_u64(tok[0], &z, 1)) BAD("zero_input '%s' is not 0 or 1", st[0]);
     m->zero_input = (int)z;
     static const char *const NAMES[2] = {"input_column", "output_column"};
     for (int i = 0; i < 2; i++) {
@@ -404,11 +409,11 @@ int pc_model_parse(const char *buf, size_t len, const char *name, pc_model *m, c
         LINE(SCALES[i], 2);
         if (pc_parse_double(tok[0], &s->min) != PC_OK || pc_parse_double(tok[1], &s->max) != PC_OK ||
             !(s->min < s->max))
-            BAD("%s '%s %s' is not MIN MAX with MIN < MAX", SCALES[i], tok[0], tok[1]);
+            BAD("%s '%s %s' is not MIN MAX with MIN < MAX", SCALES[i], st[0], st[1]);
     }
     LINE("parameters", 1);
     size_t P = pc_model_nparam(m->kind, &m->tdl, m->n_hid);
-    if (!get_u64(tok[0], &m->n_param, SIZE_MAX)) BAD("parameter count '%s' is not a number", tok[0]);
+    if (!get_u64(tok[0], &m->n_param, SIZE_MAX)) BAD("parameter count '%s' is not a number", st[0]);
     if (P == 0) BAD("taps %zu..%zu, feedback %zu and %zu hidden nodes do not fit a model of kind %s",
                     m->tdl.in_first, m->tdl.in_last, m->tdl.fb_last, m->n_hid, KINDS[m->kind]);
     if (m->n_param != P) BAD("a %s model of this shape has %zu parameters, not %zu", KINDS[m->kind], P,
@@ -446,8 +451,17 @@ int pc_model_parse(const char *buf, size_t len, const char *name, pc_model *m, c
         rc = PC_EINVAL;
         goto fail;
     }
+    if (!sum_ok) {
+        pc_err_set(err, errlen, "%s: %s", name, SUM_MISMATCH);
+        goto fail;
+    }
     return PC_OK;
 fail:
+    if (!sum_ok && err && errlen) {
+        char first[512];
+        snprintf(first, sizeof first, "%s", err);
+        if (!strstr(first, SUM_MISMATCH)) pc_err_set(err, errlen, "%s; and %s", first, SUM_MISMATCH);
+    }
     pc_model_free(m);
     return rc;
 }
@@ -526,10 +540,10 @@ int pc_model_predict(const pc_model *m, const double *u, const double *y, size_t
     pc_nn net;
     pc_narx_predictor p;
     if (m->kind == PC_MODEL_ARX) {
-        pc_narx_predictor_arx(&p, &m->tdl);
+        if (pc_narx_predictor_arx(&p, &m->tdl)) return PC_EINVAL;
     } else {
         if (pc_nn_shape(&net, pc_tdl_ncols(&m->tdl), m->n_hid, m->lambda)) return PC_EINVAL;
-        pc_narx_predictor_nn(&p, &net);
+        if (pc_narx_predictor_nn(&p, &net)) return PC_EINVAL;
         if (m->kind == PC_MODEL_BP) horizon = 1; /* no feedback: every horizon is the same */
     }
     double *work = malloc(pc_narx_sim_worklen(&p, horizon, n) * sizeof *work);

@@ -191,6 +191,37 @@ static void test_refusals(void)
     z[10] = '\0';
     refuse("nul_byte", z, len, PC_EPARSE, "contains a NUL byte");
     free(z);
+    /* the message never carries a raw control byte: a CRLF file is named as
+     * such, an escape sequence in a token is shown as \xHH */
+    char *crlf = malloc(2 * len);
+    size_t cl = 0;
+    for (size_t i = 0; i < len; i++) {
+        if (buf[i] == '\n') crlf[cl++] = '\r';
+        crlf[cl++] = buf[i];
+    }
+    refuse("crlf_line_ends", crlf, cl, PC_EPARSE, "line 1: ends in CR LF");
+    free(crlf);
+    v = edit(buf, len, "kind narx", "kind \x1b[31mnarx", &el);
+    refuse("escape_sequence_shown", v, el, PC_EPARSE, "unknown model kind '\\x1B[31mnarx'");
+    free(v);
+    {
+        pc_model mm;
+        char err[512] = "";
+        v = edit(buf, len, "kind narx", "kind \x1b[31mnarx", &el);
+        pc_model_parse(v, el, "F", &mm, err, sizeof err);
+        int raw = 0;
+        for (const char *q = err; *q; q++) raw |= (unsigned char)*q < 0x20 || *q == 0x7f;
+        pc_test_ok(!raw, "model_message_has_no_control_bytes msg=%s", err);
+        free(v);
+    }
+    /* a hand edit that breaks a line, the checksum left as it was: the line's
+     * error and the checksum's, in one line */
+    char *h = malloc(len + 8);
+    memcpy(h, buf, len);
+    char *lam = strstr(h, "\nlambda 2\n");
+    lam[8] = 'x';
+    refuse("hand_edit_named_by_line", h, len, PC_EPARSE, "lambda 'x' is not a number; and checksum mismatch");
+    free(h);
     /* a line after the checksum line: the checksum is no longer the last line */
     char *t = malloc(len + 8);
     memcpy(t, buf, len);

@@ -316,6 +316,45 @@ static void test_segments(void)
     free(X), free(d);
 }
 
+/* ---- least squares by QR ---- */
+static void test_ls(void)
+{
+    /* Polynomial columns 1, t, ..., t^9 on t in [0, 1]: cond(X) about 1e7, so
+     * X'X (cond 1e14) keeps about four digits (the normal equations gave
+     * 9e-5) and QR about nine.  The data are exact, d = X b_true: the
+     * coefficients come back within 1e-7 relative (QR's bound cond eps =
+     * 2e-9, with a margin of 50). */
+    enum { N = 200, PP = 10 };
+    double X[N * PP], d[N], b[PP], bt[PP];
+    for (int j = 0; j < PP; j++) bt[j] = 1.0 + 0.5 * j * (j % 2 ? -1 : 1);
+    for (int k = 0; k < N; k++) {
+        double t = (double)k / (N - 1), v = 1.0;
+        d[k] = 0.0;
+        for (int j = 0; j < PP; j++, v *= t) X[k * PP + j] = v, d[k] += bt[j] * v;
+    }
+    int rc = pc_fit_ls(X, N, PP, d, b);
+    double worst = 0.0;
+    for (int j = 0; j < PP; j++) worst = fmax(worst, fabs(b[j] - bt[j]) / fabs(bt[j]));
+    pc_test_ok(rc == PC_OK && worst <= 1e-7, "ls_qr_ill_conditioned_polynomial rc=%d relerr=%.2g want<=1e-7",
+               rc, worst);
+    /* a square system is solved exactly (to rounding) */
+    double A[4] = {2.0, 1.0, 1.0, 3.0}, rhs[2] = {3.0, 5.0}, x[2];
+    rc = pc_fit_ls(A, 2, 2, rhs, x);
+    pc_test_ok(rc == PC_OK && fabs(x[0] - 0.8) < 1e-15 && fabs(x[1] - 1.4) < 1e-15,
+               "ls_square_system rc=%d x=%.17g,%.17g", rc, x[0], x[1]);
+    /* a constant column besides the intercept: rank deficient, refused, beta
+     * unchanged */
+    double C[N * 3], keep[3] = {7.0, 7.0, 7.0};
+    for (int k = 0; k < N; k++) C[k * 3] = (double)k / N, C[k * 3 + 1] = 0.25, C[k * 3 + 2] = 1.0;
+    rc = pc_fit_ls(C, N, 3, d, keep);
+    pc_test_ok(rc == PC_ENUMERIC && keep[0] == 7.0, "ls_constant_column_refused rc=%d", rc);
+    /* columns equal to rounding: refused as well */
+    for (int k = 0; k < N; k++) C[k * 3 + 1] = C[k * 3] * (1.0 + 1e-17 * k);
+    rc = pc_fit_ls(C, N, 3, d, keep);
+    pc_test_ok(rc == PC_ENUMERIC, "ls_collinear_columns_refused rc=%d", rc);
+    pc_test_ok(pc_fit_ls(X, 5, PP, d, b) == PC_ESHORT, "ls_err_fewer_rows_than_columns");
+}
+
 /* ---- fit percentage ---- */
 static void test_fit(void)
 {
@@ -345,5 +384,6 @@ int main(void)
     test_jacobian();
     test_segments();
     test_fit();
+    test_ls();
     return pc_test_summary();
 }

@@ -1,7 +1,7 @@
 /* linear-arx-baseline -- the system-identification baseline a reviewer asks for
  * first: a linear ARX model with exactly NARX-R's taps (u(t)..u(t-45),
  * y(t-1)..y(t-45)) and an intercept, fitted by least squares on the training
- * targets 46..1300 (pc_fit_arx_ls: normal equations, cblas_dsyrk, LAPACK dposv), scored
+ * targets 46..1300 (pc_fit_arx_ls: QR, LAPACK dgels), scored
  * one-step-ahead like Table 1.  If it matches NARX-R, the nonlinearity is not
  * what makes NARX-R work.
  * usage: linear-arx-baseline SEED RECORD OUTPREFIX  (writes OUTPREFIX-metrics.tsv) */

@@ -832,8 +832,8 @@ int main(int argc, char **argv)
     } else if (kind == PC_MODEL_ARX) {
         rc = pc_fit_arx_ls_segments(&m.tdl, es, n_es, m.w);
         if (rc == PC_ENUMERIC)
-            pc_cli_die("least squares failed: the normal equations are not positive definite "
-                       "(collinear or constant regressor columns)");
+            pc_cli_die("least squares failed: the regressor columns are collinear to working "
+                       "precision (a constant column, or two equal ones)");
     } else if (kind == PC_MODEL_BP) {
         init_weights(&c, &m);
         pc_lm_param lp;
