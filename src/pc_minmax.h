@@ -17,9 +17,9 @@ typedef struct {
  * (the scaling would divide by zero). */
 int pc_minmax_fit(const double *x, size_t n, pc_minmax *m);
 
-/* out[i] = (x[i] - m->min) * s with s = 1 / (m->max - m->min) computed once
- * (a multiplication by the rounded reciprocal, not a division per value; the
- * two can differ in the last bit); out may alias x. */
+/* out[i] = (x[i] - m->min) / (m->max - m->min), each a correctly rounded
+ * quotient: m->min maps to exactly 0, m->max to exactly 1, and every x in
+ * [min, max] into [0, 1]; out may alias x. */
 void pc_minmax_apply(const pc_minmax *m, const double *x, size_t n, double *out);
 
 /* out[i] = m->min + x[i] * (m->max - m->min); the inverse of pc_minmax_apply. */

@@ -48,7 +48,7 @@ int pc_record_read(const char *path, const char *ucol, const char *ycol, pc_reco
     if (!r->path || !r->u || !r->y || !r->line || !r->uname || !r->yname) {
         pc_table_free(&t);
         pc_record_free(r);
-        snprintf(err, errlen, "%s: out of memory", path);
+        pc_err_set(err, errlen, "%s: out of memory", path);
         return PC_ENOMEM;
     }
     memcpy(r->path, path, len + 1);

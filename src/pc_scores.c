@@ -50,7 +50,7 @@ int pc_scores_read(const char *path, pc_scores *s, char *err, size_t errlen)
 {
     FILE *fp = fopen(path, "r");
     if (!fp) {
-        snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        pc_err_set(err, errlen, "%s: cannot open: %s", path, strerror(errno));
         return PC_EIO;
     }
     int rc = pc_scores_read_fp(fp, path, s, err, errlen);
@@ -74,8 +74,8 @@ int pc_scores_read_fp(FILE *fp, const char *path, pc_scores *s, char *err, size_
     while ((got = pc_io_getline(fp, &line, &cap, &len)) == 1) {
         lineno++;
         if (memchr(line, '\0', len)) {
-            snprintf(err, errlen, "%s: line %zu: contains a NUL byte (byte %zu)", path, lineno,
-                     (size_t)((char *)memchr(line, '\0', len) - line) + 1);
+            pc_err_set(err, errlen, "%s: line %zu: contains a NUL byte (byte %zu)", path, lineno,
+                        (size_t)((char *)memchr(line, '\0', len) - line) + 1);
             rc = PC_EPARSE;
             break;
         }
@@ -89,8 +89,8 @@ int pc_scores_read_fp(FILE *fp, const char *path, pc_scores *s, char *err, size_
         while (blank(*p)) p++;
         if (*p == '\0') {
             pc_io_show(shown, sizeof shown, name, strlen(name));
-            snprintf(err, errlen, "%s: line %zu: expected 'NAME VALUE', got '%s'", path, lineno,
-                     shown);
+            pc_err_set(err, errlen, "%s: line %zu: expected 'NAME VALUE', got '%s'", path, lineno,
+                        shown);
             rc = PC_EPARSE;
             break;
         }
@@ -101,16 +101,16 @@ int pc_scores_read_fp(FILE *fp, const char *path, pc_scores *s, char *err, size_
         if (pc_parse_double(val, &v) != PC_OK) {
             pc_io_show(shown, sizeof shown, name, nlen);
             pc_io_show(shown2, sizeof shown2, val, (size_t)(end - val));
-            snprintf(err, errlen, "%s: line %zu: value of '%s' is not a finite number: '%s'",
-                     path, lineno, shown, shown2);
+            pc_err_set(err, errlen, "%s: line %zu: value of '%s' is not a finite number: '%s'",
+                        path, lineno, shown, shown2);
             rc = PC_EPARSE;
             break;
         }
         for (int i = 0; i < 8; i++)
             if (strcmp(name, NAMES[i]) == 0) {
                 if (seen & 1 << i) {
-                    snprintf(err, errlen, "%s: line %zu: metric '%s' given again (first on "
-                             "line %zu)", path, lineno, NAMES[i], seen_line[i]);
+                    pc_err_set(err, errlen, "%s: line %zu: metric '%s' given again (first on "
+                                "line %zu)", path, lineno, NAMES[i], seen_line[i]);
                     rc = PC_EPARSE;
                     break;
                 }
@@ -120,13 +120,13 @@ int pc_scores_read_fp(FILE *fp, const char *path, pc_scores *s, char *err, size_
     }
     if (rc == PC_OK && got < 0) {
         rc = got;
-        snprintf(err, errlen, "%s: %s", path, got == PC_ENOMEM ? "out of memory" : "read error");
+        pc_err_set(err, errlen, "%s: %s", path, got == PC_ENOMEM ? "out of memory" : "read error");
     }
     free(line);
     if (rc == PC_OK && seen != 0xff) {
         for (int i = 0; i < 8; i++)
             if (!(seen & 1 << i)) {
-                snprintf(err, errlen, "%s: metric '%s' is missing", path, NAMES[i]);
+                pc_err_set(err, errlen, "%s: metric '%s' is missing", path, NAMES[i]);
                 break;
             }
         rc = PC_EINVAL;

@@ -52,6 +52,18 @@
 #include "pc_sgdreg.h"
 #include "pc_act.h"
 #include "pc_err.h"
+
+/* The bit-identity of the two variants (and with pc_nn_forward) needs every
+ * product and sum rounded on its own: no FMA contraction, no reassociation.
+ * clang honours the standard pragma; gcc ignores it (and warns), and gets
+ * -ffp-contract=off from the Makefile, which appends it to any CFLAGS.  A
+ * fast-math build cannot keep the promise at all. */
+#if defined(__clang__)
+#pragma STDC FP_CONTRACT OFF
+#endif
+#ifdef __FAST_MATH__
+#error "pc_sgdreg.c must not be compiled with -ffast-math: its two code variants would no longer give the same bits"
+#endif
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -235,82 +247,91 @@ typedef double vec2 __attribute__((vector_size(2 * sizeof(double)), aligned(size
 #define VSTORE2(p, v) (*(vec2 *)(void *)(p) = (v))
 #define VDUP2(s) ((vec2){(s), (s)})
 
-/* Net inputs of nodes jb, jb+1 (half a block) for one row x. */
-HOT void net_input_half(const net_t *t, const double *restrict x, double *restrict p,
-                        size_t jb)
-{
-    const size_t ni = t->ni, nbw = t->nbw;
-    const double *col = t->WT + jb;
-    vec2 a0 = VDUP2(0.0), a1 = a0, a2 = a0, a3 = a0;
-    size_t i = 0;
-    for (; i + 4 <= ni; i += 4) {
-        const double *r = col + i * nbw;
-        a0 += VLOAD2(r) * VDUP2(x[i]);
-        a1 += VLOAD2(r + nbw) * VDUP2(x[i + 1]);
-        a2 += VLOAD2(r + 2 * nbw) * VDUP2(x[i + 2]);
-        a3 += VLOAD2(r + 3 * nbw) * VDUP2(x[i + 3]);
+/* The two kernels of the sweeps over a block's input weights, written once
+ * and instantiated below for each width of lanes V (vec2: half a block, the
+ * baseline variant; vec: one block) and each count K of such groups of lanes
+ * side by side (K = 2 in the AVX2 variant's net-input pass: each input's
+ * broadcast then serves eight nodes, and the eight partial sums are
+ * independent, which hides the add latency; a single 8-lane vector type,
+ * which gcc splits for AVX2, measured half as fast).  Both accumulate the net
+ * input of each lane in the four partial sums of pc_nn_forward (inputs
+ * i = 0,4,8.., 1,5,9.., 2,.., 3,..; the tail into the first), combined as
+ * ((s0 + s1) + (s2 + s3)) + b1 (see the top): every width and count gives the
+ * same bits, lane by lane.
+ *
+ * NET_INPUT: net inputs p[jb..] of the K groups' nodes for one row x. */
+#define DEFINE_NET_INPUT(NAME, V, LD, ST, DUP, K)                                        \
+    HOT void NAME(const net_t *t, const double *restrict x, double *restrict p, size_t jb) \
+    {                                                                                    \
+        const size_t ni = t->ni, nbw = t->nbw; /* the row stride of WT */                \
+        const size_t w = sizeof(V) / sizeof(double);                                     \
+        const double *col = t->WT + jb;                                                  \
+        V a0[K], a1[K], a2[K], a3[K];                                                    \
+        for (int q = 0; q < (K); q++) a0[q] = a1[q] = a2[q] = a3[q] = DUP(0.0);          \
+        size_t i = 0;                                                                    \
+        for (; i + 4 <= ni; i += 4) {                                                    \
+            const double *r = col + i * nbw;                                             \
+            const V x0 = DUP(x[i]), x1 = DUP(x[i + 1]), x2 = DUP(x[i + 2]), x3 = DUP(x[i + 3]); \
+            for (int q = 0; q < (K); q++) {                                              \
+                a0[q] += LD(r + q * w) * x0;                                             \
+                a1[q] += LD(r + nbw + q * w) * x1;                                       \
+                a2[q] += LD(r + 2 * nbw + q * w) * x2;                                   \
+                a3[q] += LD(r + 3 * nbw + q * w) * x3;                                   \
+            }                                                                            \
+        }                                                                                \
+        for (; i < ni; i++) {                                                            \
+            const V x0 = DUP(x[i]);                                                      \
+            for (int q = 0; q < (K); q++) a0[q] += LD(col + i * nbw + q * w) * x0;       \
+        }                                                                                \
+        for (int q = 0; q < (K); q++)                                                    \
+            ST(p + jb + q * w, ((a0[q] + a1[q]) + (a2[q] + a3[q])) + LD(t->b1 + jb + q * w)); \
     }
-    for (; i < ni; i++) a0 += VLOAD2(col + i * nbw) * VDUP2(x[i]);
-    VSTORE2(p + jb, ((a0 + a1) + (a2 + a3)) + VLOAD2(t->b1 + jb));
-}
 
-/* Fused update and next-row net inputs of nodes jb, jb+1 (half a block), with
- * g their gradient factors: the arithmetic of the 4-lane sweep in update. */
-HOT void sweep_half(net_t *t, const double *restrict x, const double *restrict xn,
-                    double decay, const double *restrict g, double *restrict pre, size_t jb)
-{
-    const size_t ni = t->ni, nbw = t->nbw;
-    double *col = t->WT + jb;
-    const vec2 dv = VDUP2(decay), gb = VLOAD2(g);
-    if (!xn) {
-        for (size_t i = 0; i < ni; i++)
-            VSTORE2(col + i * nbw, dv * VLOAD2(col + i * nbw) + gb * VDUP2(x[i]));
-        return;
+/* SWEEP: the update W1 <- decay W1 + g x of the lanes' input weights (gb their
+ * gradient factors) and, if xn is not NULL, the next row's net inputs through
+ * the updated weights, into pre[jb..], in the same sweep. */
+#define DEFINE_SWEEP(NAME, V, LD, ST, DUP)                                               \
+    HOT void NAME(net_t *t, const double *restrict x, const double *restrict xn,        \
+                  double decay, V gb, double *restrict pre, size_t jb)                   \
+    {                                                                                    \
+        const size_t ni = t->ni, nbw = t->nbw;                                           \
+        double *col = t->WT + jb;                                                        \
+        const V dv = DUP(decay);                                                         \
+        if (!xn) {                                                                       \
+            for (size_t i = 0; i < ni; i++)                                              \
+                ST(col + i * nbw, dv * LD(col + i * nbw) + gb * DUP(x[i]));               \
+            return;                                                                      \
+        }                                                                                \
+        V a0 = DUP(0.0), a1 = a0, a2 = a0, a3 = a0;                                      \
+        size_t i = 0;                                                                    \
+        for (; i + 4 <= ni; i += 4) {                                                    \
+            double *r = col + i * nbw;                                                   \
+            const V v0 = dv * LD(r) + gb * DUP(x[i]);                                    \
+            const V v1 = dv * LD(r + nbw) + gb * DUP(x[i + 1]);                          \
+            const V v2 = dv * LD(r + 2 * nbw) + gb * DUP(x[i + 2]);                      \
+            const V v3 = dv * LD(r + 3 * nbw) + gb * DUP(x[i + 3]);                      \
+            ST(r, v0);                                                                   \
+            ST(r + nbw, v1);                                                             \
+            ST(r + 2 * nbw, v2);                                                         \
+            ST(r + 3 * nbw, v3);                                                         \
+            a0 += v0 * DUP(xn[i]);                                                       \
+            a1 += v1 * DUP(xn[i + 1]);                                                   \
+            a2 += v2 * DUP(xn[i + 2]);                                                   \
+            a3 += v3 * DUP(xn[i + 3]);                                                   \
+        }                                                                                \
+        for (; i < ni; i++) {                                                            \
+            const V v0 = dv * LD(col + i * nbw) + gb * DUP(x[i]);                        \
+            ST(col + i * nbw, v0);                                                       \
+            a0 += v0 * DUP(xn[i]);                                                       \
+        }                                                                                \
+        ST(pre + jb, ((a0 + a1) + (a2 + a3)) + LD(t->b1 + jb));                          \
     }
-    vec2 a0 = VDUP2(0.0), a1 = a0, a2 = a0, a3 = a0;
-    size_t i = 0;
-    for (; i + 4 <= ni; i += 4) {
-        double *r = col + i * nbw;
-        const vec2 v0 = dv * VLOAD2(r) + gb * VDUP2(x[i]);
-        const vec2 v1 = dv * VLOAD2(r + nbw) + gb * VDUP2(x[i + 1]);
-        const vec2 v2 = dv * VLOAD2(r + 2 * nbw) + gb * VDUP2(x[i + 2]);
-        const vec2 v3 = dv * VLOAD2(r + 3 * nbw) + gb * VDUP2(x[i + 3]);
-        VSTORE2(r, v0);
-        VSTORE2(r + nbw, v1);
-        VSTORE2(r + 2 * nbw, v2);
-        VSTORE2(r + 3 * nbw, v3);
-        a0 += v0 * VDUP2(xn[i]);
-        a1 += v1 * VDUP2(xn[i + 1]);
-        a2 += v2 * VDUP2(xn[i + 2]);
-        a3 += v3 * VDUP2(xn[i + 3]);
-    }
-    for (; i < ni; i++) {
-        const vec2 v0 = dv * VLOAD2(col + i * nbw) + gb * VDUP2(x[i]);
-        VSTORE2(col + i * nbw, v0);
-        a0 += v0 * VDUP2(xn[i]);
-    }
-    VSTORE2(pre + jb, ((a0 + a1) + (a2 + a3)) + VLOAD2(t->b1 + jb));
-}
 
-/* Net inputs of the nodes jb .. jb+VW-1 for one row x (the arithmetic of
- * pc_nn_forward, see the top). */
-HOT void net_input_block(const net_t *t, const double *restrict x, double *restrict p,
-                         size_t jb)
-{
-    const size_t ni = t->ni, nhp = t->nbw; /* the row stride of WT */
-    const double *col = t->WT + jb;
-    vec a0 = VDUP(0.0), a1 = a0, a2 = a0, a3 = a0;
-    size_t i = 0;
-    for (; i + 4 <= ni; i += 4) {
-        const double *r = col + i * nhp;
-        a0 += VLOAD(r) * VDUP(x[i]);
-        a1 += VLOAD(r + nhp) * VDUP(x[i + 1]);
-        a2 += VLOAD(r + 2 * nhp) * VDUP(x[i + 2]);
-        a3 += VLOAD(r + 3 * nhp) * VDUP(x[i + 3]);
-    }
-    for (; i < ni; i++) a0 += VLOAD(col + i * nhp) * VDUP(x[i]);
-    VSTORE(p + jb, ((a0 + a1) + (a2 + a3)) + VLOAD(t->b1 + jb));
-}
+DEFINE_NET_INPUT(net_input_half, vec2, VLOAD2, VSTORE2, VDUP2, 1)
+DEFINE_NET_INPUT(net_input_block, vec, VLOAD, VSTORE, VDUP, 1)
+DEFINE_NET_INPUT(net_input_two_blocks, vec, VLOAD, VSTORE, VDUP, 2)
+DEFINE_SWEEP(sweep_half, vec2, VLOAD2, VSTORE2, VDUP2)
+DEFINE_SWEEP(sweep_block, vec, VLOAD, VSTORE, VDUP)
 
 /* Net input of row node j (weights wr[0..n_in-1]) for row x: one vector over
  * the inputs, whose lane l accumulates the inputs i = l mod 4 -- the four
@@ -334,36 +355,12 @@ HOT double net_input_row(const net_t *t, const double *restrict wr, const double
  * (see the top).  Padding lanes get 0. */
 HOT void net_input_pairs(const net_t *t, const double *restrict x, double *restrict p)
 {
-    const size_t ni = t->ni, nhp = t->nbw; /* the row stride of WT */
+    const size_t ni = t->ni, nhp = t->nbw;
     size_t jb = 0;
     if (t->narrow) {
         for (; jb < nhp; jb += VW / 2) net_input_half(t, x, p, jb);
     }
-    for (; jb + 2 * VW <= nhp; jb += 2 * VW) {
-        const double *col = t->WT + jb;
-        vec a0 = VDUP(0.0), a1 = a0, a2 = a0, a3 = a0, c0 = a0, c1 = a0, c2 = a0, c3 = a0;
-        size_t i = 0;
-        for (; i + 4 <= ni; i += 4) {
-            const double *r = col + i * nhp;
-            const vec x0 = VDUP(x[i]), x1 = VDUP(x[i + 1]), x2 = VDUP(x[i + 2]),
-                      x3 = VDUP(x[i + 3]);
-            a0 += VLOAD(r) * x0;
-            c0 += VLOAD(r + VW) * x0;
-            a1 += VLOAD(r + nhp) * x1;
-            c1 += VLOAD(r + nhp + VW) * x1;
-            a2 += VLOAD(r + 2 * nhp) * x2;
-            c2 += VLOAD(r + 2 * nhp + VW) * x2;
-            a3 += VLOAD(r + 3 * nhp) * x3;
-            c3 += VLOAD(r + 3 * nhp + VW) * x3;
-        }
-        for (; i < ni; i++) {
-            const vec x0 = VDUP(x[i]);
-            a0 += VLOAD(col + i * nhp) * x0;
-            c0 += VLOAD(col + i * nhp + VW) * x0;
-        }
-        VSTORE(p + jb, ((a0 + a1) + (a2 + a3)) + VLOAD(t->b1 + jb));
-        VSTORE(p + jb + VW, ((c0 + c1) + (c2 + c3)) + VLOAD(t->b1 + jb + VW));
-    }
+    for (; jb + 2 * VW <= nhp; jb += 2 * VW) net_input_two_blocks(t, x, p, jb);
     if (jb < nhp) net_input_block(t, x, p, jb);
     for (size_t r = 0; r < t->nr; r++) p[nhp + r] = net_input_row(t, t->WR + r * ni, x, nhp + r);
     for (size_t j = nhp + t->nr; j < t->nhp; j++) p[j] = 0.0; /* padding lanes */
@@ -402,7 +399,7 @@ HOT double update(net_t *t, const double *restrict x, double d, double y,
                   double c_data, double decay)
 {
     const size_t ni = t->ni, nhp = t->nhp, nbw = t->nbw;
-    double *restrict WT = t->WT, *restrict b1 = t->b1, *restrict w2 = t->w2;
+    double *restrict b1 = t->b1, *restrict w2 = t->w2;
     const double c = c_data * (d - y); /* eta (1-gamma) (d - y) */
     const double c_half_l = c * (0.5 * t->lambda);
     const vec dv = VDUP(decay), cv = VDUP(c), chv = VDUP(c_half_l), one = VDUP(1.0);
@@ -448,43 +445,26 @@ HOT double update(net_t *t, const double *restrict x, double d, double y,
         if (t->narrow) {
             double g[VW];
             VSTORE(g, gb);
-            sweep_half(t, x, xn, decay, g, pre, jb);
-            sweep_half(t, x, xn, decay, g + VW / 2, pre, jb + VW / 2);
-            continue;
+            sweep_half(t, x, xn, decay, VLOAD2(g), pre, jb);
+            sweep_half(t, x, xn, decay, VLOAD2(g + VW / 2), pre, jb + VW / 2);
+        } else {
+            sweep_block(t, x, xn, decay, gb, pre, jb);
         }
-        double *col = WT + jb;
-        if (!xn) {
-            for (size_t i = 0; i < ni; i++)
-                VSTORE(col + i * nbw, dv * VLOAD(col + i * nbw) + gb * VDUP(x[i]));
-            continue;
-        }
-        vec a0 = VDUP(0.0), a1 = a0, a2 = a0, a3 = a0;
-        size_t i = 0;
-        for (; i + 4 <= ni; i += 4) {
-            double *r = col + i * nbw;
-            const vec v0 = dv * VLOAD(r) + gb * VDUP(x[i]);
-            const vec v1 = dv * VLOAD(r + nbw) + gb * VDUP(x[i + 1]);
-            const vec v2 = dv * VLOAD(r + 2 * nbw) + gb * VDUP(x[i + 2]);
-            const vec v3 = dv * VLOAD(r + 3 * nbw) + gb * VDUP(x[i + 3]);
-            VSTORE(r, v0);
-            VSTORE(r + nbw, v1);
-            VSTORE(r + 2 * nbw, v2);
-            VSTORE(r + 3 * nbw, v3);
-            a0 += v0 * VDUP(xn[i]);
-            a1 += v1 * VDUP(xn[i + 1]);
-            a2 += v2 * VDUP(xn[i + 2]);
-            a3 += v3 * VDUP(xn[i + 3]);
-        }
-        for (; i < ni; i++) {
-            const vec v0 = dv * VLOAD(col + i * nbw) + gb * VDUP(x[i]);
-            VSTORE(col + i * nbw, v0);
-            a0 += v0 * VDUP(xn[i]);
-        }
-        VSTORE(pre + jb, ((a0 + a1) + (a2 + a3)) + VLOAD(b1 + jb));
     }
     if (!xn) return 0.0;
     act_all(nhp, t->lambda, pre, hid);
     return output(t, hid);
+}
+
+/* 1 if every weight and threshold of the trainer's copy is finite (1.6e3
+ * values for 91-17-1: a few microseconds an epoch, against milliseconds). */
+HOT int finite_net(const net_t *t)
+{
+    int ok = isfinite(t->b2);
+    for (size_t k = 0; k < t->ni * t->nbw; k++) ok &= isfinite(t->WT[k]) != 0;
+    for (size_t k = 0; k < t->nr * t->ni; k++) ok &= isfinite(t->WR[k]) != 0;
+    for (size_t j = 0; j < t->nh; j++) ok &= isfinite(t->b1[j]) && isfinite(t->w2[j]);
+    return ok;
 }
 
 /* The whole training, eqs. (9)-(12) over the epochs; inlined into each variant
@@ -528,6 +508,10 @@ train_body(const pc_nn *net, double *w, const double *X, const double *d, size_t
                 rc = PC_ENUMERIC;
                 break;
             }
+        }
+        if (!finite_net(&t)) { /* with or without the RMSE record: stop here */
+            rc = PC_ENUMERIC;
+            break;
         }
         if (p->observe) { /* the weights in the pc_nn layout, then go on */
             to_external(&t, w);

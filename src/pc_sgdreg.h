@@ -18,7 +18,11 @@
  * forward pass, fused or in the per-epoch RMSE, performs pc_nn_forward's
  * operations in pc_nn_forward's order (four partial sums per dot product, the
  * activation of pc_act.h), so it gives the same bits.  Two code variants, AVX2
- * and baseline x86-64, chosen at run time, give bit-identical results. */
+ * and baseline x86-64, chosen at run time, give bit-identical results -- in a
+ * build without FMA contraction and without fast-math: pc_sgdreg.c sets
+ * "#pragma STDC FP_CONTRACT OFF" where the compiler honours it (clang), gets
+ * -ffp-contract=off from the Makefile (gcc ignores the pragma), and refuses
+ * to compile under -ffast-math (#error). */
 #ifndef PC_SGDREG_H
 #define PC_SGDREG_H
 
@@ -66,8 +70,9 @@ void pc_sgdreg_workspace_free(pc_sgdreg_workspace *ws);
  * rng is needed only when p->shuffle is set (n-1 draws per epoch, Fisher-Yates
  * from the last position down).  PC_EINVAL on NULL pointers, n = 0, gamma
  * outside [0,1], eta <= 0 or non-finite, a workspace too small, or shuffle
- * without rng; PC_ENUMERIC if the weights become non-finite (the epoch's RMSE
- * shows it; training stops there and w holds the weights reached).  The result
+ * without rng; PC_ENUMERIC if the weights become non-finite (checked after
+ * every epoch, with or without rmse_epoch; training stops after that epoch,
+ * rmse_epoch[e] filled up to it, and w holds the weights reached).  The result
  * is deterministic: the same inputs give the same bits, whichever code variant
  * runs (below). */
 int pc_sgdreg_train(const pc_nn *net, double *w, const double *X, const double *d,

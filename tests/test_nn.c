@@ -315,6 +315,14 @@ static void test_sgd_bits(void)
 }
 
 /* ---- SGD sanity, determinism and error paths ---- */
+/* An sgdreg observer that counts the epochs it sees. */
+static int count_epochs(void *ctx, size_t done, const double *w)
+{
+    (void)w;
+    *(size_t *)ctx = done;
+    return 0;
+}
+
 static void test_sgd_misc(void)
 {
     pc_nn net;
@@ -359,6 +367,20 @@ static void test_sgd_misc(void)
     p.eta = 1e300; /* diverges */
     p.shuffle = 0;
     pc_test_ok(pc_sgdreg_train(&net, w, X, d, N, &p, NULL, ws, rm) == PC_ENUMERIC, "sgd_err_divergence_enumeric");
+    /* without the RMSE record the divergence is caught as soon (after the
+     * epoch where it appears), not only at the end: the observer sees no
+     * epoch after it */
+    for (int variant = PC_SGDREG_BASELINE; variant <= PC_SGDREG_AVX2; variant++) {
+        if (!pc_sgdreg_variant_available(variant)) continue;
+        size_t seen = 0;
+        pc_nn_init_nw(&net, w, 0.0, 1.0, &r1);
+        p.epochs = 100;
+        p.observe = count_epochs, p.observe_ctx = &seen;
+        int rc = pc_sgdreg_train_variant(variant, &net, w, X, d, N, &p, NULL, ws, NULL);
+        p.observe = NULL, p.observe_ctx = NULL;
+        pc_test_ok(rc == PC_ENUMERIC && seen < 5, "sgd_divergence_caught_at_once_without_rmse_record_%s "
+                   "rc=%d epochs_observed=%zu of 100", variant == PC_SGDREG_AVX2 ? "avx2" : "baseline", rc, seen);
+    }
     pc_test_ok(pc_sgdreg_workspace_alloc(3, 0, 5) == NULL, "sgd_err_workspace_zero_size");
     pc_sgdreg_workspace_free(NULL);
     pc_sgdreg_workspace_free(ws);

@@ -40,8 +40,8 @@ int main(int argc, char **argv)
         pc_cli_die("%s", err);
     pc_tdl tdl;
     pc_nn net;
-    pc_tdl_init(&tdl, 0, R, 0);
-    pc_nn_shape(&net, pc_tdl_ncols(&tdl), H, PC_NN_LAMBDA_TANSIG);
+    if (pc_tdl_init(&tdl, 0, R, 0) || pc_nn_shape(&net, pc_tdl_ncols(&tdl), H, PC_NN_LAMBDA_TANSIG))
+        pc_cli_die("invalid network shape");
     const size_t ntr = ds.n_train - FIRST_TARGET, nte = ds.n - ds.n_train;
     const size_t nfit = (size_t)(PC_PROTOCOL_FIT_FRACTION * ntr), nval = ntr - nfit;
     const size_t ncol = pc_tdl_ncols(&tdl), P = pc_nn_nparam(&net), nall = ntr + nte;
@@ -72,7 +72,7 @@ int main(int argc, char **argv)
     FILE *fp;
     const char *what[] = {"curve", "outputs", "metrics"};
     for (int f = 0; f < 3; f++) {
-        snprintf(path, sizeof path, "%s-%s.tsv", prefix, what[f]);
+        pc_cli_pathf(path, sizeof path, "%s-%s.tsv", prefix, what[f]);
         fp = pc_cli_create(path);
         pc_io_provenance(fp, "fig05-bp-outputs");
         fprintf(fp, "# model: BP, inputs u(t)..u(t-%zu), %zu hidden (tansig), linear output; "

@@ -39,7 +39,7 @@ int main(int argc, char **argv)
     if (pc_dataset_load(rec, "u_mm", "fc_noisy_N", PC_PROTOCOL_NTRAIN, &ds, err, sizeof err))
         pc_cli_die("%s", err);
     pc_elman net;
-    pc_elman_shape(&net, N_HID, 2.0);
+    if (pc_elman_shape(&net, N_HID, 2.0)) pc_cli_die("invalid network shape");
     const size_t P = pc_elman_nparam(&net), ntr = ds.n_train, nte = ds.n - ds.n_train;
     double *w = malloc(P * sizeof *w), *out = malloc(ds.n * sizeof *out);
     double *mse = malloc((EPOCHS + 1) * sizeof *mse), *mu = malloc((EPOCHS + 1) * sizeof *mu),
@@ -77,7 +77,7 @@ int main(int argc, char **argv)
     FILE *fp;
     const char *what[] = {"curve", "outputs", "metrics"};
     for (int f = 0; f < 3; f++) {
-        snprintf(path, sizeof path, "%s-%s.tsv", prefix, what[f]);
+        pc_cli_pathf(path, sizeof path, "%s-%s.tsv", prefix, what[f]);
         fp = pc_cli_create(path);
         pc_io_provenance(fp, "fig06-elman-training");
         fprintf(fp, "# model: Elman, input u(t), %d hidden (tansig), context h(t-1), "
@@ -104,7 +104,7 @@ int main(int argc, char **argv)
             pc_scores_write(fp, &s);
         }
     }
-    snprintf(path, sizeof path, "%s-macros.tex", prefix);
+    pc_cli_pathf(path, sizeof path, "%s-macros.tex", prefix);
     fp = pc_cli_create(path);
     const char *pre = mode == PC_ELMAN_JAC_STATIC ? "ElmanStatic" : "ElmanExact";
     char name[64];

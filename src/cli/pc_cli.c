@@ -242,6 +242,15 @@ void pc_cli_template(const char *tmpl, uint64_t seed, char *buf, size_t n)
     if (len < 0 || (size_t)len >= n) pc_cli_die("template '%s': path too long", tmpl);
 }
 
+void pc_cli_pathf(char *buf, size_t n, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    int len = vsnprintf(buf, n, fmt, ap);
+    va_end(ap);
+    if (len < 0 || (size_t)len >= n) pc_cli_die("output path too long (more than %zu bytes): %.60s...", n - 1, buf);
+}
+
 size_t pc_cli_split_tabs(char *line, char **f, size_t n)
 {
     size_t k = 0;

@@ -72,6 +72,10 @@ size_t pc_cli_seed_list(const char *what, const char *list, uint64_t *seeds, siz
  * the decimal seed; dies if the template has no '@' or the path is too long. */
 void pc_cli_template(const char *tmpl, uint64_t seed, char *buf, size_t n);
 
+/* Format an output path into buf (size n), printf-style; dies if it does not
+ * fit ("path too long"), so that a truncated name is never written to. */
+void pc_cli_pathf(char *buf, size_t n, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+
 /* Split a tab-separated line in place (its line end removed) into at most n
  * fields f[0..n-1] and return their count.  A line of more than n fields
  * returns n (the rest is dropped): to see too many, pass an n above the count
