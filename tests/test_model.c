@@ -366,7 +366,7 @@ static void test_predict(void)
     double us[N], ys[N];
     m.zero_input = 1;
     pc_model_scale(&m, u, y, N, us, ys);
-    pc_test_ok(us[7] == 0.0 && ys[7] == (y[7] - m.sy.min) * (1.0 / (m.sy.max - m.sy.min)),
+    pc_test_ok(us[7] == 0.0 && ys[7] == (y[7] - m.sy.min) / (m.sy.max - m.sy.min),
                "model_scale_zero_input_and_eq13");
 }
 
