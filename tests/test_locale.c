@@ -75,7 +75,8 @@ int main(void)
 {
     const char *name = NULL;
     if (!comma_locale(&name)) {
-        printf("SKIP locale: no comma-decimal locale could be built (localedef -i de_DE) or found\n");
+        printf("SKIP locale: no comma-decimal locale could be built (localedef -i de_DE needs the "
+               "Debian package locales: make deps) or found\n");
         cleanup();
         return 0;
     }

@@ -11,7 +11,7 @@
 set -u
 BUILD_PKGS="gcc make libopenblas-dev"
 PAPER_PKGS="gnuplot-nox texlive-latex-base texlive-latex-recommended texlive-pictures texlive-fonts-recommended latexmk"
-EXTRA_PKGS="libfann-dev poppler-utils"
+EXTRA_PKGS="libfann-dev poppler-utils locales"
 FUZZ_PKGS="clang libclang-rt-14-dev"
 CC=${CC:-cc}
 
