@@ -14,8 +14,9 @@
  * A tridiagonal factorisation that fails is a rejected trial too.  A trial is
  * accepted only if F falls (a non-finite trial never does); then mu *= mu_dec
  * (floored at mu_min); otherwise mu *= mu_inc and the next trial is tried while
- * mu <= mu_max, at most PC_GN_MAX_TRIALS trials an epoch.  An epoch is one pass
- * of this loop, accepted or not.
+ * mu <= mu_max, at most PC_GN_MAX_TRIALS trials an epoch (an epoch that reaches
+ * them ends training: PC_GN_STOP_TRIALS).  An epoch is one pass of this loop,
+ * accepted or not.
  *
  * Before every step the epoch hook (may be NULL) sees the state and may change
  * beta and alpha (trainbr's MacKay updates) or ask to stop (trainlm's

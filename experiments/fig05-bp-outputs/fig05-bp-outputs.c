@@ -86,6 +86,8 @@ int main(int argc, char **argv)
                 (unsigned long long)seed, PC_STREAM_BP_INIT);
         fprintf(fp, "# lm: ran %zu epochs, best validation epoch %zu, stop: %s\n",
                 lr.n_epochs, lr.best_epoch, pc_gn_stop_name(lr.stop));
+        fprintf(fp, "# lm steps: %zu trials, %zu failed factorisations, %zu epochs in the "
+                      "reduced (tridiagonal) form\n", lr.n_trials, lr.n_fail_total, lr.n_reduced);
         if (f == 0) {
             fprintf(fp, "# epoch\tfit_mse\tvalidation_mse\n");
             for (size_t e = 0; e <= lr.n_epochs; e++)

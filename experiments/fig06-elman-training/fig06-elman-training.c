@@ -91,6 +91,8 @@ int main(int argc, char **argv)
                       "ran %zu, stop: %s\n",
                 lp.mu0, lp.mu_dec, lp.mu_inc, lp.mu_max, lp.min_grad, EPOCHS, lr.n_epochs,
                 pc_gn_stop_name(lr.stop));
+        fprintf(fp, "# lm steps: %zu trials, %zu failed factorisations, %zu epochs in the "
+                      "reduced (tridiagonal) form\n", lr.n_trials, lr.n_fail_total, lr.n_reduced);
         if (f == 0) {
             fprintf(fp, "# epoch\ttrain_mse\tmu\n");
             for (size_t e = 0; e <= lr.n_epochs; e++)
