@@ -31,7 +31,9 @@ typedef struct {
 } pc_out;
 
 /* Open `path` for atomic writing (NULL or "-" means standard output): a new
- * temporary file (mkstemp) next to it, with the permissions fopen would give.
+ * temporary file (mkstemp) next to it, with the permissions fopen would give
+ * (0666 less the umask, which is read by setting it and setting it back: a
+ * thread changing the umask at that moment would race with it).
  * Two outputs to one path (in one program or in two at once) each write
  * their own temporary, and the last rename leaves one whole file.  Returns
  * 0, PC_ENOMEM or PC_EIO. */
