@@ -3,12 +3,15 @@
 #include "pc_io.h"
 #include "pc_blas.h"
 #include "pc_err.h"
+#include "pc_locale.h"
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 int pc_parse_double(const char *s, double *out)
 {
@@ -33,7 +36,9 @@ int pc_parse_double(const char *s, double *out)
     if (*p != '\0') return PC_EPARSE;
     char *end;
     errno = 0;
+    pc_locale_saved loc = pc_locale_c_begin(); /* "0.5" whatever LC_NUMERIC says */
     double v = strtod(s, &end);
+    pc_locale_c_end(loc);
     if (end != p || !isfinite(v)) return PC_EPARSE;
     /* ERANGE with a finite result is underflow: the subnormal or zero strtod
      * returned is the nearest double, which is what was asked for. */
@@ -59,9 +64,13 @@ int pc_out_open(pc_out *o, const char *path)
         o->fp = stdout;
         return PC_OK;
     }
+    /* A temporary of a name of its own, in the destination's folder (so that
+     * the final rename stays within one file system): two outputs to one path,
+     * in one run or in two, never write into the same temporary. */
+    static const char suffix[] = ".tmp.XXXXXX";
     size_t len = strlen(path);
     o->path = malloc(len + 1);
-    o->tmp = malloc(len + 5);
+    o->tmp = malloc(len + sizeof suffix);
     if (!o->path || !o->tmp) {
         free(o->path);
         free(o->tmp);
@@ -70,8 +79,17 @@ int pc_out_open(pc_out *o, const char *path)
     }
     memcpy(o->path, path, len + 1);
     memcpy(o->tmp, path, len);
-    memcpy(o->tmp + len, ".tmp", 5);
-    o->fp = fopen(o->tmp, "w");
+    memcpy(o->tmp + len, suffix, sizeof suffix);
+    int fd = mkstemp(o->tmp);
+    if (fd >= 0) {
+        /* mkstemp's 0600, widened to what fopen would have created */
+        mode_t mask = umask(0);
+        umask(mask);
+        if (fchmod(fd, 0666 & ~mask) != 0 || !(o->fp = fdopen(fd, "w"))) {
+            close(fd);
+            remove(o->tmp);
+        }
+    }
     if (!o->fp) {
         free(o->path);
         free(o->tmp);
@@ -132,7 +150,9 @@ int pc_io_macrof(FILE *fp, const char *name, const char *fmt, ...)
     char buf[256];
     va_list ap;
     va_start(ap, fmt);
+    pc_locale_saved loc = pc_locale_c_begin();
     vsnprintf(buf, sizeof buf, fmt, ap);
+    pc_locale_c_end(loc);
     va_end(ap);
     return pc_io_macro(fp, name, buf);
 }

@@ -14,7 +14,7 @@ set -u
 BUILD_PKGS="gcc make libopenblas-dev"
 PAPER_PKGS="gnuplot-nox texlive-latex-base texlive-latex-recommended texlive-pictures texlive-fonts-recommended latexmk"
 BENCH_PKGS="libfann-dev"
-EXTRA_PKGS="$BENCH_PKGS poppler-utils"
+EXTRA_PKGS="$BENCH_PKGS poppler-utils locales"
 FUZZ_PKGS="clang libclang-rt-14-dev"
 CC=${CC:-cc}
 

@@ -40,8 +40,8 @@ int main(int argc, char **argv)
         pc_cli_die("%s", err);
     pc_tdl tdl;
     pc_nn net;
-    pc_tdl_init(&tdl, 0, R, 0);
-    pc_nn_shape(&net, pc_tdl_ncols(&tdl), H, PC_NN_LAMBDA_TANSIG);
+    if (pc_tdl_init(&tdl, 0, R, 0) || pc_nn_shape(&net, pc_tdl_ncols(&tdl), H, PC_NN_LAMBDA_TANSIG))
+        pc_cli_die("invalid network shape");
     const size_t ntr = ds.n_train - FIRST_TARGET, nte = ds.n - ds.n_train;
     const size_t nfit = (size_t)(PC_PROTOCOL_FIT_FRACTION * ntr), nval = ntr - nfit;
     const size_t ncol = pc_tdl_ncols(&tdl), P = pc_nn_nparam(&net), nall = ntr + nte;
@@ -72,7 +72,7 @@ int main(int argc, char **argv)
     FILE *fp;
     const char *what[] = {"curve", "outputs", "metrics"};
     for (int f = 0; f < 3; f++) {
-        snprintf(path, sizeof path, "%s-%s.tsv", prefix, what[f]);
+        pc_cli_pathf(path, sizeof path, "%s-%s.tsv", prefix, what[f]);
         fp = pc_cli_create(path);
         pc_io_provenance(fp, "fig05-bp-outputs");
         fprintf(fp, "# model: BP, inputs u(t)..u(t-%zu), %zu hidden (tansig), linear output; "
@@ -86,6 +86,8 @@ int main(int argc, char **argv)
                 (unsigned long long)seed, PC_STREAM_BP_INIT);
         fprintf(fp, "# lm: ran %zu epochs, best validation epoch %zu, stop: %s\n",
                 lr.n_epochs, lr.best_epoch, pc_gn_stop_name(lr.stop));
+        fprintf(fp, "# lm steps: %zu trials, %zu failed factorisations, %zu epochs in the "
+                      "reduced (tridiagonal) form\n", lr.n_trials, lr.n_fail_total, lr.n_reduced);
         if (f == 0) {
             fprintf(fp, "# epoch\tfit_mse\tvalidation_mse\n");
             for (size_t e = 0; e <= lr.n_epochs; e++)

@@ -296,6 +296,8 @@ static void parse(config *c, int argc, char **argv)
         if (c->n_val == 0) pc_cli_die("predict needs at least one RECORD (or --validation FILE)");
         return;
     }
+    const char *outs[2] = {c->out, c->model_out};
+    pc_cli_outputs_distinct(outs, 2); /* before any work */
     if (c->record && (c->n_est || c->n_val))
         pc_cli_die("give either RECORD (the paper's split) or --estimation/--validation records, not both");
     if (!c->record && !c->n_est) {
@@ -830,8 +832,8 @@ int main(int argc, char **argv)
     } else if (kind == PC_MODEL_ARX) {
         rc = pc_fit_arx_ls_segments(&m.tdl, es, n_es, m.w);
         if (rc == PC_ENUMERIC)
-            pc_cli_die("least squares failed: the normal equations are not positive definite "
-                       "(collinear or constant regressor columns)");
+            pc_cli_die("least squares failed: the regressor columns are collinear to working "
+                       "precision (a constant column, or two equal ones)");
     } else if (kind == PC_MODEL_BP) {
         init_weights(&c, &m);
         pc_lm_param lp;
