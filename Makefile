@@ -109,6 +109,9 @@ $(CLI_OBJ): $(B)/obj/cli/%.o: src/cli/%.c | $(B)/deps-build.ok
 # The eqs. (9)-(12) loop is the package's hot spot; -O3 lets gcc vectorise it
 # (IEEE semantics unchanged: no fast-math, no FMA contraction), see pc_sgdreg.c.
 $(B)/obj/pc_sgdreg.o: override CFLAGS += -O3
+# The lagged-product pass of the FIR statistics (pc_fir.c) likewise: 1.5x
+# faster vectorised across the lags.
+$(B)/obj/pc_fir.o: override CFLAGS += -O3
 
 $(LIB): $(LIB_OBJ)
 	$(call msg,AR,$@)

@@ -8,7 +8,8 @@
  * here so that every program (the experiments, pcsim, pcfit) draws the same
  * numbers for the same seed: the record's irregularity and force noise, the
  * initial weights of each model, the input-ablation's replacement input, and
- * the sample order of a shuffled NARX-R training. */
+ * the sample order of a shuffled NARX-R training, the posterior draws of a
+ * response estimate's variance share. */
 enum {
     PC_STREAM_IRREGULARITY = 1,
     PC_STREAM_NOISE = 2,
@@ -16,7 +17,9 @@ enum {
     PC_STREAM_ELMAN_INIT = 4,
     PC_STREAM_BP_INIT = 5,
     PC_STREAM_ABLATION_INPUT = 6,
-    PC_STREAM_NARX_ORDER = 7 /* NARX-R's sample order when it is shuffled */
+    PC_STREAM_NARX_ORDER = 7, /* NARX-R's sample order when it is shuffled */
+    PC_STREAM_SHARE = 8       /* posterior draws of the variance share (pc_sysid.h); the
+                                 estimators use 8, 9, 10 */
 };
 
 #endif

@@ -1,0 +1,249 @@
+/* pc_sysid.c -- every response estimator on one set of statistics, the
+ * criterion's choice and the variance share with its interval (see
+ * pc_sysid.h). */
+#include "pc_sysid.h"
+#include "pc_err.h"
+#include "pc_lapack.h"
+#include "pc_stream.h"
+#include <cblas.h>
+#include <limits.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+const char *pc_sysid_name(int which)
+{
+    switch (which) {
+    case PC_SYSID_FIR_LS: return "fir-ls";
+    case PC_SYSID_TC: return "tc";
+    case PC_SYSID_OE: return "oe";
+    default: return "";
+    }
+}
+
+void pc_sysid_options_default(pc_sysid_options *o)
+{
+    o->lags = 200;
+    o->ls_lags = 50;
+    o->kernel = PC_TC_KERNEL_AUTO;
+    o->zero_gain = 0;
+    o->oe_max_nf = 6;
+    o->n_draw = 2000;
+    o->level = 0.95;
+    o->seed = 1;
+}
+
+int pc_sysid_result_init(pc_sysid_result *r, size_t q)
+{
+    if (!r) return PC_EINVAL;
+    memset(r, 0, sizeof *r);
+    if (q == 0) return PC_EINVAL;
+    for (int k = 0; k < PC_SYSID_N; k++) {
+        r->h[k] = calloc(q, sizeof(double));
+        r->sd[k] = calloc(q, sizeof(double));
+        if (!r->h[k] || !r->sd[k]) {
+            pc_sysid_result_free(r);
+            return PC_ENOMEM;
+        }
+    }
+    r->q = q;
+    return PC_OK;
+}
+
+void pc_sysid_result_free(pc_sysid_result *r)
+{
+    if (!r) return;
+    for (int k = 0; k < PC_SYSID_N; k++) free(r->h[k]), free(r->sd[k]);
+    memset(r, 0, sizeof *r);
+}
+
+void pc_sysid_fir_freqresp(const double *h, size_t q, double nu, double *re, double *im)
+{
+    double a = 0, b = 0;
+    for (size_t k = 0; k < q; k++) {
+        double ph = 2 * M_PI * fmod(nu * (double)k, 1.0);
+        a += h[k] * cos(ph), b -= h[k] * sin(ph);
+    }
+    *re = a, *im = b;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* Quantile of sorted x[n] at probability pr (linear interpolation between
+ * order statistics, Hyndman & Fan's type 7). */
+static double quantile(const double *x, size_t n, double pr)
+{
+    double pos = pr * (double)(n - 1);
+    size_t i = (size_t)floor(pos);
+    if (i + 1 >= n) return x[n - 1];
+    double f = pos - (double)i;
+    return x[i] + f * (x[i + 1] - x[i]);
+}
+
+int pc_sysid_share_draws(const pc_fir_stats *st, size_t q, const double *h, const double *W,
+                         size_t rank, size_t n_draw, double level, pc_rng *rng,
+                         pc_sysid_share *out)
+{
+    if (!st || !st->S || !h || !out || q == 0 || q > st->p) return PC_EINVAL;
+    if (W && n_draw && (!rng || rank == 0 || !(level > 0 && level < 1))) return PC_EINVAL;
+    if (!(st->syy > 0)) return PC_ENUMERIC;
+    const size_t p = st->p;
+    double *Sh = malloc(q * sizeof *Sh);
+    if (!Sh) return PC_ENOMEM;
+    cblas_dsymv(CblasRowMajor, CblasUpper, (int)q, 1.0, st->S, (int)p, h, 1, 0.0, Sh, 1);
+    double c0 = 0;
+    for (size_t i = 0; i < q; i++) c0 += h[i] * Sh[i];
+    out->point = c0 / st->syy;
+    out->lower = out->upper = NAN;
+    if (!W || n_draw == 0) {
+        free(Sh);
+        return PC_OK;
+    }
+    if (rank > (size_t)INT_MAX || rank > SIZE_MAX / sizeof(double) / (rank > q ? rank : q)) {
+        free(Sh);
+        return PC_ENOMEM;
+    }
+    const size_t r = rank;
+    double *Y = malloc(q * r * sizeof *Y), *Q = malloc(r * r * sizeof *Q), *a = malloc(r * sizeof *a);
+    double *lam = malloc(r * sizeof *lam), *V = malloc(r * r * sizeof *V), *g = malloc(r * sizeof *g);
+    int *isuppz = malloc(2 * r * sizeof *isuppz), *iwork = malloc(10 * r * sizeof *iwork);
+    double *work = malloc(26 * r * sizeof *work), *s = malloc(n_draw * sizeof *s);
+    int rc = (!Y || !Q || !a || !lam || !V || !g || !isuppz || !iwork || !work || !s) ? PC_ENOMEM : PC_OK;
+    if (rc == PC_OK) {
+        /* Y = S W, Q = W'SW, a = W'Sh */
+        cblas_dsymm(CblasRowMajor, CblasLeft, CblasUpper, (int)q, (int)r, 1.0, st->S, (int)p, W,
+                    (int)r, 0.0, Y, (int)r);
+        cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)r, (int)r, (int)q, 1.0, W, (int)r, Y,
+                    (int)r, 0.0, Q, (int)r);
+        cblas_dgemv(CblasRowMajor, CblasTrans, (int)q, (int)r, 1.0, W, (int)r, Sh, 1, 0.0, a, 1);
+        double tr = 0;
+        for (size_t i = 0; i < r; i++) tr += Q[i * r + i];
+        int n = (int)r, m = 0, lw = (int)(26 * r), liw = (int)(10 * r), info = 0, il = 0, iu = 0;
+        double vl = 1e-12 * (tr > 0 ? tr : 1), vu = 2 * tr + 1, abstol = 0;
+        if (tr > 0)
+            dsyevr_("V", "V", "L", &n, Q, &n, &vl, &vu, &il, &iu, &abstol, &m, lam, V, &n, isuppz,
+                    work, &lw, iwork, &liw, &info, 1, 1, 1);
+        if (info != 0) rc = PC_ENUMERIC;
+        else {
+            /* g = V'a: column j of V (column-major) is eigenvector j */
+            for (int j = 0; j < m; j++) {
+                double t = 0;
+                for (size_t i = 0; i < r; i++) t += V[i + (size_t)j * r] * a[i];
+                g[j] = t;
+            }
+            for (size_t k = 0; k < n_draw; k++) {
+                double v = c0;
+                for (int j = 0; j < m; j++) {
+                    double z = pc_rng_gauss(rng);
+                    v += 2 * g[j] * z + lam[j] * z * z;
+                }
+                s[k] = v / st->syy;
+            }
+            qsort(s, n_draw, sizeof *s, cmp_double);
+            out->lower = quantile(s, n_draw, 0.5 * (1 - level));
+            out->upper = quantile(s, n_draw, 0.5 * (1 + level));
+        }
+    }
+    free(Sh), free(Y), free(Q), free(a), free(lam), free(V), free(g), free(isuppz), free(iwork),
+        free(work), free(s);
+    return rc;
+}
+
+static double bic(double rss, double n_eff, double k)
+{
+    return n_eff * log(rss / n_eff) + k * log(n_eff);
+}
+
+int pc_sysid_estimate(const pc_fir_stats *st, const pc_sysid_options *o, pc_sysid_result *r)
+{
+    if (!st || !o || !r || !r->h[0] || r->q != o->lags) return PC_EINVAL;
+    const size_t q = o->lags;
+    if (q == 0 || q > st->p || o->ls_lags > q || !(o->level > 0 && o->level < 1)) return PC_EINVAL;
+    if (q > SIZE_MAX / sizeof(double) / q) return PC_ENOMEM;
+    for (int k = 0; k < PC_SYSID_N; k++) {
+        r->have[k] = 0, r->err[k] = 0;
+        r->rss[k] = r->k[k] = r->bic[k] = NAN;
+        r->share[k].point = r->share[k].lower = r->share[k].upper = NAN;
+        memset(r->h[k], 0, q * sizeof(double));
+        memset(r->sd[k], 0, q * sizeof(double));
+    }
+    const double ne = (double)st->n_eff;
+    double *W = malloc(q * q * sizeof *W);
+    if (!W) return PC_ENOMEM;
+    pc_rng rng;
+    /* Least squares. */
+    if (o->ls_lags) {
+        const size_t l = o->ls_lags;
+        int rc = pc_fir_ls(st, l, r->h[PC_SYSID_FIR_LS], &r->ls_sigma2, W, r->sd[PC_SYSID_FIR_LS]);
+        if (rc == PC_OK) {
+            pc_rng_seed_stream(&rng, o->seed, PC_STREAM_SHARE + PC_SYSID_FIR_LS);
+            rc = pc_sysid_share_draws(st, l, r->h[PC_SYSID_FIR_LS], W, l, o->n_draw, o->level, &rng,
+                                      &r->share[PC_SYSID_FIR_LS]);
+        }
+        if (rc == PC_OK) {
+            r->have[PC_SYSID_FIR_LS] = 1;
+            r->rss[PC_SYSID_FIR_LS] = pc_fir_rss(st, l, r->h[PC_SYSID_FIR_LS]);
+            r->k[PC_SYSID_FIR_LS] = (double)l;
+            r->bic[PC_SYSID_FIR_LS] = bic(r->rss[PC_SYSID_FIR_LS], ne, (double)l);
+        } else {
+            r->err[PC_SYSID_FIR_LS] = rc;
+            memset(r->h[PC_SYSID_FIR_LS], 0, q * sizeof(double));
+        }
+    }
+    /* The regularised FIR: required. */
+    pc_tc_options to = {o->kernel, o->zero_gain};
+    int rc = pc_tc_fit(st, q, &to, &r->tc, r->h[PC_SYSID_TC], r->sd[PC_SYSID_TC], W);
+    if (rc == PC_OK) {
+        pc_rng_seed_stream(&rng, o->seed, PC_STREAM_SHARE + PC_SYSID_TC);
+        rc = pc_sysid_share_draws(st, q, r->h[PC_SYSID_TC], W, q, o->n_draw, o->level, &rng,
+                                  &r->share[PC_SYSID_TC]);
+    }
+    if (rc) {
+        r->err[PC_SYSID_TC] = rc;
+        free(W);
+        return rc;
+    }
+    r->have[PC_SYSID_TC] = 1;
+    r->rss[PC_SYSID_TC] = r->tc.rss;
+    r->k[PC_SYSID_TC] = r->tc.df;
+    r->bic[PC_SYSID_TC] = bic(r->tc.rss, ne, r->tc.df);
+    r->choice = PC_SYSID_TC;
+    /* Output error from the regularised FIR. */
+    if (o->oe_max_nf) {
+        int e = pc_oe_select(st, q, r->h[PC_SYSID_TC], o->oe_max_nf, o->zero_gain, &r->oe, NULL);
+        if (e == PC_OK) e = pc_oe_factor(&r->oe, st, q, W);
+        if (e == PC_OK) {
+            double *g = r->h[PC_SYSID_OE];
+            pc_oe_impulse(&r->oe, q, g);
+            const size_t np = r->oe.n_par;
+            for (size_t i = 0; i < q; i++) {
+                double ss = 0;
+                for (size_t j = 0; j < np; j++) ss += W[i * np + j] * W[i * np + j];
+                r->sd[PC_SYSID_OE][i] = sqrt(ss);
+            }
+            pc_rng_seed_stream(&rng, o->seed, PC_STREAM_SHARE + PC_SYSID_OE);
+            e = pc_sysid_share_draws(st, q, g, W, np, o->n_draw, o->level, &rng, &r->share[PC_SYSID_OE]);
+        }
+        if (e == PC_OK) {
+            r->have[PC_SYSID_OE] = 1;
+            r->rss[PC_SYSID_OE] = r->oe.V;
+            r->k[PC_SYSID_OE] = (double)r->oe.n_par;
+            r->bic[PC_SYSID_OE] = r->oe.bic;
+            if (r->oe.bic < r->bic[PC_SYSID_TC]) r->choice = PC_SYSID_OE;
+        } else {
+            r->err[PC_SYSID_OE] = e;
+            memset(r->h[PC_SYSID_OE], 0, q * sizeof(double));
+            memset(r->sd[PC_SYSID_OE], 0, q * sizeof(double));
+        }
+    }
+    free(W);
+    return PC_OK;
+}

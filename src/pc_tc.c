@@ -1,0 +1,573 @@
+/* pc_tc.c -- TC-kernel regularised FIR by maximum marginal likelihood (see
+ * pc_tc.h for the model and the computation). */
+#include "pc_tc.h"
+#include "pc_err.h"
+#include "pc_lapack.h"
+#include <limits.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+/* The search box in the optimiser's coordinates x = (log gamma - log gamma_ref,
+ * log tau, log eta), gamma = c / sigma^2, lambda = exp(-tau). */
+#define LG_LO (-25.0)
+#define LG_HI 30.0
+#define LT_LO (-9.210340371976182) /* log 1e-4: lambda = 0.9999 */
+#define LT_HI 1.6094379124341003   /* log 5: lambda = 0.0067 */
+#define LE_LO (-25.0)
+#define LE_HI 25.0
+
+/* Everything an evaluation needs, computed once per fit. */
+typedef struct {
+    size_t q;
+    int kernel, zero_gain;
+    double yy, n_eff, lg_ref;
+    double *C;   /* q x q: U'AU (or U_f'AU_f for FREE0) */
+    double *Ub;  /* q: U'b */
+    double *U1;  /* q: U'1 */
+    /* scratch of an evaluation at the point `at` (valid when have_at) */
+    double *s, *M, *beta, *v, *Bv, *x, *B, *bu, *Bx, *dv, *t1, *dmi;
+    double at[3], gamma, lambda, eta, r, logdet, vBv;
+    int have_at;
+    size_t n_eval;
+} tc_ctx;
+
+static void ctx_free(tc_ctx *c)
+{
+    free(c->C), free(c->Ub), free(c->U1), free(c->s), free(c->M), free(c->beta), free(c->v),
+        free(c->Bv), free(c->x), free(c->B), free(c->bu), free(c->Bx), free(c->dv), free(c->t1), free(c->dmi);
+}
+
+static int ctx_init(tc_ctx *c, const pc_fir_stats *st, size_t q, int kernel, int zero_gain)
+{
+    memset(c, 0, sizeof *c);
+    c->q = q, c->kernel = kernel, c->zero_gain = zero_gain;
+    c->yy = st->yy, c->n_eff = (double)st->n_eff;
+    const size_t p = st->p;
+    c->C = malloc(q * q * sizeof *c->C), c->M = malloc(q * q * sizeof *c->M);
+    c->Ub = malloc(q * sizeof *c->Ub), c->U1 = malloc(q * sizeof *c->U1);
+    c->s = malloc(q * sizeof *c->s), c->beta = malloc(q * sizeof *c->beta);
+    c->v = malloc(q * sizeof *c->v), c->Bv = malloc(q * sizeof *c->Bv), c->x = malloc(q * sizeof *c->x);
+    c->B = malloc(q * q * sizeof *c->B), c->bu = malloc(q * sizeof *c->bu);
+    c->Bx = malloc(q * sizeof *c->Bx), c->dv = malloc(q * sizeof *c->dv), c->t1 = malloc(q * sizeof *c->t1);
+    c->dmi = malloc(q * sizeof *c->dmi);
+    if (!c->C || !c->M || !c->Ub || !c->U1 || !c->s || !c->beta || !c->v || !c->Bv || !c->x ||
+        !c->B || !c->bu || !c->Bx || !c->dv || !c->t1 || !c->dmi) {
+        ctx_free(c);
+        return PC_ENOMEM;
+    }
+    /* Two-dimensional prefix sums P(l, m) = sum_{i<=l, j<=m} A_ij into C. */
+    double *P = c->C;
+    for (size_t l = 0; l < q; l++) {
+        double row = 0;
+        for (size_t m = 0; m < q; m++) {
+            row += st->A[l * p + m];
+            P[l * q + m] = row + (l ? P[(l - 1) * q + m] : 0.0);
+        }
+    }
+    double bs = 0;
+    for (size_t l = 0; l < q; l++) bs += st->b[l], c->Ub[l] = bs, c->U1[l] = (double)(l + 1);
+    if (kernel == PC_TC_KERNEL_FREE0) {
+        /* h_0 = w_0 alone, h_i = sum_{1 <= l... } : the sums start at lag 1,
+         * except the row and column of w_0, which is lag 0 alone. */
+        const double p00 = P[0];
+        for (size_t l = 1; l < q; l++)
+            for (size_t m = 1; m < q; m++) P[l * q + m] += p00 - P[m] - P[l * q];
+        for (size_t m = 1; m < q; m++) {
+            P[m] -= p00;
+            P[m * q] = P[m];
+        }
+        for (size_t l = 1; l < q; l++) c->Ub[l] -= st->b[0], c->U1[l] -= 1.0;
+    }
+    /* The scale of gamma at which the prior and the data weigh alike. */
+    double tr = 0;
+    for (size_t l = 0; l < q; l++) tr += st->A[l * p + l];
+    c->lg_ref = tr > 0 ? -log(tr / (double)q) : 0.0;
+    return PC_OK;
+}
+
+/* Prior standard deviations s_l = sqrt(d_l) of the independent increments. */
+static void prior_sd(const tc_ctx *c, double lambda, double eta, double *s)
+{
+    const size_t q = c->q;
+    const double ll = log(lambda), l1 = log1p(-lambda);
+    for (size_t l = 0; l < q; l++) {
+        double lg = (double)l * ll + (l + 1 < q ? l1 : 0.0);
+        s[l] = exp(0.5 * lg);
+    }
+    if (c->kernel == PC_TC_KERNEL_FREE0) s[0] = sqrt(eta);
+}
+
+/* Form B = S C S (full, unprojected), beta = S U'b, the unit vector v along
+ * S U'1 (zero gain), then M = I + gamma Pi B Pi (lower triangle,
+ * column-major) and beta~ = Pi beta (Pi = I - v v'; Pi = I without the
+ * constraint), and factor M = L L'.  Returns 0 or PC_ENUMERIC. */
+static int form_factor(tc_ctx *c, double gamma, double lambda, double eta)
+{
+    const size_t q = c->q;
+    double *s = c->s, *M = c->M, *B = c->B, *beta = c->beta, *v = c->v, *Bv = c->Bv;
+    c->have_at = 0;
+    prior_sd(c, lambda, eta, s);
+    /* Row-major throughout: the upper triangle of row-major M is LAPACK's
+     * column-major lower one. */
+    for (size_t l = 0; l < q; l++) {
+        const double *Cl = c->C + l * q;
+        double *Bl = B + l * q;
+        for (size_t m = 0; m < q; m++) Bl[m] = s[l] * Cl[m] * s[m];
+        c->bu[l] = beta[l] = s[l] * c->Ub[l];
+        v[l] = s[l] * c->U1[l];
+    }
+    double vBv = 0;
+    if (c->zero_gain) {
+        double vv = 0;
+        for (size_t l = 0; l < q; l++) vv += v[l] * v[l];
+        const double vn = sqrt(vv);
+        for (size_t l = 0; l < q; l++) v[l] /= vn;
+        double vb = 0;
+        for (size_t l = 0; l < q; l++) {
+            const double *Bl = B + l * q;
+            double t = 0;
+            for (size_t m = 0; m < q; m++) t += Bl[m] * v[m];
+            Bv[l] = t;
+            vBv += v[l] * t;
+            vb += v[l] * beta[l];
+        }
+        for (size_t l = 0; l < q; l++) beta[l] -= vb * v[l];
+        c->vBv = vBv;
+    }
+    for (size_t l = 0; l < q; l++) {
+        const double *Bl = B + l * q;
+        double *Ml = M + l * q;
+        if (c->zero_gain) {
+            /* Pi B Pi = B - v (Bv)' - (Bv) v' + (v'Bv) v v' */
+            const double vl = v[l], bl = Bv[l];
+            for (size_t m = l; m < q; m++)
+                Ml[m] = gamma * (Bl[m] - vl * Bv[m] - bl * v[m] + vBv * vl * v[m]);
+        } else
+            for (size_t m = l; m < q; m++) Ml[m] = gamma * Bl[m];
+        Ml[l] += 1.0;
+    }
+    int iq = (int)q, info = 0;
+    dpotrf_("L", &iq, M, &iq, &info, 1);
+    return info == 0 ? PC_OK : PC_ENUMERIC;
+}
+
+/* log det M and r = yy - gamma beta~' M^{-1} beta~ from the factor; x = M^{-1} beta~. */
+static void quad_logdet(tc_ctx *c, double gamma, double *logdet, double *r)
+{
+    const size_t q = c->q;
+    double ld = 0;
+    for (size_t l = 0; l < q; l++) ld += log(c->M[l * q + l]);
+    *logdet = 2 * ld;
+    memcpy(c->x, c->beta, q * sizeof *c->x);
+    int iq = (int)q, one = 1, info = 0;
+    dpotrs_("L", &iq, &one, c->M, &iq, c->x, &iq, &info, 1);
+    double bx = 0;
+    for (size_t l = 0; l < q; l++) bx += c->beta[l] * c->x[l];
+    *r = c->yy - gamma * bx;
+}
+
+static void hyper(const tc_ctx *c, const double *x, double *gamma, double *lambda, double *eta)
+{
+    *gamma = exp(c->lg_ref + x[0]);
+    *lambda = exp(-exp(x[1]));
+    *eta = c->kernel == PC_TC_KERNEL_FREE0 ? exp(x[2]) : 1.0;
+}
+
+/* The profiled criterion n_eff log(r / n_eff) + log det M at x; +inf where it
+ * is undefined (r <= 0 from rounding, a failed factorisation).  The factor
+ * stays in c for gradient() at the same point. */
+static double objective(tc_ctx *c, const double *x)
+{
+    c->n_eval++;
+    double gamma, lambda, eta;
+    hyper(c, x, &gamma, &lambda, &eta);
+    if (!(lambda > 0 && lambda < 1) || form_factor(c, gamma, lambda, eta)) return INFINITY;
+    double ld, r;
+    quad_logdet(c, gamma, &ld, &r);
+    if (!(r > 0) || !isfinite(r) || !isfinite(ld)) return INFINITY;
+    memcpy(c->at, x, sizeof c->at);
+    c->gamma = gamma, c->lambda = lambda, c->eta = eta, c->r = r, c->logdet = ld;
+    c->have_at = 1;
+    return c->n_eff * log(r / c->n_eff) + ld;
+}
+
+/* Gradient of the criterion at x, analytic.  For a parameter that scales the
+ * prior sd's, d S = Delta S (Delta diagonal, entries delta_l), and with
+ * M^{-1} v = v and x ⊥ v (M = I + gamma Pi B Pi leaves v alone):
+ *   d r = -2 gamma [(Delta beta)'x - (beta'v)(dv'x)] + gamma^2 [2 (Delta x)'Bx - 2 (x'dv)(v'Bx)],
+ *   d log det M = 2 sum_l delta_l [1 - (M^{-1})_ll + gamma (v_l w_l - v'Bv v_l^2)] - 2 gamma w'dv,
+ * where dv = Pi Delta v, w = M^{-1} B v (the terms in v vanish without the
+ * constraint), and gamma (B M^{-1})_ll came from gamma B = M - I plus the
+ * rank-two difference between B and Pi B Pi.  For log gamma:
+ *   d f = -n_eff gamma x'x / r + q - tr M^{-1}.
+ * diag(M^{-1}) is the column norms of L^{-1} (dtrtri).  Destroys the factor.
+ * Returns 0, or PC_ENUMERIC where the criterion is undefined. */
+static int gradient(tc_ctx *c, const double *x, size_t dim, double *g)
+{
+    int same = c->have_at;
+    for (size_t i = 0; i < dim && same; i++) same = c->at[i] == x[i];
+    if (!same && !isfinite(objective(c, x))) return PC_ENUMERIC;
+    c->have_at = 0;
+    const size_t q = c->q;
+    const double gamma = c->gamma, lambda = c->lambda, r = c->r, n = c->n_eff;
+    double *L = c->M, *B = c->B, *xx = c->x, *Bx = c->Bx, *v = c->v, *Bv = c->Bv, *dv = c->dv,
+           *w = c->t1;
+    int iq = (int)q, one = 1, info = 0;
+    if (c->zero_gain) {
+        memcpy(w, Bv, q * sizeof *w);
+        dpotrs_("L", &iq, &one, L, &iq, w, &iq, &info, 1);
+        if (info != 0) return PC_ENUMERIC;
+    }
+    dtrtri_("L", "N", &iq, L, &iq, &info, 1, 1);
+    if (info != 0) return PC_ENUMERIC;
+    /* column l of the column-major L^{-1}: entries k >= l at L + l q */
+    double xtx = 0, trMi = 0;
+    for (size_t l = 0; l < q; l++) {
+        const double *Bl = B + l * q, *Li = L + l * q;
+        double t = 0, d = 0;
+        for (size_t m = 0; m < q; m++) t += Bl[m] * xx[m];
+        for (size_t k = l; k < q; k++) d += Li[k] * Li[k];
+        Bx[l] = t;
+        c->dmi[l] = d;
+        xtx += xx[l] * xx[l];
+        trMi += d;
+    }
+    g[0] = -n * gamma * xtx / r + (double)q - trMi;
+    const double tau = -log(lambda), lr = 1.0 / expm1(tau);
+    const size_t first = c->kernel == PC_TC_KERNEL_FREE0 ? 1 : 0;
+    double bv = 0, vBx = 0;
+    if (c->zero_gain)
+        for (size_t l = 0; l < q; l++) bv += c->bu[l] * v[l], vBx += v[l] * Bx[l];
+    for (size_t k = 1; k < dim; k++) {
+#define DELTA(l) (k == 1 ? ((l) < first ? 0.0 : -0.5 * tau * ((l) + 1 < q ? (double)(l) - lr : (double)(q - 1))) \
+                         : ((l) == 0 ? 0.5 : 0.0))
+        double vdv = 0;
+        if (c->zero_gain) {
+            for (size_t l = 0; l < q; l++) vdv += v[l] * DELTA(l) * v[l];
+            for (size_t l = 0; l < q; l++) dv[l] = DELTA(l) * v[l] - v[l] * vdv;
+        }
+        double dbx = 0, xdBx = 0, ld = 0, xdv = 0, wdv = 0;
+        for (size_t l = 0; l < q; l++) {
+            const double d = DELTA(l);
+            dbx += d * c->bu[l] * xx[l];
+            xdBx += 2 * d * xx[l] * Bx[l];
+            double t = 1 - c->dmi[l];
+            if (c->zero_gain) t += gamma * (v[l] * w[l] - c->vBv * v[l] * v[l]);
+            ld += 2 * d * t;
+            if (c->zero_gain) xdv += xx[l] * dv[l], wdv += w[l] * dv[l];
+        }
+#undef DELTA
+        if (c->zero_gain) {
+            dbx -= bv * xdv;
+            xdBx -= 2 * xdv * vBx;
+            ld -= 2 * gamma * wdv;
+        }
+        const double dr = -2 * gamma * dbx + gamma * gamma * xdBx;
+        g[k] = n * dr / r + ld;
+    }
+    for (size_t k = 0; k < dim; k++)
+        if (!isfinite(g[k])) return PC_ENUMERIC;
+    return PC_OK;
+}
+
+static const double BOX_LO[3] = {LG_LO, LT_LO, LE_LO}, BOX_HI[3] = {LG_HI, LT_HI, LE_HI};
+
+static void clip(double *x, size_t dim)
+{
+    for (size_t i = 0; i < dim; i++)
+        x[i] = x[i] < BOX_LO[i] ? BOX_LO[i] : x[i] > BOX_HI[i] ? BOX_HI[i] : x[i];
+}
+
+static int on_bound(const double *x, size_t dim)
+{
+    for (size_t i = 0; i < dim; i++)
+        if (x[i] <= BOX_LO[i] + 1e-6 || x[i] >= BOX_HI[i] - 1e-6) return 1;
+    return 0;
+}
+
+/* Box-bounded BFGS from x (dim 2 or 3); returns the final value, x updated. */
+static double bfgs(tc_ctx *c, double *x, size_t dim, double fx)
+{
+    double H[9] = {0}, g[3], gn[3], d[3], xn[3], sstep[3], ystep[3];
+    for (size_t i = 0; i < dim; i++) H[i * dim + i] = 1.0;
+    if (gradient(c, x, dim, g)) return fx;
+    for (int it = 0; it < 100; it++) {
+        for (size_t i = 0; i < dim; i++) {
+            d[i] = 0;
+            for (size_t j = 0; j < dim; j++) d[i] -= H[i * dim + j] * g[j];
+        }
+        double slope = 0;
+        for (size_t i = 0; i < dim; i++) slope += d[i] * g[i];
+        if (!(slope < 0)) { /* not a descent direction: restart from steepest descent */
+            for (size_t i = 0; i < dim * dim; i++) H[i] = (i % (dim + 1)) == 0;
+            for (size_t i = 0; i < dim; i++) d[i] = -g[i];
+            slope = 0;
+            for (size_t i = 0; i < dim; i++) slope += d[i] * g[i];
+            if (!(slope < 0)) break;
+        }
+        /* Keep steps within a few units of the log-parameters. */
+        double dn = 0;
+        for (size_t i = 0; i < dim; i++) dn += d[i] * d[i];
+        dn = sqrt(dn);
+        double alpha = dn > 4 ? 4 / dn : 1.0, fn = INFINITY;
+        int ok = 0;
+        for (int ls = 0; ls < 30; ls++) {
+            for (size_t i = 0; i < dim; i++) xn[i] = x[i] + alpha * d[i];
+            clip(xn, dim);
+            double dec = 0;
+            for (size_t i = 0; i < dim; i++) dec += g[i] * (xn[i] - x[i]);
+            fn = objective(c, xn);
+            if (fn <= fx + 1e-4 * dec) {
+                ok = 1;
+                break;
+            }
+            alpha *= 0.5;
+        }
+        if (!ok) break;
+        double df = fx - fn, sn = 0;
+        for (size_t i = 0; i < dim; i++) sstep[i] = xn[i] - x[i], sn += sstep[i] * sstep[i];
+        memcpy(x, xn, dim * sizeof *x);
+        fx = fn;
+        if (df < 1e-10 * (1 + fabs(fx)) && sqrt(sn) < 1e-5) break;
+        if (gradient(c, x, dim, gn)) break;
+        double sy = 0;
+        for (size_t i = 0; i < dim; i++) ystep[i] = gn[i] - g[i], sy += sstep[i] * ystep[i];
+        memcpy(g, gn, dim * sizeof *g);
+        if (sy > 1e-12) {
+            /* H+ = (I - rho s y') H (I - rho y s') + rho s s' */
+            double rho = 1 / sy, Hy[3], yHy = 0;
+            for (size_t i = 0; i < dim; i++) {
+                Hy[i] = 0;
+                for (size_t j = 0; j < dim; j++) Hy[i] += H[i * dim + j] * ystep[j];
+                yHy += ystep[i] * Hy[i];
+            }
+            for (size_t i = 0; i < dim; i++)
+                for (size_t j = 0; j < dim; j++)
+                    H[i * dim + j] += -rho * (Hy[i] * sstep[j] + sstep[i] * Hy[j]) +
+                                      (rho * rho * yHy + rho) * sstep[i] * sstep[j];
+        }
+        /* A component pinned at a bound with the gradient pushing out of the
+         * box is converged there. */
+        double gproj = 0;
+        for (size_t i = 0; i < dim; i++) {
+            int pinned = (x[i] <= BOX_LO[i] && g[i] > 0) || (x[i] >= BOX_HI[i] && g[i] < 0);
+            if (!pinned) gproj += g[i] * g[i];
+        }
+        if (sqrt(gproj) < 1e-7 * (1 + fabs(fx))) break;
+    }
+    return fx;
+}
+
+/* Optimise one kernel: coarse grid (or the given start) then BFGS. */
+static double optimise(tc_ctx *c, double *x, int have_start)
+{
+    const size_t dim = c->kernel == PC_TC_KERNEL_FREE0 ? 3 : 2;
+    double fbest = INFINITY;
+    if (!have_start) {
+        /* A coarse grid over the signal-to-noise ratio and the decay: 6 x 5. */
+        static const double lg[6] = {-6, -1, 4, 9, 14, 19};
+        static const double lt[5] = {-6.5, -4.8, -3.2, -1.6, 0.2};
+        for (int i = 0; i < 6; i++)
+            for (int j = 0; j < 5; j++) {
+                double xt[3] = {lg[i], lt[j], 0};
+                double f = objective(c, xt);
+                if (f < fbest) fbest = f, memcpy(x, xt, sizeof xt);
+            }
+    } else {
+        fbest = objective(c, x);
+        if (c->kernel == PC_TC_KERNEL_FREE0) {
+            /* the lag-0 variance from the TC optimum: a few ratios */
+            static const double le[4] = {-3, 0, 3, 6};
+            double x0[3];
+            memcpy(x0, x, sizeof x0);
+            for (int k = 0; k < 4; k++) {
+                double xt[3] = {x0[0], x0[1], le[k]};
+                double f = objective(c, xt);
+                if (f < fbest) fbest = f, memcpy(x, xt, sizeof xt);
+            }
+        }
+    }
+    if (!isfinite(fbest)) return INFINITY;
+    return bfgs(c, x, dim, fbest);
+}
+
+/* Posterior mean, sd, factor W, df and sigma2 at x (M refactored there). */
+static int posterior(tc_ctx *c, const pc_fir_stats *st, const double *x, pc_tc_result *res,
+                     double *h, double *sd, double *W)
+{
+    const size_t q = c->q;
+    const double gamma = exp(c->lg_ref + x[0]), lambda = exp(-exp(x[1]));
+    const double eta = c->kernel == PC_TC_KERNEL_FREE0 ? exp(x[2]) : 1.0;
+    if (form_factor(c, gamma, lambda, eta)) return PC_ENUMERIC;
+    double ld, r;
+    quad_logdet(c, gamma, &ld, &r);
+    if (!(r > 0)) return PC_ENUMERIC;
+    const double sigma2 = r / c->n_eff;
+    /* h = U S Pi (gamma x) */
+    double *w = c->Bv;
+    double vx = 0;
+    if (c->zero_gain)
+        for (size_t l = 0; l < q; l++) vx += c->v[l] * c->x[l];
+    for (size_t l = 0; l < q; l++) w[l] = gamma * c->s[l] * (c->x[l] - (c->zero_gain ? vx * c->v[l] : 0.0));
+    const size_t first = c->kernel == PC_TC_KERNEL_FREE0 ? 1 : 0;
+    double acc = 0;
+    for (size_t i = q; i-- > first;) acc += w[i], h[i] = acc;
+    if (first) h[0] = w[0];
+    /* W = sqrt(sigma2 gamma) U S Pi L^{-T} (M = L L'); df = q - ||L^{-1}||_F^2. */
+    int iq = (int)q, info = 0;
+    dtrtri_("L", "N", &iq, c->M, &iq, &info, 1, 1);
+    if (info != 0) return PC_ENUMERIC;
+    double trMinv = 0;
+    double *T = c->M; /* row-major read: T[i*q+j] = (L^{-1})_{ji} = (L^{-T})_{ij}, j >= i */
+    for (size_t i = 0; i < q; i++)
+        for (size_t j = 0; j < q; j++) {
+            if (j < i) T[i * q + j] = 0.0;
+            trMinv += T[i * q + j] * T[i * q + j];
+        }
+    res->df = (double)q - trMinv;
+    if (W || sd) {
+        double *Y = W ? W : malloc(q * q * sizeof *Y);
+        if (!Y) return PC_ENOMEM;
+        memcpy(Y, T, q * q * sizeof *Y);
+        if (c->zero_gain) { /* Pi Y = Y - v (v'Y) */
+            double *vy = c->beta;
+            for (size_t j = 0; j < q; j++) vy[j] = 0;
+            for (size_t i = 0; i < q; i++)
+                for (size_t j = 0; j < q; j++) vy[j] += c->v[i] * Y[i * q + j];
+            for (size_t i = 0; i < q; i++)
+                for (size_t j = 0; j < q; j++) Y[i * q + j] -= c->v[i] * vy[j];
+        }
+        const double sg = sqrt(sigma2 * gamma);
+        for (size_t i = 0; i < q; i++)
+            for (size_t j = 0; j < q; j++) Y[i * q + j] *= sg * c->s[i];
+        /* U from the left: row i = sum of rows l >= i (lag 0 alone for FREE0) */
+        for (size_t i = q - 1; i-- > first;)
+            for (size_t j = 0; j < q; j++) Y[i * q + j] += Y[(i + 1) * q + j];
+        if (sd)
+            for (size_t i = 0; i < q; i++) {
+                double ss = 0;
+                for (size_t j = 0; j < q; j++) ss += Y[i * q + j] * Y[i * q + j];
+                sd[i] = sqrt(ss);
+            }
+        if (!W) free(Y);
+    }
+    res->kernel = c->kernel;
+    res->c = gamma * sigma2, res->lambda = lambda, res->eta = eta, res->sigma2 = sigma2;
+    res->neg2ll = c->n_eff * log(r / c->n_eff) + ld + c->n_eff * (1 + log(2 * M_PI));
+    res->rss = pc_fir_rss(st, q, h);
+    return PC_OK;
+}
+
+static int check(const pc_fir_stats *st, size_t q, int kernel, int zero_gain)
+{
+    if (!st || !st->A || !st->b || q == 0 || q > st->p) return PC_EINVAL;
+    if (kernel != PC_TC_KERNEL_TC && kernel != PC_TC_KERNEL_FREE0 && kernel != PC_TC_KERNEL_AUTO)
+        return PC_EINVAL;
+    if (zero_gain && q < 2) return PC_EINVAL;
+    if (q > (size_t)INT_MAX || q > SIZE_MAX / sizeof(double) / q) return PC_ENOMEM;
+    if (st->n_eff < 1) return PC_ESHORT;
+    const size_t p = st->p;
+    if (!isfinite(st->yy)) return PC_ENUMERIC;
+    for (size_t i = 0; i < q; i++) {
+        if (!isfinite(st->b[i])) return PC_ENUMERIC;
+        for (size_t j = 0; j < q; j++)
+            if (!isfinite(st->A[i * p + j])) return PC_ENUMERIC;
+    }
+    return PC_OK;
+}
+
+int pc_tc_fit(const pc_fir_stats *st, size_t q, const pc_tc_options *opt, pc_tc_result *res,
+              double *h, double *sd, double *W)
+{
+    if (!opt || !res || !h) return PC_EINVAL;
+    int rc = check(st, q, opt->kernel, opt->zero_gain);
+    if (rc) return rc;
+    if (!(st->yy > 0)) return PC_ENUMERIC;
+    memset(res, 0, sizeof *res);
+    res->neg2ll_tc = res->neg2ll_free0 = NAN;
+    tc_ctx c;
+    rc = ctx_init(&c, st, q, PC_TC_KERNEL_TC, opt->zero_gain);
+    if (rc) return rc;
+    double x[3] = {0, 0, 0};
+    double f_tc = INFINITY, f_f0 = INFINITY, x_f0[3];
+    size_t n_eval = 0;
+    if (opt->kernel != PC_TC_KERNEL_FREE0 || q >= 1) f_tc = optimise(&c, x, 0);
+    n_eval += c.n_eval;
+    const double cst = c.n_eff * (1 + log(2 * M_PI));
+    if (isfinite(f_tc)) res->neg2ll_tc = f_tc + cst;
+    int best = PC_TC_KERNEL_TC;
+    if (opt->kernel != PC_TC_KERNEL_TC && q >= 2) {
+        tc_ctx c0;
+        rc = ctx_init(&c0, st, q, PC_TC_KERNEL_FREE0, opt->zero_gain);
+        if (rc) {
+            ctx_free(&c);
+            return rc;
+        }
+        memcpy(x_f0, x, sizeof x_f0);
+        if (!isfinite(f_tc)) x_f0[0] = 0, x_f0[1] = -3;
+        f_f0 = optimise(&c0, x_f0, 1);
+        n_eval += c0.n_eval;
+        if (isfinite(f_f0)) res->neg2ll_free0 = f_f0 + cst;
+        if (opt->kernel == PC_TC_KERNEL_FREE0 || f_f0 < f_tc) {
+            best = PC_TC_KERNEL_FREE0;
+            ctx_free(&c);
+            c = c0;
+            memcpy(x, x_f0, sizeof x_f0);
+        } else
+            ctx_free(&c0);
+    }
+    if (!isfinite(best == PC_TC_KERNEL_TC ? f_tc : f_f0)) {
+        ctx_free(&c);
+        return PC_ENUMERIC;
+    }
+    res->at_bound = on_bound(x, best == PC_TC_KERNEL_FREE0 ? 3 : 2);
+    rc = posterior(&c, st, x, res, h, sd, W);
+    res->n_eval = n_eval;
+    ctx_free(&c);
+    return rc;
+}
+
+int pc_tc_neg2ll(const pc_fir_stats *st, size_t q, int kernel, int zero_gain, double c,
+                 double lambda, double eta, double sigma2, double *value)
+{
+    if (!value || kernel == PC_TC_KERNEL_AUTO) return PC_EINVAL;
+    int rc = check(st, q, kernel, zero_gain);
+    if (rc) return rc;
+    if (!(c > 0) || !(lambda > 0 && lambda < 1) || !(sigma2 > 0) || !isfinite(c) || !isfinite(sigma2) ||
+        (kernel == PC_TC_KERNEL_FREE0 && !(eta > 0 && isfinite(eta))))
+        return PC_EINVAL;
+    tc_ctx t;
+    rc = ctx_init(&t, st, q, kernel, zero_gain);
+    if (rc) return rc;
+    const double gamma = c / sigma2;
+    rc = form_factor(&t, gamma, lambda, eta);
+    if (rc == PC_OK) {
+        double ld, r;
+        quad_logdet(&t, gamma, &ld, &r);
+        *value = t.n_eff * log(2 * M_PI * sigma2) + ld + r / sigma2;
+    }
+    ctx_free(&t);
+    return rc;
+}
+
+/* For the tests: the analytic gradient of the profiled criterion at x (dim 2,
+ * or 3 for FREE0) and its value. */
+int pc_tc_debug_gradient(const pc_fir_stats *st, size_t q, int kernel, int zero_gain,
+                         const double *x, double *f, double *g);
+int pc_tc_debug_gradient(const pc_fir_stats *st, size_t q, int kernel, int zero_gain,
+                         const double *x, double *f, double *g)
+{
+    tc_ctx c;
+    int rc = ctx_init(&c, st, q, kernel, zero_gain);
+    if (rc) return rc;
+    *f = objective(&c, x);
+    rc = gradient(&c, x, kernel == PC_TC_KERNEL_FREE0 ? 3 : 2, g);
+    ctx_free(&c);
+    return rc;
+}

@@ -1,0 +1,88 @@
+/* pc_tc.h -- the regularised FIR with the TC ("tuned-correlated", first-order
+ * stable-spline) kernel, the default of MATLAB's impulseest (Pillonetto & De
+ * Nicolao, Automatica 2010; Chen, Ohlsson & Ljung, Automatica 2012): the
+ * impulse response h (q lags) of the regression of pc_fir.h gets the Gaussian
+ * prior h ~ N(0, c P), P_ij = lambda^max(i,j), the noise is N(0, sigma^2), and
+ * the hyper-parameters (c, lambda, sigma^2) maximise the marginal likelihood of
+ * the output after the periodic part is removed (exact, through the
+ * Frisch-Waugh-Lovell projection, for a flat prior on the periodic
+ * coefficients).  The estimate is the posterior mean; the posterior gives
+ * pointwise bands.
+ *
+ * Computation, on the q x q statistics only (no pass over the data): P = U D U'
+ * exactly, with U the upper-triangular matrix of ones and D diagonal (h_i =
+ * sum_{l >= i} w_l with independent w_l of variance lambda^l (1 - lambda), the
+ * last lambda^(q-1)); so L'AL for L = U D^(1/2) is a diagonal scaling of U'AU,
+ * formed once by prefix sums.  sigma^2 is profiled out (its optimum is
+ * closed-form), and each value of the profiled criterion
+ *     n_eff log(r / n_eff) + log det M,   M = I + (c / sigma^2) L'AL,
+ *     r = y'Qy - (c / sigma^2) beta' M^{-1} beta,  beta = L'b,
+ * costs one Cholesky factorisation of M (whose eigenvalues are >= 1, so it
+ * never fails).  The optimum is found by a coarse grid then a box-bounded
+ * quasi-Newton (BFGS, central-difference gradients, backtracking line search)
+ * in (log(c / sigma^2), log(-log lambda)), within the box of pc_tc_result's
+ * at_bound.
+ *
+ * Options: zero static gain (sum of the lags = 0, a conditioning of the prior:
+ * the posterior mean and every posterior draw then sum to zero), and a free
+ * lag 0 (h_0 independent of the other lags, with variance c eta, eta a third
+ * hyper-parameter; the direct feed-through of an output such as a contact
+ * force, which jumps at lag 0), which PC_TC_KERNEL_AUTO keeps only if it raises
+ * the maximised marginal likelihood. */
+#ifndef PC_TC_H
+#define PC_TC_H
+
+#include <stddef.h>
+#include "pc_fir.h"
+
+/* Kernels. */
+enum {
+    PC_TC_KERNEL_TC = 0,    /* TC on every lag */
+    PC_TC_KERNEL_FREE0 = 1, /* lag 0 free (variance c eta, uncorrelated), TC on lags 1.. */
+    PC_TC_KERNEL_AUTO = 2   /* both; the larger maximised marginal likelihood wins */
+};
+
+/* Options of a fit. */
+typedef struct {
+    int kernel;    /* PC_TC_KERNEL_* */
+    int zero_gain; /* 1: impose sum_k h_k = 0 (needs q >= 2) */
+} pc_tc_options;
+
+/* The result of a fit. */
+typedef struct {
+    int kernel;          /* kernel of the estimate (PC_TC_KERNEL_TC or _FREE0) */
+    double c;            /* prior scale */
+    double lambda;       /* prior decay per lag, in (0, 1) */
+    double eta;          /* FREE0: var(h_0) / c; 1 for TC */
+    double sigma2;       /* noise variance (its closed-form optimum) */
+    double neg2ll;       /* -2 log marginal likelihood at the optimum, with the
+                            n_eff log(2 pi) constant */
+    double neg2ll_tc;    /* the optimum of the TC kernel (NAN if not fitted) */
+    double neg2ll_free0; /* the optimum of the FREE0 kernel (NAN if not fitted) */
+    double df;           /* effective number of parameters: trace of the hat matrix */
+    double rss;          /* residual sum of squares of the estimate */
+    size_t n_eval;       /* marginal-likelihood evaluations, all kernels */
+    int at_bound;        /* 1 if the optimum lies on the search box: log(c/sigma^2) within
+                            [log(1/mean diag A) - 25, + 30], lambda within
+                            [exp(-5), exp(-1e-4)], eta within [e^-15, e^15] */
+} pc_tc_result;
+
+/* Fit the first q <= st->p lags.  Writes the posterior mean to h[q], and when
+ * not NULL the posterior standard deviation of each lag to sd[q] and a factor
+ * W (q x q, row-major) of the posterior covariance W W'.  Returns 0; PC_EINVAL
+ * (NULL pointers, q = 0 or > p, an unknown kernel, zero_gain with q < 2);
+ * PC_ESHORT (n_eff < 1); PC_ENUMERIC (the statistics are not finite, or the
+ * output is fitted exactly at every hyper-parameter: no noise to estimate);
+ * PC_ENOMEM. */
+int pc_tc_fit(const pc_fir_stats *st, size_t q, const pc_tc_options *opt, pc_tc_result *res,
+              double *h, double *sd, double *W);
+
+/* -2 log marginal likelihood (with its constant) of the statistics at the
+ * hyper-parameters c > 0, lambda in (0, 1), eta > 0 (FREE0 only; ignored
+ * otherwise) and sigma2 > 0, for kernel PC_TC_KERNEL_TC or _FREE0: the
+ * function pc_tc_fit maximises, exposed for tests and grids.  Returns 0,
+ * PC_EINVAL or PC_ENOMEM. */
+int pc_tc_neg2ll(const pc_fir_stats *st, size_t q, int kernel, int zero_gain, double c,
+                 double lambda, double eta, double sigma2, double *value);
+
+#endif
