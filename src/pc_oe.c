@@ -92,12 +92,36 @@ void pc_oe_freqresp(const pc_oe_model *m, double nu, double *re, double *im)
     *im = (bi * fr - br * fi) / d;
 }
 
-/* Scratch of a fit over q lags. */
+/* Scratch of a fit over q lags, and the whitened statistics: A_q = R'R
+ * (R upper, row-major), c = R^{-T} b, so that V = v_ls + ||R g - c||^2 with
+ * v_ls = yy - c'c, the least-squares FIR's residual. */
 typedef struct {
     size_t q, np;
     const pc_fir_stats *st;
+    const double *R, *cw;
+    double v_ls;
     double *g, *e, *c, *J, *AJ, *Ag;
 } oe_ws;
+
+/* The whitening of the statistics' first q lags into R (q x q) and cw (q).
+ * Returns 0, or PC_ENUMERIC when A_q is not positive definite (the input does
+ * not excite the window's lags). */
+static int whiten(const pc_fir_stats *st, size_t q, double *R, double *cw, double *v_ls)
+{
+    const size_t p = st->p;
+    for (size_t i = 0; i < q; i++) {
+        for (size_t j = 0; j < q; j++) R[i * q + j] = st->A[i * p + j];
+        cw[i] = st->b[i];
+    }
+    int iq = (int)q, info = 0;
+    dpotrf_("L", &iq, R, &iq, &info, 1); /* column-major L = row-major upper R */
+    if (info != 0) return PC_ENUMERIC;
+    cblas_dtrsv(CblasRowMajor, CblasUpper, CblasTrans, CblasNonUnit, (int)q, R, (int)q, cw, 1);
+    double cc = 0;
+    for (size_t i = 0; i < q; i++) cc += cw[i] * cw[i];
+    *v_ls = st->yy - cc;
+    return PC_OK;
+}
 
 /* g, and J (q x np, row-major) when want_J, at the model's (b, f). */
 static void impulse_jac(const pc_oe_model *m, oe_ws *w, int want_J)
@@ -116,14 +140,16 @@ static void impulse_jac(const pc_oe_model *m, oe_ws *w, int want_J)
     }
 }
 
-/* V = yy - 2 b'g + g'Ag for w->g; leaves A g in w->Ag. */
+/* V = yy - 2 b'g + g'Ag = v_ls + ||R g - c||^2 for w->g; leaves the
+ * whitened residual R g - c in w->Ag. */
 static double criterion(oe_ws *w)
 {
-    const size_t q = w->q, p = w->st->p;
-    cblas_dsymv(CblasRowMajor, CblasUpper, (int)q, 1.0, w->st->A, (int)p, w->g, 1, 0.0, w->Ag, 1);
-    double v = w->st->yy;
-    for (size_t k = 0; k < q; k++) v += w->g[k] * (w->Ag[k] - 2 * w->st->b[k]);
-    return v;
+    const size_t q = w->q;
+    memcpy(w->Ag, w->g, q * sizeof *w->Ag);
+    cblas_dtrmv(CblasRowMajor, CblasUpper, CblasNoTrans, CblasNonUnit, (int)q, w->R, (int)q, w->Ag, 1);
+    double v = 0;
+    for (size_t k = 0; k < q; k++) w->Ag[k] -= w->cw[k], v += w->Ag[k] * w->Ag[k];
+    return w->v_ls + v;
 }
 
 /* Solve the small symmetric positive definite system H x = r (n x n,
@@ -256,7 +282,7 @@ static int start(pc_oe_model *m, const double *g0, oe_ws *w, double *X, double *
 /* Levenberg-Marquardt on V from the model in m. */
 static int lm(pc_oe_model *m, oe_ws *w)
 {
-    const size_t q = w->q, np = m->n_par, p = w->st->p;
+    const size_t q = w->q, np = m->n_par;
     double th[MAXP], tn[MAXP], grad[MAXP], H[MAXP * MAXP], Hd[MAXP * MAXP], dx[MAXP];
     pack(m, th);
     impulse_jac(m, w, 1);
@@ -264,17 +290,17 @@ static int lm(pc_oe_model *m, oe_ws *w)
     if (!isfinite(V)) return PC_ENUMERIC;
     double mu = 1e-3;
     size_t it;
-    for (it = 0; it < 200; it++) {
-        /* grad = J'(Ag - b), H = J'AJ */
-        for (size_t i = 0; i < np; i++) {
-            double s = 0;
-            for (size_t k = 0; k < q; k++) s += w->J[k * np + i] * (w->Ag[k] - w->st->b[k]);
-            grad[i] = s;
-        }
-        cblas_dsymm(CblasRowMajor, CblasLeft, CblasUpper, (int)q, (int)np, 1.0, w->st->A, (int)p,
-                    w->J, (int)np, 0.0, w->AJ, (int)np);
-        cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)np, (int)np, (int)q, 1.0, w->J,
-                    (int)np, w->AJ, (int)np, 0.0, H, (int)np);
+    for (it = 0; it < 100; it++) {
+        /* RJ, grad = (RJ)'(Rg - c) = J'(Ag - b), H = (RJ)'(RJ) = J'AJ */
+        memcpy(w->AJ, w->J, q * np * sizeof *w->AJ);
+        cblas_dtrmm(CblasRowMajor, CblasLeft, CblasUpper, CblasNoTrans, CblasNonUnit, (int)q, (int)np,
+                    1.0, w->R, (int)q, w->AJ, (int)np);
+        cblas_dgemv(CblasRowMajor, CblasTrans, (int)q, (int)np, 1.0, w->AJ, (int)np, w->Ag, 1, 0.0,
+                    grad, 1);
+        cblas_dsyrk(CblasRowMajor, CblasUpper, CblasTrans, (int)np, (int)q, 1.0, w->AJ, (int)np, 0.0,
+                    H, (int)np);
+        for (size_t i = 0; i < np; i++)
+            for (size_t j = 0; j < i; j++) H[i * np + j] = H[j * np + i];
         double dmax = 0;
         for (size_t i = 0; i < np; i++) dmax = fmax(dmax, H[i * np + i]);
         int accepted = 0;
@@ -308,7 +334,7 @@ static int lm(pc_oe_model *m, oe_ws *w)
         mu = fmax(mu * 0.1, 1e-12);
         impulse_jac(m, w, 1);
         V = criterion(w);
-        if (dec <= 1e-12 * fabs(V)) {
+        if (dec <= 1e-9 * fabs(V)) {
             it++;
             break;
         }
@@ -346,10 +372,11 @@ static int check(const pc_fir_stats *st, size_t q, const double *g0, size_t nb, 
     return PC_OK;
 }
 
-int pc_oe_fit(const pc_fir_stats *st, size_t q, const double *g0, size_t nb, size_t nf,
-              int zero_gain, pc_oe_model *m)
+/* pc_oe_fit with the whitening (R, cw, v_ls) of the statistics given. */
+static int fit_whitened(const pc_fir_stats *st, size_t q, const double *g0, size_t nb, size_t nf,
+                        int zero_gain, const double *R, const double *cw, double v_ls,
+                        pc_oe_model *m)
 {
-    if (!m) return PC_EINVAL;
     int rc = check(st, q, g0, nb, nf, zero_gain);
     if (rc) return rc;
     pc_oe_model t;
@@ -359,6 +386,7 @@ int pc_oe_fit(const pc_fir_stats *st, size_t q, const double *g0, size_t nb, siz
     memset(&w, 0, sizeof w);
     double *X = malloc(q * t.n_par * sizeof *X), *d = malloc(q * sizeof *d);
     rc = ws_alloc(&w, st, q, t.n_par);
+    w.R = R, w.cw = cw, w.v_ls = v_ls;
     if (rc == PC_OK && (!X || !d)) rc = PC_ENOMEM;
     if (rc == PC_OK) rc = start(&t, g0, &w, X, d);
     if (rc == PC_OK) rc = lm(&t, &w);
@@ -387,16 +415,45 @@ int pc_oe_fit(const pc_fir_stats *st, size_t q, const double *g0, size_t nb, siz
     return rc;
 }
 
+/* Allocate and compute the whitening of the first q lags. */
+static int whitening(const pc_fir_stats *st, size_t q, double **R, double **cw, double *v_ls)
+{
+    *R = malloc(q * q * sizeof **R), *cw = malloc(q * sizeof **cw);
+    if (!*R || !*cw) return PC_ENOMEM;
+    return whiten(st, q, *R, *cw, v_ls);
+}
+
+int pc_oe_fit(const pc_fir_stats *st, size_t q, const double *g0, size_t nb, size_t nf,
+              int zero_gain, pc_oe_model *m)
+{
+    if (!m) return PC_EINVAL;
+    int rc = check(st, q, g0, nb, nf, zero_gain);
+    if (rc) return rc;
+    double *R = NULL, *cw = NULL, v_ls = 0;
+    rc = whitening(st, q, &R, &cw, &v_ls);
+    if (rc == PC_OK) rc = fit_whitened(st, q, g0, nb, nf, zero_gain, R, cw, v_ls, m);
+    free(R), free(cw);
+    return rc;
+}
+
 int pc_oe_select(const pc_fir_stats *st, size_t q, const double *g0, size_t max_nf,
                  int zero_gain, pc_oe_model *best, double *bic)
 {
     if (!best || max_nf == 0 || max_nf + 1 > PC_OE_MAX_ORDER) return PC_EINVAL;
+    int rc = check(st, q, g0, max_nf + 1, max_nf, zero_gain);
+    if (rc) return rc;
+    double *R = NULL, *cw = NULL, v_ls = 0;
+    rc = whitening(st, q, &R, &cw, &v_ls);
+    if (rc) {
+        free(R), free(cw);
+        return rc;
+    }
     int first_rc = 0, have = 0;
     for (size_t nf = 1; nf <= max_nf; nf++)
         for (size_t extra = 0; extra < 2; extra++) {
             const size_t nb = nf + extra;
             pc_oe_model m;
-            int rc = pc_oe_fit(st, q, g0, nb, nf, zero_gain, &m);
+            int rc = fit_whitened(st, q, g0, nb, nf, zero_gain, R, cw, v_ls, &m);
             if (bic) bic[2 * (nf - 1) + extra] = rc ? NAN : m.bic;
             if (rc) {
                 if (!first_rc && !have) first_rc = rc;
@@ -405,6 +462,7 @@ int pc_oe_select(const pc_fir_stats *st, size_t q, const double *g0, size_t max_
             if (!have || m.bic < best->bic) *best = m;
             have = 1;
         }
+    free(R), free(cw);
     return have ? PC_OK : first_rc;
 }
 

@@ -88,6 +88,63 @@ static double quantile(const double *x, size_t n, double pr)
     return x[i] + f * (x[i + 1] - x[i]);
 }
 
+/* The draws from the quadratic form: s = (c0 + 2 a'z + z'Xz) / syy, z ~ N(0,
+ * I_r), in the eigenbasis of X (r x r, symmetric, destroyed): s = c0 +
+ * sum_j (2 g_j z_j + lambda_j z_j^2), g = V'a.  The eigenpairs below 1e-6 of
+ * the largest eigenvalue enter through their exact mean sum lambda_j and
+ * their linear part as one Gaussian of variance 4 sum g_j^2; what that leaves
+ * out, the variance 2 sum lambda_j^2 of their squares, is below 1e-10 of the
+ * largest term's.  Fills out->lower and out->upper. */
+static int share_quad(double c0, double *X, const double *a, size_t r, double syy, size_t n_draw,
+                      double level, pc_rng *rng, pc_sysid_share *out)
+{
+    if (r > (size_t)INT_MAX / 8 || r > SIZE_MAX / sizeof(double) / (2 * r + 8)) return PC_ENOMEM;
+    const size_t lw = 1 + 6 * r + 2 * r * r, liw = 3 + 5 * r;
+    double *lam = malloc(r * sizeof *lam), *g = malloc(r * sizeof *g), *work = malloc(lw * sizeof *work);
+    int *iwork = malloc(liw * sizeof *iwork);
+    double *s = malloc(n_draw * sizeof *s);
+    int rc = (!lam || !g || !work || !iwork || !s) ? PC_ENOMEM : PC_OK;
+    if (rc == PC_OK) {
+        int n = (int)r, ilw = (int)lw, iliw = (int)liw, info = 0;
+        dsyevd_("V", "L", &n, X, &n, lam, work, &ilw, iwork, &iliw, &info, 1, 1);
+        if (info != 0) rc = PC_ENUMERIC;
+    }
+    if (rc == PC_OK) {
+        const double top = lam[r - 1] > 0 ? lam[r - 1] : 0; /* ascending */
+        double mean_drop = 0, var_drop = 0;
+        size_t m = 0;
+        for (size_t j = 0; j < r; j++) {
+            double t = 0;
+            for (size_t i = 0; i < r; i++) t += X[i + j * r] * a[i]; /* g_j: column j of V */
+            if (lam[j] > 1e-6 * top) lam[m] = lam[j], g[m] = t, m++;
+            else mean_drop += lam[j], var_drop += 4 * t * t;
+        }
+        const double sd_drop = sqrt(var_drop);
+        for (size_t k = 0; k < n_draw; k++) {
+            double v = c0 + mean_drop + (sd_drop > 0 ? sd_drop * pc_rng_gauss(rng) : 0.0);
+            for (size_t j = 0; j < m; j++) {
+                double z = pc_rng_gauss(rng);
+                v += (2 * g[j] + lam[j] * z) * z;
+            }
+            s[k] = v / syy;
+        }
+        qsort(s, n_draw, sizeof *s, cmp_double);
+        out->lower = quantile(s, n_draw, 0.5 * (1 - level));
+        out->upper = quantile(s, n_draw, 0.5 * (1 + level));
+    }
+    free(lam), free(g), free(work), free(iwork), free(s);
+    return rc;
+}
+
+/* c0 = h'Sh over q lags. */
+static double hSh(const pc_fir_stats *st, size_t q, const double *h, double *Sh)
+{
+    cblas_dsymv(CblasRowMajor, CblasUpper, (int)q, 1.0, st->S, (int)st->p, h, 1, 0.0, Sh, 1);
+    double c0 = 0;
+    for (size_t i = 0; i < q; i++) c0 += h[i] * Sh[i];
+    return c0;
+}
+
 int pc_sysid_share_draws(const pc_fir_stats *st, size_t q, const double *h, const double *W,
                          size_t rank, size_t n_draw, double level, pc_rng *rng,
                          pc_sysid_share *out)
@@ -95,65 +152,50 @@ int pc_sysid_share_draws(const pc_fir_stats *st, size_t q, const double *h, cons
     if (!st || !st->S || !h || !out || q == 0 || q > st->p) return PC_EINVAL;
     if (W && n_draw && (!rng || rank == 0 || !(level > 0 && level < 1))) return PC_EINVAL;
     if (!(st->syy > 0)) return PC_ENUMERIC;
-    const size_t p = st->p;
+    if (q > (size_t)INT_MAX || rank > (size_t)INT_MAX || rank > SIZE_MAX / sizeof(double) / (rank > q ? rank : q))
+        return PC_ENOMEM;
+    const size_t r = rank;
     double *Sh = malloc(q * sizeof *Sh);
     if (!Sh) return PC_ENOMEM;
-    cblas_dsymv(CblasRowMajor, CblasUpper, (int)q, 1.0, st->S, (int)p, h, 1, 0.0, Sh, 1);
-    double c0 = 0;
-    for (size_t i = 0; i < q; i++) c0 += h[i] * Sh[i];
+    const double c0 = hSh(st, q, h, Sh);
     out->point = c0 / st->syy;
     out->lower = out->upper = NAN;
-    if (!W || n_draw == 0) {
-        free(Sh);
-        return PC_OK;
+    int rc = PC_OK;
+    if (W && n_draw) {
+        /* X = W'SW, a = W'Sh */
+        double *Y = malloc(q * r * sizeof *Y), *X = malloc(r * r * sizeof *X), *a = malloc(r * sizeof *a);
+        rc = (!Y || !X || !a) ? PC_ENOMEM : PC_OK;
+        if (rc == PC_OK) {
+            cblas_dsymm(CblasRowMajor, CblasLeft, CblasUpper, (int)q, (int)r, 1.0, st->S, (int)st->p,
+                        W, (int)r, 0.0, Y, (int)r);
+            cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)r, (int)r, (int)q, 1.0, W, (int)r,
+                        Y, (int)r, 0.0, X, (int)r);
+            cblas_dgemv(CblasRowMajor, CblasTrans, (int)q, (int)r, 1.0, W, (int)r, Sh, 1, 0.0, a, 1);
+            rc = share_quad(c0, X, a, r, st->syy, n_draw, level, rng, out);
+        }
+        free(Y), free(X), free(a);
     }
-    if (rank > (size_t)INT_MAX || rank > SIZE_MAX / sizeof(double) / (rank > q ? rank : q)) {
-        free(Sh);
-        return PC_ENOMEM;
-    }
-    const size_t r = rank;
-    double *Y = malloc(q * r * sizeof *Y), *Q = malloc(r * r * sizeof *Q), *a = malloc(r * sizeof *a);
-    double *lam = malloc(r * sizeof *lam), *V = malloc(r * r * sizeof *V), *g = malloc(r * sizeof *g);
-    int *isuppz = malloc(2 * r * sizeof *isuppz), *iwork = malloc(10 * r * sizeof *iwork);
-    double *work = malloc(26 * r * sizeof *work), *s = malloc(n_draw * sizeof *s);
-    int rc = (!Y || !Q || !a || !lam || !V || !g || !isuppz || !iwork || !work || !s) ? PC_ENOMEM : PC_OK;
+    free(Sh);
+    return rc;
+}
+
+/* The regularised FIR's share through pc_tc_share_form. */
+static int share_tc(const pc_fir_stats *st, size_t q, int zero_gain, const pc_tc_result *res,
+                    const double *h, size_t n_draw, double level, pc_rng *rng, pc_sysid_share *out)
+{
+    if (!(st->syy > 0)) return PC_ENUMERIC;
+    double *Sh = malloc(q * sizeof *Sh), *X = malloc(q * q * sizeof *X), *a = malloc(q * sizeof *a);
+    int rc = (!Sh || !X || !a) ? PC_ENOMEM : PC_OK;
     if (rc == PC_OK) {
-        /* Y = S W, Q = W'SW, a = W'Sh */
-        cblas_dsymm(CblasRowMajor, CblasLeft, CblasUpper, (int)q, (int)r, 1.0, st->S, (int)p, W,
-                    (int)r, 0.0, Y, (int)r);
-        cblas_dgemm(CblasRowMajor, CblasTrans, CblasNoTrans, (int)r, (int)r, (int)q, 1.0, W, (int)r, Y,
-                    (int)r, 0.0, Q, (int)r);
-        cblas_dgemv(CblasRowMajor, CblasTrans, (int)q, (int)r, 1.0, W, (int)r, Sh, 1, 0.0, a, 1);
-        double tr = 0;
-        for (size_t i = 0; i < r; i++) tr += Q[i * r + i];
-        int n = (int)r, m = 0, lw = (int)(26 * r), liw = (int)(10 * r), info = 0, il = 0, iu = 0;
-        double vl = 1e-12 * (tr > 0 ? tr : 1), vu = 2 * tr + 1, abstol = 0;
-        if (tr > 0)
-            dsyevr_("V", "V", "L", &n, Q, &n, &vl, &vu, &il, &iu, &abstol, &m, lam, V, &n, isuppz,
-                    work, &lw, iwork, &liw, &info, 1, 1, 1);
-        if (info != 0) rc = PC_ENUMERIC;
-        else {
-            /* g = V'a: column j of V (column-major) is eigenvector j */
-            for (int j = 0; j < m; j++) {
-                double t = 0;
-                for (size_t i = 0; i < r; i++) t += V[i + (size_t)j * r] * a[i];
-                g[j] = t;
-            }
-            for (size_t k = 0; k < n_draw; k++) {
-                double v = c0;
-                for (int j = 0; j < m; j++) {
-                    double z = pc_rng_gauss(rng);
-                    v += 2 * g[j] * z + lam[j] * z * z;
-                }
-                s[k] = v / st->syy;
-            }
-            qsort(s, n_draw, sizeof *s, cmp_double);
-            out->lower = quantile(s, n_draw, 0.5 * (1 - level));
-            out->upper = quantile(s, n_draw, 0.5 * (1 + level));
+        const double c0 = hSh(st, q, h, Sh);
+        out->point = c0 / st->syy;
+        out->lower = out->upper = NAN;
+        if (n_draw) {
+            rc = pc_tc_share_form(st, q, zero_gain, res, h, X, a);
+            if (rc == PC_OK) rc = share_quad(c0, X, a, q, st->syy, n_draw, level, rng, out);
         }
     }
-    free(Sh), free(Y), free(Q), free(a), free(lam), free(V), free(g), free(isuppz), free(iwork),
-        free(work), free(s);
+    free(Sh), free(X), free(a);
     return rc;
 }
 
@@ -200,11 +242,11 @@ int pc_sysid_estimate(const pc_fir_stats *st, const pc_sysid_options *o, pc_sysi
     }
     /* The regularised FIR: required. */
     pc_tc_options to = {o->kernel, o->zero_gain};
-    int rc = pc_tc_fit(st, q, &to, &r->tc, r->h[PC_SYSID_TC], r->sd[PC_SYSID_TC], W);
+    int rc = pc_tc_fit(st, q, &to, &r->tc, r->h[PC_SYSID_TC], r->sd[PC_SYSID_TC], NULL);
     if (rc == PC_OK) {
         pc_rng_seed_stream(&rng, o->seed, PC_STREAM_SHARE + PC_SYSID_TC);
-        rc = pc_sysid_share_draws(st, q, r->h[PC_SYSID_TC], W, q, o->n_draw, o->level, &rng,
-                                  &r->share[PC_SYSID_TC]);
+        rc = share_tc(st, q, o->zero_gain, &r->tc, r->h[PC_SYSID_TC], o->n_draw, o->level, &rng,
+                      &r->share[PC_SYSID_TC]);
     }
     if (rc) {
         r->err[PC_SYSID_TC] = rc;

@@ -3,6 +3,7 @@
 #include "pc_tc.h"
 #include "pc_err.h"
 #include "pc_lapack.h"
+#include <cblas.h>
 #include <limits.h>
 #include <math.h>
 #include <stdint.h>
@@ -31,7 +32,7 @@ typedef struct {
     double *Ub;  /* q: U'b */
     double *U1;  /* q: U'1 */
     /* scratch of an evaluation at the point `at` (valid when have_at) */
-    double *s, *M, *beta, *v, *Bv, *x, *B, *bu, *Bx, *dv, *t1, *dmi;
+    double *s, *M, *beta, *v, *Bv, *x, *bu, *Bx, *dv, *t1, *dmi;
     double at[3], gamma, lambda, eta, r, logdet, vBv;
     int have_at;
     size_t n_eval;
@@ -40,7 +41,33 @@ typedef struct {
 static void ctx_free(tc_ctx *c)
 {
     free(c->C), free(c->Ub), free(c->U1), free(c->s), free(c->M), free(c->beta), free(c->v),
-        free(c->Bv), free(c->x), free(c->B), free(c->bu), free(c->Bx), free(c->dv), free(c->t1), free(c->dmi);
+        free(c->Bv), free(c->x), free(c->bu), free(c->Bx), free(c->dv), free(c->t1), free(c->dmi);
+}
+
+/* C = U'AU for the leading q x q block of the p x p matrix A, with U the
+ * kernel's matrix of ones: upper triangular (TC), or its lag-0 row and column
+ * cut to the unit vector (FREE0: h_0 = w_0 alone, h_i = sum_{1 <= l, l >= i}
+ * w_l), by two-dimensional prefix sums P(l, m) = sum_{i<=l, j<=m} A_ij. */
+static void prefix2(const double *A, size_t p, size_t q, int kernel, double *C)
+{
+    double *P = C;
+    for (size_t l = 0; l < q; l++) {
+        double row = 0;
+        for (size_t m = 0; m < q; m++) {
+            row += A[l * p + m];
+            P[l * q + m] = row + (l ? P[(l - 1) * q + m] : 0.0);
+        }
+    }
+    if (kernel == PC_TC_KERNEL_FREE0) {
+        /* sums from lag 1 on, except the row and column of w_0 (lag 0 alone) */
+        const double p00 = P[0];
+        for (size_t l = 1; l < q; l++)
+            for (size_t m = 1; m < q; m++) P[l * q + m] += p00 - P[m] - P[l * q];
+        for (size_t m = 1; m < q; m++) {
+            P[m] -= p00;
+            P[m * q] = P[m];
+        }
+    }
 }
 
 static int ctx_init(tc_ctx *c, const pc_fir_stats *st, size_t q, int kernel, int zero_gain)
@@ -53,37 +80,19 @@ static int ctx_init(tc_ctx *c, const pc_fir_stats *st, size_t q, int kernel, int
     c->Ub = malloc(q * sizeof *c->Ub), c->U1 = malloc(q * sizeof *c->U1);
     c->s = malloc(q * sizeof *c->s), c->beta = malloc(q * sizeof *c->beta);
     c->v = malloc(q * sizeof *c->v), c->Bv = malloc(q * sizeof *c->Bv), c->x = malloc(q * sizeof *c->x);
-    c->B = malloc(q * q * sizeof *c->B), c->bu = malloc(q * sizeof *c->bu);
+    c->bu = malloc(q * sizeof *c->bu);
     c->Bx = malloc(q * sizeof *c->Bx), c->dv = malloc(q * sizeof *c->dv), c->t1 = malloc(q * sizeof *c->t1);
     c->dmi = malloc(q * sizeof *c->dmi);
     if (!c->C || !c->M || !c->Ub || !c->U1 || !c->s || !c->beta || !c->v || !c->Bv || !c->x ||
-        !c->B || !c->bu || !c->Bx || !c->dv || !c->t1 || !c->dmi) {
+        !c->bu || !c->Bx || !c->dv || !c->t1 || !c->dmi) {
         ctx_free(c);
         return PC_ENOMEM;
     }
-    /* Two-dimensional prefix sums P(l, m) = sum_{i<=l, j<=m} A_ij into C. */
-    double *P = c->C;
-    for (size_t l = 0; l < q; l++) {
-        double row = 0;
-        for (size_t m = 0; m < q; m++) {
-            row += st->A[l * p + m];
-            P[l * q + m] = row + (l ? P[(l - 1) * q + m] : 0.0);
-        }
-    }
+    prefix2(st->A, p, q, kernel, c->C);
     double bs = 0;
     for (size_t l = 0; l < q; l++) bs += st->b[l], c->Ub[l] = bs, c->U1[l] = (double)(l + 1);
-    if (kernel == PC_TC_KERNEL_FREE0) {
-        /* h_0 = w_0 alone, h_i = sum_{1 <= l... } : the sums start at lag 1,
-         * except the row and column of w_0, which is lag 0 alone. */
-        const double p00 = P[0];
-        for (size_t l = 1; l < q; l++)
-            for (size_t m = 1; m < q; m++) P[l * q + m] += p00 - P[m] - P[l * q];
-        for (size_t m = 1; m < q; m++) {
-            P[m] -= p00;
-            P[m * q] = P[m];
-        }
+    if (kernel == PC_TC_KERNEL_FREE0)
         for (size_t l = 1; l < q; l++) c->Ub[l] -= st->b[0], c->U1[l] -= 1.0;
-    }
     /* The scale of gamma at which the prior and the data weigh alike. */
     double tr = 0;
     for (size_t l = 0; l < q; l++) tr += st->A[l * p + l];
@@ -110,46 +119,38 @@ static void prior_sd(const tc_ctx *c, double lambda, double eta, double *s)
 static int form_factor(tc_ctx *c, double gamma, double lambda, double eta)
 {
     const size_t q = c->q;
-    double *s = c->s, *M = c->M, *B = c->B, *beta = c->beta, *v = c->v, *Bv = c->Bv;
+    double *s = c->s, *M = c->M, *beta = c->beta, *v = c->v, *Bv = c->Bv;
     c->have_at = 0;
     prior_sd(c, lambda, eta, s);
-    /* Row-major throughout: the upper triangle of row-major M is LAPACK's
-     * column-major lower one. */
     for (size_t l = 0; l < q; l++) {
-        const double *Cl = c->C + l * q;
-        double *Bl = B + l * q;
-        for (size_t m = 0; m < q; m++) Bl[m] = s[l] * Cl[m] * s[m];
         c->bu[l] = beta[l] = s[l] * c->Ub[l];
         v[l] = s[l] * c->U1[l];
     }
     double vBv = 0;
     if (c->zero_gain) {
+        /* B v = S C (S v), B = S C S never formed */
         double vv = 0;
         for (size_t l = 0; l < q; l++) vv += v[l] * v[l];
         const double vn = sqrt(vv);
-        for (size_t l = 0; l < q; l++) v[l] /= vn;
         double vb = 0;
-        for (size_t l = 0; l < q; l++) {
-            const double *Bl = B + l * q;
-            double t = 0;
-            for (size_t m = 0; m < q; m++) t += Bl[m] * v[m];
-            Bv[l] = t;
-            vBv += v[l] * t;
-            vb += v[l] * beta[l];
-        }
+        for (size_t l = 0; l < q; l++) v[l] /= vn, c->dv[l] = s[l] * v[l], vb += v[l] * beta[l];
+        cblas_dsymv(CblasRowMajor, CblasUpper, (int)q, 1.0, c->C, (int)q, c->dv, 1, 0.0, Bv, 1);
+        for (size_t l = 0; l < q; l++) Bv[l] *= s[l], vBv += v[l] * Bv[l];
         for (size_t l = 0; l < q; l++) beta[l] -= vb * v[l];
         c->vBv = vBv;
     }
+    /* Row-major upper triangle of M = I + gamma Pi B Pi (LAPACK's column-major
+     * lower one); Pi B Pi = B - v (Bv)' - (Bv) v' + (v'Bv) v v'. */
     for (size_t l = 0; l < q; l++) {
-        const double *Bl = B + l * q;
+        const double *Cl = c->C + l * q;
         double *Ml = M + l * q;
+        const double gs = gamma * s[l];
         if (c->zero_gain) {
-            /* Pi B Pi = B - v (Bv)' - (Bv) v' + (v'Bv) v v' */
-            const double vl = v[l], bl = Bv[l];
+            const double gv = gamma * v[l], gb = gamma * Bv[l], gvv = gamma * vBv * v[l];
             for (size_t m = l; m < q; m++)
-                Ml[m] = gamma * (Bl[m] - vl * Bv[m] - bl * v[m] + vBv * vl * v[m]);
+                Ml[m] = gs * Cl[m] * s[m] - gv * Bv[m] - gb * v[m] + gvv * v[m];
         } else
-            for (size_t m = l; m < q; m++) Ml[m] = gamma * Bl[m];
+            for (size_t m = l; m < q; m++) Ml[m] = gs * Cl[m] * s[m];
         Ml[l] += 1.0;
     }
     int iq = (int)q, info = 0;
@@ -216,9 +217,12 @@ static int gradient(tc_ctx *c, const double *x, size_t dim, double *g)
     c->have_at = 0;
     const size_t q = c->q;
     const double gamma = c->gamma, lambda = c->lambda, r = c->r, n = c->n_eff;
-    double *L = c->M, *B = c->B, *xx = c->x, *Bx = c->Bx, *v = c->v, *Bv = c->Bv, *dv = c->dv,
-           *w = c->t1;
+    double *L = c->M, *xx = c->x, *Bx = c->Bx, *v = c->v, *Bv = c->Bv, *dv = c->dv, *w = c->t1;
     int iq = (int)q, one = 1, info = 0;
+    double xtx = 0, trMi = 0;
+    /* B x = S C (S x) */
+    for (size_t l = 0; l < q; l++) w[l] = c->s[l] * xx[l];
+    cblas_dsymv(CblasRowMajor, CblasUpper, (int)q, 1.0, c->C, (int)q, w, 1, 0.0, Bx, 1);
     if (c->zero_gain) {
         memcpy(w, Bv, q * sizeof *w);
         dpotrs_("L", &iq, &one, L, &iq, w, &iq, &info, 1);
@@ -226,14 +230,11 @@ static int gradient(tc_ctx *c, const double *x, size_t dim, double *g)
     }
     dtrtri_("L", "N", &iq, L, &iq, &info, 1, 1);
     if (info != 0) return PC_ENUMERIC;
-    /* column l of the column-major L^{-1}: entries k >= l at L + l q */
-    double xtx = 0, trMi = 0;
     for (size_t l = 0; l < q; l++) {
-        const double *Bl = B + l * q, *Li = L + l * q;
-        double t = 0, d = 0;
-        for (size_t m = 0; m < q; m++) t += Bl[m] * xx[m];
+        const double *Li = L + l * q;
+        double d = 0;
         for (size_t k = l; k < q; k++) d += Li[k] * Li[k];
-        Bx[l] = t;
+        Bx[l] *= c->s[l];
         c->dmi[l] = d;
         xtx += xx[l] * xx[l];
         trMi += d;
@@ -334,7 +335,7 @@ static double bfgs(tc_ctx *c, double *x, size_t dim, double fx)
         for (size_t i = 0; i < dim; i++) sstep[i] = xn[i] - x[i], sn += sstep[i] * sstep[i];
         memcpy(x, xn, dim * sizeof *x);
         fx = fn;
-        if (df < 1e-10 * (1 + fabs(fx)) && sqrt(sn) < 1e-5) break;
+        if (df < 1e-9 * (1 + fabs(fx)) && sqrt(sn) < 1e-4) break;
         if (gradient(c, x, dim, gn)) break;
         double sy = 0;
         for (size_t i = 0; i < dim; i++) ystep[i] = gn[i] - g[i], sy += sstep[i] * ystep[i];
@@ -359,26 +360,54 @@ static double bfgs(tc_ctx *c, double *x, size_t dim, double fx)
             int pinned = (x[i] <= BOX_LO[i] && g[i] > 0) || (x[i] >= BOX_HI[i] && g[i] < 0);
             if (!pinned) gproj += g[i] * g[i];
         }
-        if (sqrt(gproj) < 1e-7 * (1 + fabs(fx))) break;
+        if (sqrt(gproj) < 1e-6 * (1 + fabs(fx))) break;
     }
     return fx;
 }
 
-/* Optimise one kernel: coarse grid (or the given start) then BFGS. */
-static double optimise(tc_ctx *c, double *x, int have_start)
+/* Lags of the coarse grid's criterion: the grid only picks the basin the
+ * quasi-Newton search starts in, and the leading GRID_LAGS lags of the
+ * statistics are an FIR problem of their own with the same hyper-parameters,
+ * at (GRID_LAGS / q)^3 of the cost. */
+#define GRID_LAGS 50
+
+/* Optimise one kernel: a coarse grid (on the leading GRID_LAGS lags) or the
+ * given start, then BFGS on all q lags. */
+static double optimise(tc_ctx *c, const pc_fir_stats *st, double *x, int have_start)
 {
     const size_t dim = c->kernel == PC_TC_KERNEL_FREE0 ? 3 : 2;
     double fbest = INFINITY;
     if (!have_start) {
-        /* A coarse grid over the signal-to-noise ratio and the decay: 6 x 5. */
+        tc_ctx g;
+        const size_t qg = c->q < GRID_LAGS ? c->q : GRID_LAGS;
+        tc_ctx *gc = c;
+        if (qg < c->q && ctx_init(&g, st, qg, c->kernel, c->zero_gain) == PC_OK) {
+            g.lg_ref = c->lg_ref; /* the same coordinates */
+            gc = &g;
+        }
+        /* The signal-to-noise ratio times the decay: 6 x 5 points. */
         static const double lg[6] = {-6, -1, 4, 9, 14, 19};
         static const double lt[5] = {-6.5, -4.8, -3.2, -1.6, 0.2};
+        double fg = INFINITY;
         for (int i = 0; i < 6; i++)
             for (int j = 0; j < 5; j++) {
                 double xt[3] = {lg[i], lt[j], 0};
-                double f = objective(c, xt);
-                if (f < fbest) fbest = f, memcpy(x, xt, sizeof xt);
+                double f = objective(gc, xt);
+                if (f < fg) fg = f, memcpy(x, xt, sizeof xt);
             }
+        if (gc != c) {
+            c->n_eval += g.n_eval;
+            ctx_free(&g);
+        }
+        if (isfinite(fg)) fbest = objective(c, x);
+        if (!isfinite(fbest)) { /* the grid's best fails on all lags: search the grid there */
+            for (int i = 0; i < 6; i++)
+                for (int j = 0; j < 5; j++) {
+                    double xt[3] = {lg[i], lt[j], 0};
+                    double f = objective(c, xt);
+                    if (f < fbest) fbest = f, memcpy(x, xt, sizeof xt);
+                }
+        }
     } else {
         fbest = objective(c, x);
         if (c->kernel == PC_TC_KERNEL_FREE0) {
@@ -497,7 +526,7 @@ int pc_tc_fit(const pc_fir_stats *st, size_t q, const pc_tc_options *opt, pc_tc_
     double x[3] = {0, 0, 0};
     double f_tc = INFINITY, f_f0 = INFINITY, x_f0[3];
     size_t n_eval = 0;
-    if (opt->kernel != PC_TC_KERNEL_FREE0 || q >= 1) f_tc = optimise(&c, x, 0);
+    if (opt->kernel != PC_TC_KERNEL_FREE0 || q >= 1) f_tc = optimise(&c, st, x, 0);
     n_eval += c.n_eval;
     const double cst = c.n_eff * (1 + log(2 * M_PI));
     if (isfinite(f_tc)) res->neg2ll_tc = f_tc + cst;
@@ -511,7 +540,7 @@ int pc_tc_fit(const pc_fir_stats *st, size_t q, const pc_tc_options *opt, pc_tc_
         }
         memcpy(x_f0, x, sizeof x_f0);
         if (!isfinite(f_tc)) x_f0[0] = 0, x_f0[1] = -3;
-        f_f0 = optimise(&c0, x_f0, 1);
+        f_f0 = optimise(&c0, st, x_f0, 1);
         n_eval += c0.n_eval;
         if (isfinite(f_f0)) res->neg2ll_free0 = f_f0 + cst;
         if (opt->kernel == PC_TC_KERNEL_FREE0 || f_f0 < f_tc) {
@@ -568,6 +597,71 @@ int pc_tc_debug_gradient(const pc_fir_stats *st, size_t q, int kernel, int zero_
     if (rc) return rc;
     *f = objective(&c, x);
     rc = gradient(&c, x, kernel == PC_TC_KERNEL_FREE0 ? 3 : 2, g);
+    ctx_free(&c);
+    return rc;
+}
+
+int pc_tc_share_form(const pc_fir_stats *st, size_t q, int zero_gain, const pc_tc_result *res,
+                     const double *h, double *X, double *a)
+{
+    if (!res || !h || !X || !a || !st || !st->S) return PC_EINVAL;
+    const int kernel = res->kernel;
+    if (kernel == PC_TC_KERNEL_AUTO) return PC_EINVAL;
+    int rc = check(st, q, kernel, zero_gain);
+    if (rc) return rc;
+    if (!(res->c > 0 && res->sigma2 > 0 && res->lambda > 0 && res->lambda < 1)) return PC_EINVAL;
+    tc_ctx c;
+    rc = ctx_init(&c, st, q, kernel, zero_gain);
+    if (rc) return rc;
+    const double gamma = res->c / res->sigma2, sg = sqrt(res->c);
+    rc = form_factor(&c, gamma, res->lambda, res->eta);
+    if (rc == PC_OK) {
+        const size_t p = st->p;
+        const double *s = c.s, *v = c.v;
+        /* K = Pi S_p (U'SU) S_p Pi into X, with U'SU by prefix sums (in c.B) */
+        double *CS = malloc(q * q * sizeof *CS);
+        if (!CS) {
+            ctx_free(&c);
+            return PC_ENOMEM;
+        }
+        prefix2(st->S, p, q, kernel, CS);
+        for (size_t l = 0; l < q; l++)
+            for (size_t m = 0; m < q; m++) X[l * q + m] = s[l] * CS[l * q + m] * s[m];
+        free(CS);
+        /* a: U'(S h), scaled, projected */
+        double *w = c.Bx;
+        cblas_dsymv(CblasRowMajor, CblasUpper, (int)q, 1.0, st->S, (int)p, h, 1, 0.0, w, 1);
+        for (size_t l = 1; l < q; l++) w[l] += w[l - 1];
+        if (kernel == PC_TC_KERNEL_FREE0)
+            for (size_t l = 1; l < q; l++) w[l] -= w[0];
+        for (size_t l = 0; l < q; l++) a[l] = s[l] * w[l];
+        if (zero_gain) {
+            double *Kv = c.dv, vKv = 0, va = 0;
+            for (size_t l = 0; l < q; l++) {
+                double t = 0;
+                for (size_t m = 0; m < q; m++) t += X[l * q + m] * v[m];
+                Kv[l] = t;
+            }
+            for (size_t l = 0; l < q; l++) vKv += v[l] * Kv[l], va += v[l] * a[l];
+            for (size_t l = 0; l < q; l++) {
+                for (size_t m = 0; m < q; m++)
+                    X[l * q + m] += -v[l] * Kv[m] - Kv[l] * v[m] + vKv * v[l] * v[m];
+                a[l] -= va * v[l];
+            }
+        }
+        /* X = c L^{-1} K L^{-T}, a = sqrt(c) L^{-1} a (the factor of M in c.M, column-major) */
+        cblas_dtrsm(CblasColMajor, CblasLeft, CblasLower, CblasNoTrans, CblasNonUnit, (int)q, (int)q,
+                    1.0, c.M, (int)q, X, (int)q);
+        cblas_dtrsm(CblasColMajor, CblasRight, CblasLower, CblasTrans, CblasNonUnit, (int)q, (int)q,
+                    res->c, c.M, (int)q, X, (int)q);
+        cblas_dtrsv(CblasColMajor, CblasLower, CblasNoTrans, CblasNonUnit, (int)q, c.M, (int)q, a, 1);
+        for (size_t l = 0; l < q; l++) a[l] *= sg;
+        for (size_t l = 0; l < q; l++) /* symmetrise the rounding */
+            for (size_t m = 0; m < l; m++) {
+                double t = 0.5 * (X[l * q + m] + X[m * q + l]);
+                X[l * q + m] = X[m * q + l] = t;
+            }
+    }
     ctx_free(&c);
     return rc;
 }

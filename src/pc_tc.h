@@ -77,6 +77,15 @@ typedef struct {
 int pc_tc_fit(const pc_fir_stats *st, size_t q, const pc_tc_options *opt, pc_tc_result *res,
               double *h, double *sd, double *W);
 
+/* The variance share's quadratic form (pc_sysid.h) in the coordinates of the
+ * factor W that pc_tc_fit returned with res for the estimate h: X = W'SW
+ * (q x q, row-major) and a = W'Sh, with S the statistics' lagged input
+ * products, formed from the prior's structure (prefix sums and two triangular
+ * solves) instead of dense products with W.  zero_gain as in the fit.
+ * Returns 0, PC_EINVAL, PC_ENUMERIC or PC_ENOMEM. */
+int pc_tc_share_form(const pc_fir_stats *st, size_t q, int zero_gain, const pc_tc_result *res,
+                     const double *h, double *X, double *a);
+
 /* -2 log marginal likelihood (with its constant) of the statistics at the
  * hyper-parameters c > 0, lambda in (0, 1), eta > 0 (FREE0 only; ignored
  * otherwise) and sigma2 > 0, for kernel PC_TC_KERNEL_TC or _FREE0: the

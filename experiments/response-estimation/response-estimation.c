@@ -1,0 +1,573 @@
+/* response-estimation -- beyond the paper: how well one record identifies the
+ * true response of the contact force to the irregularity, for each estimator
+ * of src/pc_sysid.h, scored against the simulator's ground truth (the kernel
+ * of eqs. (1)-(4) averaged over the span phases, h-bar, src/pc_kernel.c).
+ *
+ * A record of length LEN is what `pcsim --duration LEN --seed S
+ * --irregularity-amplitude A --noise L` writes: the irregularity from seed S's
+ * stream (pc_data_irregularity), the force as the run with no irregularity
+ * (pc_sim_run) plus the increment the irregularity causes (the deviation
+ * system chained through the simulator's one-sample maps, pc_sim_sample_map,
+ * from the deviation of pcsim's starting equilibrium; exact because RK4 is
+ * linear in the state and u), the noise from seed S's noise stream
+ * (pc_data_add_noise, relative form).  So a shorter record of a seed is the
+ * start of a longer one, as with pcsim, and the cells of one seed share its
+ * draws.  The estimators see the record as a user's pcfit would: 2 s of
+ * warm-up, the periodic part removed jointly with the response on all
+ * harmonics of 1 / (stiffness period) up to 20 Hz, 200 lags, least squares on
+ * 50, the regularised FIR with zero static gain (kernel chosen by marginal
+ * likelihood), output error up to nf = 6, BIC choice, 95 % variance-share
+ * intervals from 2000 draws.  No setting depends on the truth or the cell.
+ *
+ * usage:
+ *   response-estimation grid CONFIG LEN_S SEED_FIRST SEED_LAST CELLS OUT.tsv
+ *       CONFIG: paper, or a parameter file (pcsim --params form)
+ *       CELLS: all (noise 0, 0.01, 0.05 x amplitude 0.5, 2, 10 mm) or a list
+ *       NOISE:AMP,...  -- one row per cell, seed and estimator
+ *   response-estimation record CONFIG LEN_S SEED AMP NOISE OUT.tsv
+ *       the record as the grid builds it (t_s u_mm fc_N fc_noisy_N), for the
+ *       test against pcsim
+ *   response-estimation summary TARGETS.tsv OUT.tsv TARGETS_OUT.tsv MACROS.tex RUNS.tsv...
+ *       per cell and estimator: the median and 10-90 % range of the errors,
+ *       the coverage and width of the share intervals; each target of
+ *       TARGETS.tsv against the best estimator and the criterion's choice */
+#define _POSIX_C_SOURCE 200809L
+#include "pc_cli.h"
+#include "pc_data.h"
+#include "pc_err.h"
+#include "pc_fir.h"
+#include "pc_harmonic.h"
+#include "pc_io.h"
+#include "pc_kernel.h"
+#include "pc_rng.h"
+#include "pc_sim.h"
+#include "pc_stream.h"
+#include "pc_sysid.h"
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum {
+    RATE = 100,        /* the paper's sampling rate (Hz) */
+    SUBSTEPS = 100,    /* pcsim's RK4 sub-steps per sample */
+    WARMUP = 200,      /* 2 s: the start from equilibrium has decayed to ~2 % */
+    LAGS = 200,        /* 2 s of response: the error is scored over these lags */
+    LS_LAGS = 50,      /* the least-squares baseline (0.5 s) */
+    TRUTH_LAGS = 1000, /* 10 s of h-bar for |H| (the slowest mode decays as e^{-2t}) */
+    OE_MAX_NF = 6,
+    N_DRAW = 2000,
+    MAX_CELLS = 16
+};
+static const double F_MAX = 20.0;   /* Hz: the periodic harmonics and the |H| band */
+static const double F_STEP = 0.05;  /* Hz: the |H| grid */
+static const double LEVEL = 0.95;
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+static const double NOISES[3] = {0, 0.01, 0.05};
+static const double AMPS[3] = {0.5, 2, 10};
+
+/* The estimators scored, the fourth being the criterion's choice. */
+enum { E_LS = 0, E_TC = 1, E_OE = 2, E_CHOICE = 3, N_EST = 4 };
+static const char *const EST_NAME[N_EST] = {"fir-ls", "tc", "oe", "choice"};
+
+typedef struct {
+    double noise, amp;
+} cell_t;
+
+/* ---- the configuration and its truth ---- */
+
+typedef struct {
+    pc_sim_params p;
+    char name[64];         /* "paper", or the parameter file's base name */
+    pc_kernel truth;       /* h-bar over TRUTH_LAGS lags */
+    double hnorm;          /* ||h-bar|| over LAGS lags */
+    size_t n_freq;         /* |H| grid 0 .. F_MAX */
+    double *Hbar;          /* |H-bar| on it */
+    double *cosk, *sink;   /* n_freq x LAGS: cos and sin of 2 pi f_i k / RATE */
+    double Hnorm;
+    double freqs[256];     /* periodic harmonics */
+    size_t n_f;
+    pc_kernel_phases ph;   /* the distinct phases of the sample grid */
+    double *maps;          /* 42 per phase: Phi (36), Gamma (6) */
+    double *kt;            /* k at each phase */
+} config_t;
+
+static void config_load(config_t *c, const char *spec)
+{
+    memset(c, 0, sizeof *c);
+    pc_sim_params_default(&c->p);
+    snprintf(c->name, sizeof c->name, "paper");
+    if (strcmp(spec, "paper")) {
+        char err[512];
+        if (pc_sim_params_read(spec, &c->p, err, sizeof err)) pc_cli_die("%s", err);
+        const char *b = strrchr(spec, '/');
+        snprintf(c->name, sizeof c->name, "%s", b ? b + 1 : spec);
+        char *dot = strrchr(c->name, '.');
+        if (dot && dot != c->name) *dot = '\0';
+    }
+    const char *why;
+    if (pc_sim_params_check(&c->p, &why)) pc_cli_die("%s: %s", spec, why);
+    if (pc_kernel_plan(&c->p, RATE, 0, PC_KERNEL_MAX_PHASES, &c->ph) || !c->ph.on_grid)
+        pc_cli_die("%s: the stiffness period is not a whole number of samples over a few periods", spec);
+    if (pc_kernel_compute(&c->p, &c->ph, RATE, SUBSTEPS, TRUTH_LAGS, 0, &c->truth))
+        pc_cli_die("%s: the ground truth failed", spec);
+    double s = 0;
+    for (size_t l = 0; l < LAGS; l++) s += c->truth.mean[l] * c->truth.mean[l];
+    c->hnorm = sqrt(s);
+    c->n_freq = (size_t)floor(F_MAX / F_STEP + 0.5) + 1;
+    c->Hbar = malloc(c->n_freq * sizeof *c->Hbar);
+    if (!c->Hbar) pc_cli_die("out of memory");
+    s = 0;
+    for (size_t i = 0; i < c->n_freq; i++) {
+        double re, im;
+        pc_sysid_fir_freqresp(c->truth.mean, TRUTH_LAGS, i * F_STEP / RATE, &re, &im);
+        c->Hbar[i] = hypot(re, im);
+        s += c->Hbar[i] * c->Hbar[i];
+    }
+    c->Hnorm = sqrt(s);
+    c->cosk = malloc(c->n_freq * LAGS * sizeof *c->cosk);
+    c->sink = malloc(c->n_freq * LAGS * sizeof *c->sink);
+    if (!c->cosk || !c->sink) pc_cli_die("out of memory");
+    for (size_t i = 0; i < c->n_freq; i++)
+        for (size_t k = 0; k < LAGS; k++) {
+            double ph = 2 * M_PI * fmod(i * F_STEP / RATE * (double)k, 1.0);
+            c->cosk[i * LAGS + k] = cos(ph), c->sink[i * LAGS + k] = sin(ph);
+        }
+    const double f0 = 1.0 / c->ph.period_s;
+    if (pc_harmonic_freqs(&f0, 1, F_MAX, RATE, c->freqs, 256, &c->n_f))
+        pc_cli_die("%s: too many periodic harmonics", spec);
+    const size_t np = c->ph.n;
+    c->maps = malloc(np * 42 * sizeof *c->maps);
+    c->kt = malloc(np * sizeof *c->kt);
+    if (!c->maps || !c->kt) pc_cli_die("out of memory");
+    for (size_t j = 0; j < np; j++) {
+        const double t0 = pc_kernel_phase_time(&c->ph, RATE, j);
+        if (pc_sim_sample_map(&c->p, t0, RATE, SUBSTEPS, c->maps + 42 * j, c->maps + 42 * j + 36))
+            pc_cli_die("the one-sample map failed");
+        c->kt[j] = pc_sim_stiffness(&c->p, t0);
+    }
+}
+
+static void config_free(config_t *c)
+{
+    pc_kernel_free(&c->truth);
+    free(c->Hbar), free(c->maps), free(c->kt), free(c->cosk), free(c->sink);
+}
+
+/* The force increment dF (N) the irregularity u_m (m) causes in a pcsim run:
+ * the deviation system from the difference between pcsim's starting
+ * equilibrium (which depends on u[0]: z = F/k - u[0], ...) and the run
+ * without irregularity, chained through the one-sample maps. */
+static void increment(const config_t *c, const double *u_m, size_t n, double *dF)
+{
+    double x[6] = {-u_m[0], -u_m[0], -u_m[0], 0, 0, 0}, y[6];
+    const size_t np = c->ph.n;
+    for (size_t i = 0; i < n; i++) {
+        const size_t ph = i % np;
+        dF[i] = c->kt[ph] * (x[0] + u_m[i]);
+        const double *Phi = c->maps + 42 * ph, *Gam = Phi + 36;
+        for (int a = 0; a < 6; a++) {
+            double s = Gam[a] * u_m[i];
+            for (int b = 0; b < 6; b++) s += Phi[a * 6 + b] * x[b];
+            y[a] = s;
+        }
+        memcpy(x, y, sizeof x);
+    }
+}
+
+/* ---- one record, every estimator ---- */
+
+typedef struct {
+    double rel, freq, lo, point, hi;
+} score_t;
+
+static double rel_err(const config_t *c, const double *h, size_t q)
+{
+    double s = 0;
+    for (size_t l = 0; l < LAGS; l++) {
+        double d = (l < q ? h[l] : 0.0) - c->truth.mean[l];
+        s += d * d;
+    }
+    return sqrt(s) / c->hnorm;
+}
+
+static double freq_err(const config_t *c, const double *h, size_t q, const pc_oe_model *oe)
+{
+    double s = 0;
+    for (size_t i = 0; i < c->n_freq; i++) {
+        double re = 0, im = 0;
+        if (oe) pc_oe_freqresp(oe, i * F_STEP / RATE, &re, &im);
+        else
+            for (size_t k = 0; k < q; k++) /* the FIR's DTFT from the tables */
+                re += h[k] * c->cosk[i * LAGS + k], im -= h[k] * c->sink[i * LAGS + k];
+        double d = hypot(re, im) - c->Hbar[i];
+        s += d * d;
+    }
+    return sqrt(s) / c->Hnorm;
+}
+
+static void write_header(FILE *fp)
+{
+    fprintf(fp, "# config\tlen_s\tnoise\tamp_mm\tseed\testimator\trel_err\tfreq_err\tshare_lo\t"
+                "share\tshare_hi\tshare_true\tchosen\ttc_kernel\ttc_lambda\ttc_df\toe_nb\toe_nf\n");
+}
+
+/* Build the record (u_mm, y) of a cell from the shared baseline. */
+static void make_record(const config_t *c, const double *y0, size_t n, uint64_t seed, double amp,
+                        double noise, double *u_mm, double *u_m, double *dF, double *fc, double *y)
+{
+    pc_rng r;
+    pc_rng_seed_stream(&r, seed, PC_STREAM_IRREGULARITY);
+    pc_data_irregularity(&r, amp, n, u_mm);
+    for (size_t i = 0; i < n; i++) u_m[i] = 1e-3 * u_mm[i];
+    increment(c, u_m, n, dF);
+    for (size_t i = 0; i < n; i++) fc[i] = y0[i] + dF[i];
+    pc_rng_seed_stream(&r, seed, PC_STREAM_NOISE);
+    if (pc_data_add_noise(&r, noise, PC_NOISE_RELATIVE, fc, n, y)) pc_cli_die("noise failed");
+}
+
+static size_t parse_cells(const char *spec, cell_t *cells)
+{
+    size_t n = 0;
+    if (!strcmp(spec, "all")) {
+        for (int a = 0; a < 3; a++)
+            for (int k = 0; k < 3; k++) cells[n++] = (cell_t){NOISES[k], AMPS[a]};
+        return n;
+    }
+    char buf[512];
+    if (strlen(spec) >= sizeof buf) pc_cli_die("CELLS too long");
+    strcpy(buf, spec);
+    for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
+        char *colon = strchr(tok, ':');
+        if (!colon || n == MAX_CELLS) pc_cli_die("CELLS: '%s' is not NOISE:AMP", tok);
+        *colon = '\0';
+        cells[n].noise = pc_cli_double("noise", tok);
+        cells[n].amp = pc_cli_double("amplitude", colon + 1);
+        n++;
+    }
+    return n;
+}
+
+static int grid_main(int argc, char **argv)
+{
+    if (argc != 8) pc_cli_die("usage: response-estimation grid CONFIG LEN_S SEED_FIRST SEED_LAST CELLS OUT.tsv");
+    config_t c;
+    config_load(&c, argv[2]);
+    const double len = pc_cli_double("LEN_S", argv[3]);
+    const uint64_t s1 = pc_cli_u64("SEED_FIRST", argv[4]), s2 = pc_cli_u64("SEED_LAST", argv[5]);
+    cell_t cells[MAX_CELLS];
+    const size_t n_cells = parse_cells(argv[6], cells);
+    const size_t n = (size_t)floor(len * RATE + 0.5);
+    if (n <= WARMUP + 2 * LAGS || s2 < s1) pc_cli_die("LEN_S or the seeds make no grid");
+    double *zero = calloc(n, sizeof *zero), *y0 = malloc(n * sizeof *y0);
+    double *u_mm = malloc(n * sizeof *u_mm), *u_m = malloc(n * sizeof *u_m), *dF = malloc(n * sizeof *dF);
+    double *fc = malloc(n * sizeof *fc), *y = malloc(n * sizeof *y);
+    if (!zero || !y0 || !u_mm || !u_m || !dF || !fc || !y) pc_cli_die("out of memory");
+    if (pc_sim_run(&c.p, zero, n, RATE, SUBSTEPS, y0, NULL)) pc_cli_die("the baseline run failed");
+    pc_fir_stats st;
+    pc_sysid_result res;
+    if (pc_fir_stats_init(&st, LAGS) || pc_sysid_result_init(&res, LAGS)) pc_cli_die("out of memory");
+    pc_sysid_options opt;
+    pc_sysid_options_default(&opt);
+    opt.lags = LAGS, opt.ls_lags = LS_LAGS, opt.kernel = PC_TC_KERNEL_AUTO, opt.zero_gain = 1;
+    opt.oe_max_nf = OE_MAX_NF, opt.n_draw = N_DRAW, opt.level = LEVEL;
+
+    FILE *out = pc_cli_create(argv[7]);
+    pc_io_provenance(out, "response-estimation");
+    fprintf(out, "# config %s, %g s records (%zu samples), targets from sample %d, %d lags (least "
+                 "squares %d), %zu periodic harmonics of %.6g Hz up to %g Hz, truth over %zu phases\n",
+            c.name, len, n, WARMUP + 1, LAGS, LS_LAGS, c.n_f, 1.0 / c.ph.period_s, F_MAX, c.ph.n);
+    write_header(out);
+    for (uint64_t seed = s1; seed <= s2; seed++) {
+        for (size_t ci = 0; ci < n_cells; ci++) {
+            const cell_t *cl = &cells[ci];
+            make_record(&c, y0, n, seed, cl->amp, cl->noise, u_mm, u_m, dF, fc, y);
+            int rc = pc_fir_stats_compute(u_mm, y, n, WARMUP, c.freqs, c.n_f, RATE, PC_FIR_JOINT, &st);
+            if (rc) pc_cli_die("statistics failed: %s", pc_strerror(rc));
+            opt.seed = seed;
+            rc = pc_sysid_estimate(&st, &opt, &res);
+            if (rc) pc_cli_die("seed %llu: the regularised FIR failed: %s", (unsigned long long)seed,
+                               pc_strerror(rc));
+            /* The true share: the exact increment's variance over the targets. */
+            double m = 0, v = 0;
+            for (size_t t = WARMUP; t < n; t++) m += dF[t];
+            m /= (double)(n - WARMUP);
+            for (size_t t = WARMUP; t < n; t++) v += (dF[t] - m) * (dF[t] - m);
+            const double share_true = v / st.syy;
+            for (int e = 0; e < N_EST; e++) {
+                const int which = e == E_CHOICE ? res.choice : e;
+                if (!res.have[which]) {
+                    fprintf(out, "# %s %g %g %g %llu %s: not fitted (%s)\n", c.name, len, cl->noise,
+                            cl->amp, (unsigned long long)seed, EST_NAME[e], pc_strerror(res.err[which]));
+                    continue;
+                }
+                const size_t q = which == PC_SYSID_FIR_LS ? LS_LAGS : LAGS;
+                const double re = rel_err(&c, res.h[which], q);
+                const double fe = freq_err(&c, res.h[which], q, which == PC_SYSID_OE ? &res.oe : NULL);
+                const pc_sysid_share *sh = &res.share[which];
+                fprintf(out, "%s\t%g\t%g\t%g\t%llu\t%s\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%s\t%s\t%.6g\t%.4g\t%zu\t%zu\n",
+                        c.name, len, cl->noise, cl->amp, (unsigned long long)seed, EST_NAME[e], re, fe,
+                        sh->lower, sh->point, sh->upper, share_true, pc_sysid_name(res.choice),
+                        res.tc.kernel == PC_TC_KERNEL_FREE0 ? "free0" : "tc", res.tc.lambda, res.tc.df,
+                        res.have[PC_SYSID_OE] ? res.oe.nb : 0, res.have[PC_SYSID_OE] ? res.oe.nf : 0);
+            }
+        }
+    }
+    pc_fir_stats_free(&st);
+    pc_sysid_result_free(&res);
+    free(zero), free(y0), free(u_mm), free(u_m), free(dF), free(fc), free(y);
+    config_free(&c);
+    pc_cli_finish();
+    return 0;
+}
+
+static int record_main(int argc, char **argv)
+{
+    if (argc != 8) pc_cli_die("usage: response-estimation record CONFIG LEN_S SEED AMP NOISE OUT.tsv");
+    config_t c;
+    config_load(&c, argv[2]);
+    const size_t n = (size_t)floor(pc_cli_double("LEN_S", argv[3]) * RATE + 0.5);
+    const uint64_t seed = pc_cli_u64("SEED", argv[4]);
+    const double amp = pc_cli_double("AMP", argv[5]), noise = pc_cli_double("NOISE", argv[6]);
+    double *zero = calloc(n, sizeof *zero), *y0 = malloc(n * sizeof *y0);
+    double *u_mm = malloc(n * sizeof *u_mm), *u_m = malloc(n * sizeof *u_m), *dF = malloc(n * sizeof *dF);
+    double *fc = malloc(n * sizeof *fc), *y = malloc(n * sizeof *y);
+    if (!n || !zero || !y0 || !u_mm || !u_m || !dF || !fc || !y) pc_cli_die("out of memory");
+    if (pc_sim_run(&c.p, zero, n, RATE, SUBSTEPS, y0, NULL)) pc_cli_die("the baseline run failed");
+    make_record(&c, y0, n, seed, amp, noise, u_mm, u_m, dF, fc, y);
+    FILE *out = pc_cli_create(argv[7]);
+    fprintf(out, "# t_s\tu_mm\tfc_N\tfc_noisy_N\n");
+    for (size_t i = 0; i < n; i++)
+        fprintf(out, "%.6f\t%.9g\t%.10g\t%.10g\n", (double)i / RATE, u_mm[i], fc[i], y[i]);
+    free(zero), free(y0), free(u_mm), free(u_m), free(dF), free(fc), free(y);
+    config_free(&c);
+    pc_cli_finish();
+    return 0;
+}
+
+/* ---- summary ---- */
+
+typedef struct {
+    char config[160], est[16];
+    double len, noise, amp, rel, freq, lo, share, hi, truth;
+    int oe_chosen, free0;
+} row_t;
+
+static int cmp_row(const void *a, const void *b)
+{
+    const row_t *x = a, *y = b;
+    int c = strcmp(x->config, y->config);
+    if (c) return c;
+    if (x->len != y->len) return x->len < y->len ? -1 : 1;
+    if (x->noise != y->noise) return x->noise < y->noise ? -1 : 1;
+    if (x->amp != y->amp) return x->amp < y->amp ? -1 : 1;
+    int ex = 0, ey = 0;
+    for (int e = 0; e < N_EST; e++) ex += e * !strcmp(x->est, EST_NAME[e]), ey += e * !strcmp(y->est, EST_NAME[e]);
+    return ex - ey;
+}
+
+static int same_group(const row_t *a, const row_t *b)
+{
+    return !strcmp(a->config, b->config) && a->len == b->len && a->noise == b->noise &&
+           a->amp == b->amp && !strcmp(a->est, b->est);
+}
+
+static int cmp_dbl(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* Quantile (type 7) of x[n], sorted in place. */
+static double quant(double *x, size_t n, double pr)
+{
+    qsort(x, n, sizeof *x, cmp_dbl);
+    double pos = pr * (double)(n - 1);
+    size_t i = (size_t)floor(pos);
+    if (i + 1 >= n) return x[n - 1];
+    return x[i] + (pos - (double)i) * (x[i + 1] - x[i]);
+}
+
+/* One cell and estimator. */
+typedef struct {
+    char config[160], est[16];
+    double len, noise, amp;
+    size_t n, n_cover, n_oe, n_free0;
+    double rel_med, rel_q10, rel_q90, freq_med, freq_q10, freq_q90, width_med, truth_med, cover;
+} group_t;
+
+static group_t *find_group(group_t *g, size_t ng, const char *config, double len, double noise,
+                           double amp, const char *est)
+{
+    for (size_t i = 0; i < ng; i++)
+        if (!strcmp(g[i].config, config) && g[i].len == len && g[i].noise == noise && g[i].amp == amp &&
+            !strcmp(g[i].est, est))
+            return &g[i];
+    return NULL;
+}
+
+static int summary_main(int argc, char **argv)
+{
+    if (argc < 7) pc_cli_die("usage: response-estimation summary TARGETS.tsv OUT.tsv TARGETS_OUT.tsv MACROS.tex RUNS.tsv...");
+    size_t cap = 4096, nr = 0;
+    row_t *rows = malloc(cap * sizeof *rows);
+    if (!rows) pc_cli_die("out of memory");
+    for (int a = 6; a < argc; a++) {
+        FILE *fp = fopen(argv[a], "r");
+        if (!fp) pc_cli_die("%s: cannot open", argv[a]);
+        char line[4096];
+        size_t ln = 0;
+        while (fgets(line, sizeof line, fp)) {
+            ln++;
+            if (line[0] == '#' || line[0] == '\n') continue;
+            char *f[20];
+            if (pc_cli_split_tabs(line, f, 20) != 18) pc_cli_die("%s: line %zu: expected 18 fields", argv[a], ln);
+            if (nr == cap) {
+                row_t *t = realloc(rows, 2 * cap * sizeof *rows);
+                if (!t) pc_cli_die("out of memory");
+                rows = t, cap *= 2;
+            }
+            row_t *r = &rows[nr++];
+            snprintf(r->config, sizeof r->config, "%s", f[0]);
+            snprintf(r->est, sizeof r->est, "%s", f[5]);
+            r->len = pc_cli_double("len", f[1]), r->noise = pc_cli_double("noise", f[2]);
+            r->amp = pc_cli_double("amp", f[3]), r->rel = pc_cli_double("rel_err", f[6]);
+            r->freq = pc_cli_double("freq_err", f[7]), r->lo = pc_cli_double("share_lo", f[8]);
+            r->share = pc_cli_double("share", f[9]), r->hi = pc_cli_double("share_hi", f[10]);
+            r->truth = pc_cli_double("share_true", f[11]);
+            r->oe_chosen = !strcmp(f[12], "oe"), r->free0 = !strcmp(f[13], "free0");
+        }
+        fclose(fp);
+    }
+    if (!nr) pc_cli_die("no runs");
+    qsort(rows, nr, sizeof *rows, cmp_row);
+    group_t *g = malloc(nr * sizeof *g);
+    double *buf = malloc(nr * sizeof *buf);
+    if (!g || !buf) pc_cli_die("out of memory");
+    size_t ng = 0;
+    for (size_t i = 0; i < nr;) {
+        size_t j = i;
+        while (j < nr && same_group(&rows[i], &rows[j])) j++;
+        group_t *G = &g[ng++];
+        memset(G, 0, sizeof *G);
+        snprintf(G->config, sizeof G->config, "%s", rows[i].config);
+        snprintf(G->est, sizeof G->est, "%s", rows[i].est);
+        G->len = rows[i].len, G->noise = rows[i].noise, G->amp = rows[i].amp, G->n = j - i;
+        for (size_t k = i; k < j; k++) buf[k - i] = rows[k].rel;
+        G->rel_med = quant(buf, G->n, 0.5), G->rel_q10 = quant(buf, G->n, 0.1), G->rel_q90 = quant(buf, G->n, 0.9);
+        for (size_t k = i; k < j; k++) buf[k - i] = rows[k].freq;
+        G->freq_med = quant(buf, G->n, 0.5), G->freq_q10 = quant(buf, G->n, 0.1), G->freq_q90 = quant(buf, G->n, 0.9);
+        for (size_t k = i; k < j; k++) buf[k - i] = rows[k].hi - rows[k].lo;
+        G->width_med = quant(buf, G->n, 0.5);
+        for (size_t k = i; k < j; k++) buf[k - i] = rows[k].truth;
+        G->truth_med = quant(buf, G->n, 0.5);
+        for (size_t k = i; k < j; k++) {
+            G->n_cover += rows[k].lo <= rows[k].truth && rows[k].truth <= rows[k].hi;
+            G->n_oe += rows[k].oe_chosen, G->n_free0 += rows[k].free0;
+        }
+        G->cover = (double)G->n_cover / (double)G->n;
+        i = j;
+    }
+    FILE *out = pc_cli_create(argv[3]);
+    pc_io_provenance(out, "response-estimation summary");
+    fprintf(out, "# per cell and estimator over its seeds: the relative error of the impulse response "
+                 "over lags 0-2 s (median, 10 and 90 %% quantiles), of |H| over 0-%g Hz, and the 95 %% "
+                 "variance-share interval's coverage of the true share and median width; n_oe: records "
+                 "on which the criterion chose the output-error model; n_free0: on which the marginal "
+                 "likelihood freed lag 0\n", F_MAX);
+    fprintf(out, "# config\tlen_s\tnoise\tamp_mm\testimator\tn\trel_median\trel_q10\trel_q90\t"
+                 "freq_median\tfreq_q10\tfreq_q90\tn_cover\tcoverage\twidth_median\tshare_true_median\t"
+                 "n_oe\tn_free0\n");
+    for (size_t i = 0; i < ng; i++) {
+        const group_t *G = &g[i];
+        fprintf(out, "%s\t%g\t%g\t%g\t%s\t%zu\t%.5g\t%.5g\t%.5g\t%.5g\t%.5g\t%.5g\t%zu\t%.4g\t%.5g\t%.5g\t%zu\t%zu\n",
+                G->config, G->len, G->noise, G->amp, G->est, G->n, G->rel_med, G->rel_q10, G->rel_q90,
+                G->freq_med, G->freq_q10, G->freq_q90, G->n_cover, G->cover, G->width_med, G->truth_med,
+                G->n_oe, G->n_free0);
+    }
+    /* Targets: name config len noise amp metric bound expected macro */
+    FILE *tf = fopen(argv[2], "r");
+    if (!tf) pc_cli_die("%s: cannot open", argv[2]);
+    FILE *to = pc_cli_create(argv[4]), *mac = pc_cli_create(argv[5]);
+    pc_io_provenance(to, "response-estimation summary");
+    fprintf(to, "# each target of %s: the best estimator's value (smallest error, or for coverage "
+                "the criterion's choice) and the criterion's choice's; met: the best value satisfies "
+                "the bound\n# name\tmetric\tbound\tbest_estimator\tbest\tchoice\tn_seeds\tmet\texpected\n", argv[2]);
+    fprintf(mac, "%% generated by experiments/response-estimation (summary)\n");
+    char line[2048];
+    size_t ln = 0, n_met = 0, n_t = 0;
+    while (fgets(line, sizeof line, tf)) {
+        ln++;
+        if (line[0] == '#' || line[0] == '\n') continue;
+        char *f[12];
+        if (pc_cli_split_tabs(line, f, 12) != 9) pc_cli_die("%s: line %zu: expected 9 fields", argv[2], ln);
+        const char *name = f[0], *config = f[1], *metric = f[5], *expected = f[7], *macro = f[8];
+        const double len = pc_cli_double("len", f[2]), noise = pc_cli_double("noise", f[3]);
+        const double amp = pc_cli_double("amp", f[4]), bound = pc_cli_double("bound", f[6]);
+        const int cov = !strcmp(metric, "coverage");
+        if (!cov && strcmp(metric, "rel_median") && strcmp(metric, "freq_median"))
+            pc_cli_die("%s: line %zu: unknown metric '%s'", argv[2], ln, metric);
+        double best = INFINITY, choice = NAN;
+        const char *best_est = "";
+        size_t n_seeds = 0;
+        for (int e = 0; e < N_EST; e++) {
+            const group_t *G = find_group(g, ng, config, len, noise, amp, EST_NAME[e]);
+            if (!G) continue;
+            const double v = cov ? G->cover : !strcmp(metric, "rel_median") ? G->rel_med : G->freq_med;
+            if (e == E_CHOICE) choice = v, n_seeds = G->n;
+            if (!cov && e != E_LS && v < best) best = v, best_est = EST_NAME[e];
+        }
+        if (cov) best = choice, best_est = "choice";
+        if (!n_seeds) pc_cli_die("target %s: no such cell in the runs", name);
+        const int met = cov ? best >= bound : best <= bound;
+        n_met += met, n_t++;
+        fprintf(to, "%s\t%s\t%g\t%s\t%.4g\t%.4g\t%zu\t%s\t%s\n", name, metric, bound, best_est, best,
+                choice, n_seeds, met ? "yes" : "no", expected);
+        char mn[96];
+        snprintf(mn, sizeof mn, "RE%sBest", macro);
+        pc_io_macrof(mac, mn, cov ? "%.0f" : "%.3f", cov ? 100 * best : best);
+        snprintf(mn, sizeof mn, "RE%sChoice", macro);
+        pc_io_macrof(mac, mn, cov ? "%.0f" : "%.3f", cov ? 100 * choice : choice);
+        snprintf(mn, sizeof mn, "RE%sEstimator", macro);
+        pc_io_macro(mac, mn, best_est);
+        snprintf(mn, sizeof mn, "RE%sBound", macro);
+        pc_io_macrof(mac, mn, cov ? "%.0f" : "%g", cov ? 100 * bound : bound);
+        snprintf(mn, sizeof mn, "RE%sMet", macro);
+        pc_io_macro(mac, mn, met ? "met" : "not met");
+    }
+    fclose(tf);
+    pc_io_macrof(mac, "RETargetsMet", "%zu", n_met);
+    pc_io_macrof(mac, "RETargets", "%zu", n_t);
+    /* The paper's cell, every estimator. */
+    static const char *const TEX[N_EST] = {"LS", "TC", "OE", "Choice"};
+    for (int e = 0; e < N_EST; e++) {
+        const group_t *G = find_group(g, ng, "paper", 20, 0.05, 0.5, EST_NAME[e]);
+        if (!G) continue;
+        char mn[64];
+        snprintf(mn, sizeof mn, "REPaper%sMedian", TEX[e]);
+        pc_io_macrof(mac, mn, "%.3f", G->rel_med);
+        snprintf(mn, sizeof mn, "REPaper%sQten", TEX[e]);
+        pc_io_macrof(mac, mn, "%.3f", G->rel_q10);
+        snprintf(mn, sizeof mn, "REPaper%sQninety", TEX[e]);
+        pc_io_macrof(mac, mn, "%.3f", G->rel_q90);
+        snprintf(mn, sizeof mn, "REPaper%sSeeds", TEX[e]);
+        pc_io_macrof(mac, mn, "%zu", G->n);
+        if (e == E_CHOICE) pc_io_macrof(mac, "REPaperChoiceOE", "%zu", G->n_oe);
+        if (e == E_TC) pc_io_macrof(mac, "REPaperTCFreeZero", "%zu", G->n_free0);
+        if (e == E_TC) pc_io_macrof(mac, "REPaperShareTruePct", "%.2f", 100 * G->truth_med);
+    }
+    free(rows), free(g), free(buf);
+    pc_cli_finish();
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    pc_cli_init("response-estimation");
+    if (argc >= 2 && !strcmp(argv[1], "grid")) return grid_main(argc, argv);
+    if (argc >= 2 && !strcmp(argv[1], "record")) return record_main(argc, argv);
+    if (argc >= 2 && !strcmp(argv[1], "summary")) return summary_main(argc, argv);
+    pc_cli_die("usage: response-estimation grid|record|summary ...");
+}
