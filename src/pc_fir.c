@@ -261,17 +261,24 @@ int pc_fir_stats_compute(const double *u, const double *y, size_t n_series, size
                 V[k * m] = w0;
             }
             for (size_t i = 0; i < n_f; i++) {
-                double wc = acu[i], ws = acu[n_f + i], ca, sa, cb, sb, ck, sk;
+                /* the angles at t0 - k and n - k step back by w, the angle
+                 * at k forward, each restarted exactly every ROT_BLOCK lags */
+                double wc = acu[i], ws = acu[n_f + i], ca = 0, sa = 0, cb = 0, sb = 0, ck = 1, sk = 0, t;
                 for (size_t k = 0; k < p; k++) {
-                    if (k) {
+                    if (k % ROT_BLOCK == 0) {
                         cos_sin(nu[i], t0 - k, &ca, &sa);
                         cos_sin(nu[i], n - k, &cb, &sb);
+                        cos_sin(nu[i], k, &ck, &sk);
+                    }
+                    if (k) {
                         wc += ca * UC(t0 - k) - cb * UC(n - k);
                         ws += sa * UC(t0 - k) - sb * UC(n - k);
                     }
-                    cos_sin(nu[i], k, &ck, &sk);
                     V[k * m + 1 + 2 * i] = ck * wc - sk * ws;
                     V[k * m + 2 + 2 * i] = sk * wc + ck * ws;
+                    t = ca * cw[i] + sa * sw[i], sa = sa * cw[i] - ca * sw[i], ca = t;
+                    t = cb * cw[i] + sb * sw[i], sb = sb * cw[i] - cb * sw[i], cb = t;
+                    t = ck * cw[i] - sk * sw[i], sk = sk * cw[i] + ck * sw[i], ck = t;
                 }
             }
             gram_periodic(nu, n_f, t0, n - 1, G);

@@ -562,6 +562,26 @@ int pc_tc_fit(const pc_fir_stats *st, size_t q, const pc_tc_options *opt, pc_tc_
     return rc;
 }
 
+int pc_tc_posterior(const pc_fir_stats *st, size_t q, int kernel, int zero_gain, double gamma,
+                    double lambda, double eta, pc_tc_result *res, double *h, double *sd, double *W)
+{
+    if (!res || !h || kernel == PC_TC_KERNEL_AUTO) return PC_EINVAL;
+    int rc = check(st, q, kernel, zero_gain);
+    if (rc) return rc;
+    if (!(gamma > 0 && isfinite(gamma)) || !(lambda > 0 && lambda < 1) ||
+        (kernel == PC_TC_KERNEL_FREE0 && !(eta > 0 && isfinite(eta))))
+        return PC_EINVAL;
+    memset(res, 0, sizeof *res);
+    res->neg2ll_tc = res->neg2ll_free0 = NAN;
+    tc_ctx c;
+    rc = ctx_init(&c, st, q, kernel, zero_gain);
+    if (rc) return rc;
+    double x[3] = {log(gamma) - c.lg_ref, log(-log(lambda)), kernel == PC_TC_KERNEL_FREE0 ? log(eta) : 0.0};
+    rc = posterior(&c, st, x, res, h, sd, W);
+    ctx_free(&c);
+    return rc;
+}
+
 int pc_tc_neg2ll(const pc_fir_stats *st, size_t q, int kernel, int zero_gain, double c,
                  double lambda, double eta, double sigma2, double *value)
 {
@@ -585,18 +605,17 @@ int pc_tc_neg2ll(const pc_fir_stats *st, size_t q, int kernel, int zero_gain, do
     return rc;
 }
 
-/* For the tests: the analytic gradient of the profiled criterion at x (dim 2,
- * or 3 for FREE0) and its value. */
-int pc_tc_debug_gradient(const pc_fir_stats *st, size_t q, int kernel, int zero_gain,
-                         const double *x, double *f, double *g);
-int pc_tc_debug_gradient(const pc_fir_stats *st, size_t q, int kernel, int zero_gain,
-                         const double *x, double *f, double *g)
+int pc_tc_profile(const pc_fir_stats *st, size_t q, int kernel, int zero_gain, const double *x,
+                  double *f, double *g)
 {
+    if (!x || !f || !g || kernel == PC_TC_KERNEL_AUTO) return PC_EINVAL;
+    int rc = check(st, q, kernel, zero_gain);
+    if (rc) return rc;
     tc_ctx c;
-    int rc = ctx_init(&c, st, q, kernel, zero_gain);
+    rc = ctx_init(&c, st, q, kernel, zero_gain);
     if (rc) return rc;
     *f = objective(&c, x);
-    rc = gradient(&c, x, kernel == PC_TC_KERNEL_FREE0 ? 3 : 2, g);
+    rc = isfinite(*f) ? gradient(&c, x, kernel == PC_TC_KERNEL_FREE0 ? 3 : 2, g) : PC_ENUMERIC;
     ctx_free(&c);
     return rc;
 }

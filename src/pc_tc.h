@@ -77,6 +77,14 @@ typedef struct {
 int pc_tc_fit(const pc_fir_stats *st, size_t q, const pc_tc_options *opt, pc_tc_result *res,
               double *h, double *sd, double *W);
 
+/* The posterior at given hyper-parameters instead of their optimum: the
+ * signal-to-noise ratio gamma = c / sigma^2 > 0, lambda in (0, 1), eta > 0
+ * (FREE0 only), sigma^2 at its closed-form optimum given those; h, sd, W and
+ * every field of *res as pc_tc_fit (at_bound 0, n_eval 0).  Returns 0,
+ * PC_EINVAL (also for PC_TC_KERNEL_AUTO), PC_ENUMERIC or PC_ENOMEM. */
+int pc_tc_posterior(const pc_fir_stats *st, size_t q, int kernel, int zero_gain, double gamma,
+                    double lambda, double eta, pc_tc_result *res, double *h, double *sd, double *W);
+
 /* The variance share's quadratic form (pc_sysid.h) in the coordinates of the
  * factor W that pc_tc_fit returned with res for the estimate h: X = W'SW
  * (q x q, row-major) and a = W'Sh, with S the statistics' lagged input
@@ -93,5 +101,13 @@ int pc_tc_share_form(const pc_fir_stats *st, size_t q, int zero_gain, const pc_t
  * PC_EINVAL or PC_ENOMEM. */
 int pc_tc_neg2ll(const pc_fir_stats *st, size_t q, int kernel, int zero_gain, double c,
                  double lambda, double eta, double sigma2, double *value);
+
+/* The profiled criterion pc_tc_fit minimises and its analytic gradient, at
+ * the optimiser's coordinates x = (log(c / sigma^2) - log(q / trace A_q),
+ * log(-log lambda), and for FREE0 log eta): *f and g[2] (FREE0: g[3]).  For
+ * tests and diagnostics.  Returns 0, PC_EINVAL, PC_ENUMERIC (undefined there)
+ * or PC_ENOMEM. */
+int pc_tc_profile(const pc_fir_stats *st, size_t q, int kernel, int zero_gain, const double *x,
+                  double *f, double *g);
 
 #endif

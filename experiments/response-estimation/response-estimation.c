@@ -68,9 +68,12 @@ static const double LEVEL = 0.95;
 static const double NOISES[3] = {0, 0.01, 0.05};
 static const double AMPS[3] = {0.5, 2, 10};
 
-/* The estimators scored, the fourth being the criterion's choice. */
-enum { E_LS = 0, E_TC = 1, E_OE = 2, E_CHOICE = 3, N_EST = 4 };
-static const char *const EST_NAME[N_EST] = {"fir-ls", "tc", "oe", "choice"};
+/* The estimators scored, the fourth being the criterion's choice; the fifth
+ * is the regularised FIR with the periodic part removed from the output
+ * before the fit (sequentially), on the 5 %, 0.5 mm cells only: what the
+ * joint removal changes. */
+enum { E_LS = 0, E_TC = 1, E_OE = 2, E_CHOICE = 3, E_TC_SEQ = 4, N_EST = 5 };
+static const char *const EST_NAME[N_EST] = {"fir-ls", "tc", "oe", "choice", "tc-seq"};
 
 typedef struct {
     double noise, amp;
@@ -267,8 +270,9 @@ static int grid_main(int argc, char **argv)
     if (!zero || !y0 || !u_mm || !u_m || !dF || !fc || !y) pc_cli_die("out of memory");
     if (pc_sim_run(&c.p, zero, n, RATE, SUBSTEPS, y0, NULL)) pc_cli_die("the baseline run failed");
     pc_fir_stats st;
-    pc_sysid_result res;
-    if (pc_fir_stats_init(&st, LAGS) || pc_sysid_result_init(&res, LAGS)) pc_cli_die("out of memory");
+    pc_sysid_result res, seq;
+    if (pc_fir_stats_init(&st, LAGS) || pc_sysid_result_init(&res, LAGS) || pc_sysid_result_init(&seq, LAGS))
+        pc_cli_die("out of memory");
     pc_sysid_options opt;
     pc_sysid_options_default(&opt);
     opt.lags = LAGS, opt.ls_lags = LS_LAGS, opt.kernel = PC_TC_KERNEL_AUTO, opt.zero_gain = 1;
@@ -296,7 +300,7 @@ static int grid_main(int argc, char **argv)
             m /= (double)(n - WARMUP);
             for (size_t t = WARMUP; t < n; t++) v += (dF[t] - m) * (dF[t] - m);
             const double share_true = v / st.syy;
-            for (int e = 0; e < N_EST; e++) {
+            for (int e = 0; e < E_TC_SEQ; e++) {
                 const int which = e == E_CHOICE ? res.choice : e;
                 if (!res.have[which]) {
                     fprintf(out, "# %s %g %g %g %llu %s: not fitted (%s)\n", c.name, len, cl->noise,
@@ -313,10 +317,27 @@ static int grid_main(int argc, char **argv)
                         res.tc.kernel == PC_TC_KERNEL_FREE0 ? "free0" : "tc", res.tc.lambda, res.tc.df,
                         res.have[PC_SYSID_OE] ? res.oe.nb : 0, res.have[PC_SYSID_OE] ? res.oe.nf : 0);
             }
+            if (cl->noise == 0.05 && cl->amp == 0.5) {
+                /* The same regularised FIR on sequential statistics. */
+                rc = pc_fir_stats_compute(u_mm, y, n, WARMUP, c.freqs, c.n_f, RATE, PC_FIR_SEQUENTIAL, &st);
+                if (rc) pc_cli_die("statistics failed: %s", pc_strerror(rc));
+                pc_sysid_options os = opt;
+                os.ls_lags = 0, os.oe_max_nf = 0;
+                rc = pc_sysid_estimate(&st, &os, &seq);
+                if (rc) pc_cli_die("seed %llu: the sequential regularised FIR failed: %s",
+                                   (unsigned long long)seed, pc_strerror(rc));
+                const pc_sysid_share *sh = &seq.share[PC_SYSID_TC];
+                fprintf(out, "%s\t%g\t%g\t%g\t%llu\t%s\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%s\t%s\t%.6g\t%.4g\t0\t0\n",
+                        c.name, len, cl->noise, cl->amp, (unsigned long long)seed, EST_NAME[E_TC_SEQ],
+                        rel_err(&c, seq.h[PC_SYSID_TC], LAGS), freq_err(&c, seq.h[PC_SYSID_TC], LAGS, NULL),
+                        sh->lower, sh->point, sh->upper, share_true, "tc",
+                        seq.tc.kernel == PC_TC_KERNEL_FREE0 ? "free0" : "tc", seq.tc.lambda, seq.tc.df);
+            }
         }
     }
     pc_fir_stats_free(&st);
     pc_sysid_result_free(&res);
+    pc_sysid_result_free(&seq);
     free(zero), free(y0), free(u_mm), free(u_m), free(dF), free(fc), free(y);
     config_free(&c);
     pc_cli_finish();
@@ -517,7 +538,7 @@ static int summary_main(int argc, char **argv)
             if (!G) continue;
             const double v = cov ? G->cover : !strcmp(metric, "rel_median") ? G->rel_med : G->freq_med;
             if (e == E_CHOICE) choice = v, n_seeds = G->n;
-            if (!cov && e != E_LS && v < best) best = v, best_est = EST_NAME[e];
+            if (!cov && e != E_LS && e != E_TC_SEQ && v < best) best = v, best_est = EST_NAME[e];
         }
         if (cov) best = choice, best_est = "choice";
         if (!n_seeds) pc_cli_die("target %s: no such cell in the runs", name);
@@ -541,7 +562,23 @@ static int summary_main(int argc, char **argv)
     pc_io_macrof(mac, "RETargetsMet", "%zu", n_met);
     pc_io_macrof(mac, "RETargets", "%zu", n_t);
     /* The paper's cell, every estimator. */
-    static const char *const TEX[N_EST] = {"LS", "TC", "OE", "Choice"};
+    /* Joint against sequential removal of the periodic part (the regularised
+     * FIR), at 5 %, 0.5 mm. */
+    static const double SEQ_LEN[3] = {20, 100, 600};
+    static const char *const SEQ_TEX[3] = {"Twenty", "Hundred", "SixHundred"};
+    for (int k = 0; k < 3; k++) {
+        const group_t *J = find_group(g, ng, "paper", SEQ_LEN[k], 0.05, 0.5, "tc");
+        const group_t *Q = find_group(g, ng, "paper", SEQ_LEN[k], 0.05, 0.5, "tc-seq");
+        if (!J || !Q) continue;
+        char mn[64];
+        snprintf(mn, sizeof mn, "REJoint%s", SEQ_TEX[k]);
+        pc_io_macrof(mac, mn, "%.3f", J->rel_med);
+        snprintf(mn, sizeof mn, "RESequential%s", SEQ_TEX[k]);
+        pc_io_macrof(mac, mn, "%.3f", Q->rel_med);
+        snprintf(mn, sizeof mn, "RESequentialCover%s", SEQ_TEX[k]);
+        pc_io_macrof(mac, mn, "%.0f", 100 * Q->cover);
+    }
+    static const char *const TEX[N_EST] = {"LS", "TC", "OE", "Choice", "TCSeq"};
     for (int e = 0; e < N_EST; e++) {
         const group_t *G = find_group(g, ng, "paper", 20, 0.05, 0.5, EST_NAME[e]);
         if (!G) continue;
