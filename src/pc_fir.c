@@ -143,8 +143,21 @@ static int fwl(pc_fir_stats *st, const double *S, double *V, double *G, const do
     if (!B) return PC_ENOMEM;
     memcpy(B, V, m * p * sizeof *B);
     memcpy(B + m * p, zy, m * sizeof *B);
+    /* Factor Z'Z and refuse it when a pivot has lost all but 1e-10 of its
+     * diagonal: a regressor (nearly) in the span of the others, which the
+     * rounding would otherwise pass as positive definite. */
+    double *gd = malloc(m * sizeof *gd);
+    if (!gd) {
+        free(B);
+        return PC_ENOMEM;
+    }
+    for (size_t j = 0; j < m; j++) gd[j] = G[j * m + j];
     int im = (int)m, nrhs = (int)(p + 1), info = 0;
-    dposv_("L", &im, &nrhs, G, &im, B, &im, &info, 1);
+    dpotrf_("L", &im, G, &im, &info, 1);
+    for (size_t j = 0; j < m && info == 0; j++)
+        if (!(G[j * m + j] * G[j * m + j] > 1e-10 * gd[j])) info = 1;
+    free(gd);
+    if (info == 0) dpotrs_("L", &im, &nrhs, G, &im, B, &im, &info, 1);
     if (info != 0) {
         free(B);
         return PC_ENUMERIC;
