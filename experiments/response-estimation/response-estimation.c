@@ -27,7 +27,7 @@
  *   response-estimation record CONFIG LEN_S SEED AMP NOISE OUT.tsv
  *       the record as the grid builds it (t_s u_mm fc_N fc_noisy_N), for the
  *       test against pcsim
- *   response-estimation summary TARGETS.tsv OUT.tsv TARGETS_OUT.tsv MACROS.tex RUNS.tsv...
+ *   response-estimation summary TARGETS.tsv OTHER.par OUT.tsv TARGETS_OUT.tsv MACROS.tex RUNS.tsv...
  *       per cell and estimator: the median and 10-90 % range of the errors,
  *       the coverage and width of the share intervals; each target of
  *       TARGETS.tsv against the best estimator and the criterion's choice */
@@ -39,6 +39,7 @@
 #include "pc_harmonic.h"
 #include "pc_io.h"
 #include "pc_kernel.h"
+#include "pc_lti.h"
 #include "pc_rng.h"
 #include "pc_sim.h"
 #include "pc_stream.h"
@@ -72,8 +73,12 @@ static const double AMPS[3] = {0.5, 2, 10};
  * is the regularised FIR with the periodic part removed from the output
  * before the fit (sequentially), on the 5 %, 0.5 mm cells only: what the
  * joint removal changes. */
-enum { E_LS = 0, E_TC = 1, E_OE = 2, E_CHOICE = 3, E_TC_SEQ = 4, N_EST = 5 };
-static const char *const EST_NAME[N_EST] = {"fir-ls", "tc", "oe", "choice", "tc-seq"};
+enum { E_LS = 0, E_TC = 1, E_OE = 2, E_CHOICE = 3, E_TC_SEQ = 4, E_CHOICE_W6 = 5, N_EST = 6 };
+static const char *const EST_NAME[N_EST] = {"fir-ls", "tc", "oe", "choice", "tc-seq", "choice-w6"};
+/* choice-w6: the criterion's choice with a 6 s warm-up instead of 2 s, on the
+ * 20 s noise-free 0.5 mm cell only: what the start from equilibrium leaves
+ * in the first targets. */
+enum { WARMUP_LONG = 600 };
 
 typedef struct {
     double noise, amp;
@@ -317,6 +322,20 @@ static int grid_main(int argc, char **argv)
                         res.tc.kernel == PC_TC_KERNEL_FREE0 ? "free0" : "tc", res.tc.lambda, res.tc.df,
                         res.have[PC_SYSID_OE] ? res.oe.nb : 0, res.have[PC_SYSID_OE] ? res.oe.nf : 0);
             }
+            if (cl->noise == 0 && cl->amp == 0.5 && len == 20) {
+                rc = pc_fir_stats_compute(u_mm, y, n, WARMUP_LONG, c.freqs, c.n_f, RATE, PC_FIR_JOINT, &st);
+                if (rc == PC_OK) rc = pc_sysid_estimate(&st, &opt, &seq);
+                if (rc) pc_cli_die("seed %llu: the fit with the long warm-up failed: %s",
+                                   (unsigned long long)seed, pc_strerror(rc));
+                const int w = seq.choice;
+                const pc_sysid_share *sh = &seq.share[w];
+                fprintf(out, "%s\t%g\t%g\t%g\t%llu\t%s\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%s\t%s\t%.6g\t%.4g\t%zu\t%zu\n",
+                        c.name, len, cl->noise, cl->amp, (unsigned long long)seed, EST_NAME[E_CHOICE_W6],
+                        rel_err(&c, seq.h[w], LAGS), freq_err(&c, seq.h[w], LAGS, w == PC_SYSID_OE ? &seq.oe : NULL),
+                        sh->lower, sh->point, sh->upper, share_true, pc_sysid_name(w),
+                        seq.tc.kernel == PC_TC_KERNEL_FREE0 ? "free0" : "tc", seq.tc.lambda, seq.tc.df,
+                        seq.have[PC_SYSID_OE] ? seq.oe.nb : 0, seq.have[PC_SYSID_OE] ? seq.oe.nf : 0);
+            }
             if (cl->noise == 0.05 && cl->amp == 0.5) {
                 /* The same regularised FIR on sequential statistics. */
                 rc = pc_fir_stats_compute(u_mm, y, n, WARMUP, c.freqs, c.n_f, RATE, PC_FIR_SEQUENTIAL, &st);
@@ -373,7 +392,7 @@ static int record_main(int argc, char **argv)
 typedef struct {
     char config[160], est[16];
     double len, noise, amp, rel, freq, lo, share, hi, truth;
-    int oe_chosen, free0;
+    int oe_chosen, free0, oe_nf;
 } row_t;
 
 static int cmp_row(const void *a, const void *b)
@@ -415,8 +434,9 @@ static double quant(double *x, size_t n, double pr)
 typedef struct {
     char config[160], est[16];
     double len, noise, amp;
-    size_t n, n_cover, n_oe, n_free0;
+    size_t n, n_cover, n_oe, n_free0, n_first;
     double rel_med, rel_q10, rel_q90, freq_med, freq_q10, freq_q90, width_med, truth_med, cover;
+    double spread, post_sd;  /* sd over seeds of the share's point; median (hi - lo) / (2 z) */
 } group_t;
 
 static group_t *find_group(group_t *g, size_t ng, const char *config, double len, double noise,
@@ -431,11 +451,12 @@ static group_t *find_group(group_t *g, size_t ng, const char *config, double len
 
 static int summary_main(int argc, char **argv)
 {
-    if (argc < 7) pc_cli_die("usage: response-estimation summary TARGETS.tsv OUT.tsv TARGETS_OUT.tsv MACROS.tex RUNS.tsv...");
+    if (argc < 8)
+        pc_cli_die("usage: response-estimation summary TARGETS.tsv OTHER.par OUT.tsv TARGETS_OUT.tsv MACROS.tex RUNS.tsv...");
     size_t cap = 4096, nr = 0;
     row_t *rows = malloc(cap * sizeof *rows);
     if (!rows) pc_cli_die("out of memory");
-    for (int a = 6; a < argc; a++) {
+    for (int a = 7; a < argc; a++) {
         FILE *fp = fopen(argv[a], "r");
         if (!fp) pc_cli_die("%s: cannot open", argv[a]);
         char line[4096];
@@ -459,6 +480,7 @@ static int summary_main(int argc, char **argv)
             r->share = pc_cli_double("share", f[9]), r->hi = pc_cli_double("share_hi", f[10]);
             r->truth = pc_cli_double("share_true", f[11]);
             r->oe_chosen = !strcmp(f[12], "oe"), r->free0 = !strcmp(f[13], "free0");
+            r->oe_nf = (int)pc_cli_u64("oe_nf", f[17]);
         }
         fclose(fp);
     }
@@ -484,34 +506,47 @@ static int summary_main(int argc, char **argv)
         G->width_med = quant(buf, G->n, 0.5);
         for (size_t k = i; k < j; k++) buf[k - i] = rows[k].truth;
         G->truth_med = quant(buf, G->n, 0.5);
+        /* the spread of the point over the seeds against the intervals' own
+         * scale: the half-width over the normal quantile of the level */
+        double mu = 0, var = 0;
+        for (size_t k = i; k < j; k++) mu += rows[k].share;
+        mu /= (double)G->n;
+        for (size_t k = i; k < j; k++) var += (rows[k].share - mu) * (rows[k].share - mu);
+        G->spread = G->n > 1 ? sqrt(var / (double)(G->n - 1)) : NAN;
+        for (size_t k = i; k < j; k++) buf[k - i] = (rows[k].hi - rows[k].lo) / (2 * 1.959963984540054);
+        G->post_sd = quant(buf, G->n, 0.5);
         for (size_t k = i; k < j; k++) {
             G->n_cover += rows[k].lo <= rows[k].truth && rows[k].truth <= rows[k].hi;
             G->n_oe += rows[k].oe_chosen, G->n_free0 += rows[k].free0;
+            G->n_first += rows[k].oe_nf == 1;
         }
         G->cover = (double)G->n_cover / (double)G->n;
         i = j;
     }
-    FILE *out = pc_cli_create(argv[3]);
+    FILE *out = pc_cli_create(argv[4]);
     pc_io_provenance(out, "response-estimation summary");
     fprintf(out, "# per cell and estimator over its seeds: the relative error of the impulse response "
                  "over lags 0-2 s (median, 10 and 90 %% quantiles), of |H| over 0-%g Hz, and the 95 %% "
                  "variance-share interval's coverage of the true share and median width; n_oe: records "
                  "on which the criterion chose the output-error model; n_free0: on which the marginal "
-                 "likelihood freed lag 0\n", F_MAX);
+                 "likelihood freed lag 0; share_spread: the sd over seeds of the share's point, "
+                 "share_sd_median: the median of the intervals' half-width over 1.96; n_oe_first_order: "
+                 "records whose output-error model has one pole; tc-seq: the periodic part removed "
+                 "sequentially; choice-w6: the choice with a 6 s warm-up\n", F_MAX);
     fprintf(out, "# config\tlen_s\tnoise\tamp_mm\testimator\tn\trel_median\trel_q10\trel_q90\t"
                  "freq_median\tfreq_q10\tfreq_q90\tn_cover\tcoverage\twidth_median\tshare_true_median\t"
-                 "n_oe\tn_free0\n");
+                 "n_oe\tn_free0\tshare_spread\tshare_sd_median\tn_oe_first_order\n");
     for (size_t i = 0; i < ng; i++) {
         const group_t *G = &g[i];
-        fprintf(out, "%s\t%g\t%g\t%g\t%s\t%zu\t%.5g\t%.5g\t%.5g\t%.5g\t%.5g\t%.5g\t%zu\t%.4g\t%.5g\t%.5g\t%zu\t%zu\n",
+        fprintf(out, "%s\t%g\t%g\t%g\t%s\t%zu\t%.5g\t%.5g\t%.5g\t%.5g\t%.5g\t%.5g\t%zu\t%.4g\t%.5g\t%.5g\t%zu\t%zu\t%.5g\t%.5g\t%zu\n",
                 G->config, G->len, G->noise, G->amp, G->est, G->n, G->rel_med, G->rel_q10, G->rel_q90,
                 G->freq_med, G->freq_q10, G->freq_q90, G->n_cover, G->cover, G->width_med, G->truth_med,
-                G->n_oe, G->n_free0);
+                G->n_oe, G->n_free0, G->spread, G->post_sd, G->n_first);
     }
     /* Targets: name config len noise amp metric bound expected macro */
     FILE *tf = fopen(argv[2], "r");
     if (!tf) pc_cli_die("%s: cannot open", argv[2]);
-    FILE *to = pc_cli_create(argv[4]), *mac = pc_cli_create(argv[5]);
+    FILE *to = pc_cli_create(argv[5]), *mac = pc_cli_create(argv[6]);
     pc_io_provenance(to, "response-estimation summary");
     fprintf(to, "# each target of %s: the best estimator's value (smallest error, or for coverage "
                 "the criterion's choice) and the criterion's choice's; met: the best value satisfies "
@@ -538,7 +573,7 @@ static int summary_main(int argc, char **argv)
             if (!G) continue;
             const double v = cov ? G->cover : !strcmp(metric, "rel_median") ? G->rel_med : G->freq_med;
             if (e == E_CHOICE) choice = v, n_seeds = G->n;
-            if (!cov && e != E_LS && e != E_TC_SEQ && v < best) best = v, best_est = EST_NAME[e];
+            if (!cov && e <= E_CHOICE && e != E_LS && v < best) best = v, best_est = EST_NAME[e];
         }
         if (cov) best = choice, best_est = "choice";
         if (!n_seeds) pc_cli_die("target %s: no such cell in the runs", name);
@@ -578,7 +613,7 @@ static int summary_main(int argc, char **argv)
         snprintf(mn, sizeof mn, "RESequentialCover%s", SEQ_TEX[k]);
         pc_io_macrof(mac, mn, "%.0f", 100 * Q->cover);
     }
-    static const char *const TEX[N_EST] = {"LS", "TC", "OE", "Choice", "TCSeq"};
+    static const char *const TEX[N_EST] = {"LS", "TC", "OE", "Choice", "TCSeq", "ChoiceWarm"};
     for (int e = 0; e < N_EST; e++) {
         const group_t *G = find_group(g, ng, "paper", 20, 0.05, 0.5, EST_NAME[e]);
         if (!G) continue;
@@ -594,6 +629,81 @@ static int summary_main(int argc, char **argv)
         if (e == E_CHOICE) pc_io_macrof(mac, "REPaperChoiceOE", "%zu", G->n_oe);
         if (e == E_TC) pc_io_macrof(mac, "REPaperTCFreeZero", "%zu", G->n_free0);
         if (e == E_TC) pc_io_macrof(mac, "REPaperShareTruePct", "%.2f", 100 * G->truth_med);
+    }
+    /* The share intervals' scale against the spread of the points, 5 %, 0.5 mm */
+    for (int k = 0; k < 3; k++) {
+        const group_t *G = find_group(g, ng, "paper", SEQ_LEN[k], 0.05, 0.5, "choice");
+        if (!G) continue;
+        char mn[64];
+        snprintf(mn, sizeof mn, "REShareSpread%s", SEQ_TEX[k]);
+        pc_io_macrof(mac, mn, "%.2f", 100 * G->spread / G->truth_med);
+        snprintf(mn, sizeof mn, "REShareSd%s", SEQ_TEX[k]);
+        pc_io_macrof(mac, mn, "%.2f", 100 * G->post_sd / G->truth_med);
+        snprintf(mn, sizeof mn, "RECover%sCount", SEQ_TEX[k]);
+        pc_io_macrof(mac, mn, "%zu", G->n_cover);
+        snprintf(mn, sizeof mn, "RECover%sSeeds", SEQ_TEX[k]);
+        pc_io_macrof(mac, mn, "%zu", G->n);
+    }
+    /* The output-error orders at 5 %: records with a first-order denominator;
+     * and the noise-free 20 s cell with the long warm-up */
+    for (int k = 0; k < 2; k++)
+        for (int l = 0; l < 3; l++) {
+            const char *cf = k ? "other" : "paper";
+            const group_t *G = find_group(g, ng, cf, SEQ_LEN[l], 0.05, 0.5, "oe");
+            if (!G) continue;
+            char mn[64];
+            snprintf(mn, sizeof mn, "REFirstOrder%s%s", k ? "Other" : "Paper", SEQ_TEX[l]);
+            pc_io_macrof(mac, mn, "%zu", G->n_first);
+            snprintf(mn, sizeof mn, "REOE%s%sSeeds", k ? "Other" : "Paper", SEQ_TEX[l]);
+            pc_io_macrof(mac, mn, "%zu", G->n);
+        }
+    for (int k = 0; k < 2; k++) {
+        const char *cf = k ? "other" : "paper";
+        const group_t *G = find_group(g, ng, cf, 20, 0, 0.5, "choice-w6");
+        const group_t *H = find_group(g, ng, cf, 20, 0, 0.5, "choice");
+        if (!G || !H) continue;
+        char mn[64];
+        snprintf(mn, sizeof mn, "RENoiseFreeWarmSix%s", k ? "Other" : "Paper");
+        pc_io_macrof(mac, mn, "%.3f", G->rel_med);
+        snprintf(mn, sizeof mn, "RENoiseFreeWarmTwo%s", k ? "Other" : "Paper");
+        pc_io_macrof(mac, mn, "%.3f", H->rel_med);
+    }
+    /* How often the criterion chose the output-error model, over every cell */
+    size_t n_choice = 0, n_oe = 0;
+    for (size_t i = 0; i < ng; i++)
+        if (!strcmp(g[i].est, "choice")) n_choice += g[i].n, n_oe += g[i].n_oe;
+    pc_io_macrof(mac, "REChoiceOE", "%zu", n_oe);
+    pc_io_macrof(mac, "REChoiceAll", "%zu", n_choice);
+    /* The truth of each configuration: the share of h-bar's energy beyond
+     * the 2 s window, and the slowest mode (the pantograph on the mean spring) */
+    for (int k = 0; k < 2; k++) {
+        config_t c;
+        config_load(&c, k ? argv[3] : "paper");
+        double in = 0, outside = 0;
+        for (size_t l = 0; l < TRUTH_LAGS; l++) {
+            const double v = c.truth.mean[l] * c.truth.mean[l];
+            if (l < LAGS) in += v; else outside += v;
+        }
+        pc_lti s2;
+        size_t nm;
+        double fm[3], zeta[3];
+        pc_lti_model(&c.p, pc_sim_mean_stiffness(&c.p), &s2);
+        if (pc_lti_modes(&s2, &nm, fm, zeta, NULL, NULL) || nm == 0) pc_cli_die("modes failed");
+        const char *pre = k ? "Other" : "Paper";
+        char mn[64];
+        snprintf(mn, sizeof mn, "RETail%sPct", pre);
+        pc_io_macrof(mac, mn, "%.2f", 100 * outside / (in + outside));
+        snprintf(mn, sizeof mn, "RESlowMode%sHz", pre);
+        pc_io_macrof(mac, mn, "%.2f", fm[0]);
+        snprintf(mn, sizeof mn, "RESlowMode%sZeta", pre);
+        pc_io_macrof(mac, mn, "%.3f", zeta[0]);
+        snprintf(mn, sizeof mn, "REMinZeta%s", pre);
+        double zmin = zeta[0];
+        for (size_t j = 1; j < nm; j++) zmin = fmin(zmin, zeta[j]);
+        pc_io_macrof(mac, mn, "%.3f", zmin);
+        snprintf(mn, sizeof mn, "REDecayTwoS%sPct", pre);
+        pc_io_macrof(mac, mn, "%.1f", 100 * exp(-2 * M_PI * fm[0] * zeta[0] * 2.0));
+        config_free(&c);
     }
     free(rows), free(g), free(buf);
     pc_cli_finish();

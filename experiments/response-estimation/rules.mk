@@ -21,10 +21,10 @@ $(RE_DIR)/runs-%.tsv: $(B)/exp/$(RE) $(RE_OTHER) experiments/$(RE)/rules.mk
 	$(call msg,RUN,$(RE) $*)
 	$(Q)mkdir -p $(RE_DIR)
 	$(Q)$(call timed,$(RE)) $(B)/exp/$(RE) grid $(RE_JOB_$*) $@
-results/$(RE).tsv results/$(RE)-targets.tsv results/macros/$(RE).tex &: $(B)/exp/$(RE) experiments/$(RE)/targets.tsv $(RE_RUNS)
+results/$(RE).tsv results/$(RE)-targets.tsv results/macros/$(RE).tex &: $(B)/exp/$(RE) experiments/$(RE)/targets.tsv $(RE_OTHER) $(RE_RUNS)
 	$(call msg,RUN,$(RE) summary)
 	$(Q)mkdir -p results/macros
-	$(Q)$(call timed,$(RE)) $(B)/exp/$(RE) summary experiments/$(RE)/targets.tsv results/$(RE).tsv results/$(RE)-targets.tsv results/macros/$(RE).tex $(RE_RUNS)
+	$(Q)$(call timed,$(RE)) $(B)/exp/$(RE) summary experiments/$(RE)/targets.tsv $(RE_OTHER) results/$(RE).tsv results/$(RE)-targets.tsv results/macros/$(RE).tex $(RE_RUNS)
 $(RE)_DATA := results/$(RE).tsv
 MACROS += results/macros/$(RE).tex
 CHECK_DEPS += results/$(RE)-targets.tsv
