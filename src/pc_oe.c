@@ -455,6 +455,10 @@ int pc_oe_select(const pc_fir_stats *st, size_t q, const double *g0, size_t max_
             pc_oe_model m;
             int rc = fit_whitened(st, q, g0, nb, nf, zero_gain, R, cw, v_ls, &m);
             if (bic) bic[2 * (nf - 1) + extra] = rc ? NAN : m.bic;
+            if (rc == PC_ENOMEM) {
+                free(R), free(cw);
+                return rc;
+            }
             if (rc) {
                 if (!first_rc && !have) first_rc = rc;
                 continue;

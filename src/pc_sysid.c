@@ -204,7 +204,17 @@ static double bic(double rss, double n_eff, double k)
     return n_eff * log(rss / n_eff) + k * log(n_eff);
 }
 
+static int estimate(const pc_fir_stats *st, const pc_sysid_options *o, pc_sysid_result *r);
+
 int pc_sysid_estimate(const pc_fir_stats *st, const pc_sysid_options *o, pc_sysid_result *r)
+{
+    int rc = estimate(st, o, r);
+    if (rc && r && r->h[0])
+        for (int k = 0; k < PC_SYSID_N; k++) r->have[k] = 0;
+    return rc;
+}
+
+static int estimate(const pc_fir_stats *st, const pc_sysid_options *o, pc_sysid_result *r)
 {
     if (!st || !o || !r || !r->h[0] || r->q != o->lags) return PC_EINVAL;
     const size_t q = o->lags;
@@ -238,6 +248,10 @@ int pc_sysid_estimate(const pc_fir_stats *st, const pc_sysid_options *o, pc_sysi
         } else {
             r->err[PC_SYSID_FIR_LS] = rc;
             memset(r->h[PC_SYSID_FIR_LS], 0, q * sizeof(double));
+            if (rc == PC_ENOMEM) {
+                free(W);
+                return rc;
+            }
         }
     }
     /* The regularised FIR: required. */
@@ -284,6 +298,10 @@ int pc_sysid_estimate(const pc_fir_stats *st, const pc_sysid_options *o, pc_sysi
             r->err[PC_SYSID_OE] = e;
             memset(r->h[PC_SYSID_OE], 0, q * sizeof(double));
             memset(r->sd[PC_SYSID_OE], 0, q * sizeof(double));
+            if (e == PC_ENOMEM) {
+                free(W);
+                return e;
+            }
         }
     }
     free(W);

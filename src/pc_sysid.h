@@ -89,8 +89,9 @@ void pc_sysid_result_free(pc_sysid_result *r);
 
 /* Run the estimators on st (st->p >= o->lags).  Returns 0 when the
  * regularised FIR was fitted (the least squares and the output-error model
- * may have failed: have[], err[]); else PC_EINVAL (bad options: lags 0 or above
- * st->p, ls_lags above lags, level outside (0, 1)) or pc_tc_fit's error. */
+ * may have failed numerically: have[], err[]); else PC_EINVAL (bad options:
+ * lags 0 or above st->p, ls_lags above lags, level outside (0, 1)), PC_ENOMEM
+ * (any estimator ran out of memory) or pc_tc_fit's error, with have[] all 0. */
 int pc_sysid_estimate(const pc_fir_stats *st, const pc_sysid_options *o, pc_sysid_result *r);
 
 /* The variance share of h (q lags) and its interval from n_draw draws of

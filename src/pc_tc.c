@@ -35,6 +35,7 @@ typedef struct {
     double *s, *M, *beta, *v, *Bv, *x, *bu, *Bx, *dv, *t1, *dmi;
     double at[3], gamma, lambda, eta, r, logdet, vBv;
     int have_at;
+    int nomem;  /* an allocation inside the search failed */
     size_t n_eval;
 } tc_ctx;
 
@@ -381,7 +382,11 @@ static double optimise(tc_ctx *c, const pc_fir_stats *st, double *x, int have_st
         tc_ctx g;
         const size_t qg = c->q < GRID_LAGS ? c->q : GRID_LAGS;
         tc_ctx *gc = c;
-        if (qg < c->q && ctx_init(&g, st, qg, c->kernel, c->zero_gain) == PC_OK) {
+        if (qg < c->q) {
+            if (ctx_init(&g, st, qg, c->kernel, c->zero_gain) != PC_OK) {
+                c->nomem = 1;
+                return INFINITY;
+            }
             g.lg_ref = c->lg_ref; /* the same coordinates */
             gc = &g;
         }
@@ -526,8 +531,12 @@ int pc_tc_fit(const pc_fir_stats *st, size_t q, const pc_tc_options *opt, pc_tc_
     double x[3] = {0, 0, 0};
     double f_tc = INFINITY, f_f0 = INFINITY, x_f0[3];
     size_t n_eval = 0;
-    if (opt->kernel != PC_TC_KERNEL_FREE0 || q >= 1) f_tc = optimise(&c, st, x, 0);
+    f_tc = optimise(&c, st, x, 0);
     n_eval += c.n_eval;
+    if (c.nomem) {
+        ctx_free(&c);
+        return PC_ENOMEM;
+    }
     const double cst = c.n_eff * (1 + log(2 * M_PI));
     if (isfinite(f_tc)) res->neg2ll_tc = f_tc + cst;
     int best = PC_TC_KERNEL_TC;

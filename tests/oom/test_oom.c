@@ -12,6 +12,11 @@
 #include "pc_elman.h"
 #include "pc_fft.h"
 #include "pc_kernel.h"
+#include "pc_fir.h"
+#include "pc_harmonic.h"
+#include "pc_oe.h"
+#include "pc_sysid.h"
+#include "pc_tc.h"
 #include "pc_lti.h"
 #include "pc_track.h"
 #include "pc_err.h"
@@ -642,6 +647,150 @@ static int try_lti(int *kept)
     return rc;
 }
 
+/* ---- the response estimators ---- */
+
+/* A small record (a lag-0 gain and a lobe, a periodic part, noise) and its
+ * statistics, made with the allocator disarmed. */
+enum { RN = 600, RQ = 24 };
+static double r_u[RN], r_y[RN];
+static pc_fir_stats r_st;
+static int r_ready;
+
+static void response_data(void)
+{
+    if (r_ready) return;
+    pc_rng r;
+    pc_rng_seed(&r, 5);
+    for (size_t t = 0; t < RN; t++) r_u[t] = pc_rng_uniform_range(&r, -0.5, 0.5);
+    for (size_t t = 0; t < RN; t++) {
+        double v = 90 + 3 * cos(0.2 * (double)t) + 0.3 * pc_rng_gauss(&r);
+        for (size_t k = 0; k < 12 && k <= t; k++) v += (k ? -0.1 * (double)(12 - k) / 12 : 0.6) * r_u[t - k];
+        r_y[t] = v;
+    }
+    const double f = 100 * 0.2 / (2 * 3.141592653589793);
+    pc_fir_stats_init(&r_st, RQ);
+    pc_fir_stats_compute(r_u, r_y, RN, RQ, &f, 1, 100, PC_FIR_JOINT, &r_st);
+    r_ready = 1;
+}
+
+static int try_harmonic_freqs(int *kept)
+{
+    const double f0[2] = {0.5, 0.75};
+    double f[64] = {0};
+    size_t n = 0;
+    ARM();
+    int rc = pc_harmonic_freqs(f0, 2, 20, 100, f, 64, &n);
+    DISARM();
+    if (rc != PC_OK) *kept = f[0] == 0;
+    return rc;
+}
+
+static int try_fir_stats_init(int *kept)
+{
+    pc_fir_stats st;
+    ARM();
+    int rc = pc_fir_stats_init(&st, RQ);
+    DISARM();
+    if (rc != PC_OK) *kept = st.A == NULL && st.p == 0;
+    pc_fir_stats_free(&st);
+    return rc;
+}
+
+static int stats_case(int *kept, int dense)
+{
+    response_data();
+    pc_fir_stats st;
+    pc_fir_stats_init(&st, RQ);
+    const double f[2] = {1.0, 2.5};
+    ARM();
+    int rc = dense ? pc_fir_stats_dense(r_u, r_y, RN, RQ, f, 2, 100, PC_FIR_JOINT, &st)
+                   : pc_fir_stats_compute(r_u, r_y, RN, RQ, f, 2, 100, PC_FIR_JOINT, &st);
+    DISARM();
+    if (rc != PC_OK) *kept = st.n == 0 && st.yy == 0;
+    pc_fir_stats_free(&st);
+    return rc;
+}
+static int try_fir_stats_compute(int *kept) { return stats_case(kept, 0); }
+static int try_fir_stats_dense(int *kept) { return stats_case(kept, 1); }
+
+static int try_fir_ls(int *kept)
+{
+    response_data();
+    double h[RQ], W[RQ * RQ], sd[RQ], s2 = -1;
+    ARM();
+    int rc = pc_fir_ls(&r_st, RQ, h, &s2, W, sd);
+    DISARM();
+    if (rc != PC_OK) *kept = s2 == -1;
+    return rc;
+}
+
+static int try_tc_fit(int *kept)
+{
+    response_data();
+    double h[RQ], sd[RQ];
+    static double W[RQ * RQ];
+    pc_tc_options o = {PC_TC_KERNEL_AUTO, 1};
+    pc_tc_result res;
+    memset(&res, 0, sizeof res);
+    ARM();
+    int rc = pc_tc_fit(&r_st, RQ, &o, &res, h, sd, W);
+    DISARM();
+    (void)kept;
+    return rc;
+}
+
+static int try_tc_small(int *kept)
+{
+    response_data();
+    double v, h[RQ], f, g[3], x[3] = {1, -2, 0.5};
+    static double X[RQ * RQ];
+    double a[RQ];
+    pc_tc_result res;
+    pc_tc_options o = {PC_TC_KERNEL_TC, 0};
+    pc_tc_fit(&r_st, RQ, &o, &res, h, NULL, NULL); /* disarmed: the start */
+    ARM();
+    int rc = pc_tc_neg2ll(&r_st, RQ, PC_TC_KERNEL_FREE0, 1, 0.5, 0.8, 2.0, 0.1, &v);
+    if (rc == PC_OK) rc = pc_tc_posterior(&r_st, RQ, PC_TC_KERNEL_TC, 0, 1.0, 0.8, 1.0, &res, h, NULL, NULL);
+    if (rc == PC_OK) rc = pc_tc_profile(&r_st, RQ, PC_TC_KERNEL_FREE0, 1, x, &f, g);
+    if (rc == PC_OK) rc = pc_tc_share_form(&r_st, RQ, 0, &res, h, X, a);
+    DISARM();
+    (void)kept;
+    return rc;
+}
+
+static int try_oe(int *kept)
+{
+    response_data();
+    double h[RQ], W[RQ * 8];
+    pc_tc_result res;
+    pc_tc_options o = {PC_TC_KERNEL_TC, 0};
+    pc_tc_fit(&r_st, RQ, &o, &res, h, NULL, NULL);
+    pc_oe_model m;
+    ARM();
+    int rc = pc_oe_fit(&r_st, RQ, h, 3, 2, 0, &m);
+    if (rc == PC_OK) rc = pc_oe_select(&r_st, RQ, h, 3, 1, &m, NULL);
+    if (rc == PC_OK && m.n_par <= 8) rc = pc_oe_factor(&m, &r_st, RQ, W);
+    DISARM();
+    (void)kept;
+    return rc;
+}
+
+static int try_sysid(int *kept)
+{
+    response_data();
+    pc_sysid_options o;
+    pc_sysid_options_default(&o);
+    o.lags = RQ, o.ls_lags = 10, o.zero_gain = 1, o.oe_max_nf = 2, o.n_draw = 50;
+    pc_sysid_result r;
+    ARM();
+    int rc = pc_sysid_result_init(&r, RQ);
+    if (rc == PC_OK) rc = pc_sysid_estimate(&r_st, &o, &r);
+    DISARM();
+    if (rc != PC_OK) *kept = r.have[0] == 0 && r.have[1] == 0 && r.have[2] == 0;
+    pc_sysid_result_free(&r);
+    return rc;
+}
+
 static void cleanup(void)
 {
     unlink(table_path), unlink(csv_path), unlink(scores_path), unlink(kv_path);
@@ -686,6 +835,17 @@ int main(void)
     run_case("kernel_compute_uniform", try_kernel_uniform);
     run_case("sim_run_ex_allocates_nothing", try_sim_general);
     run_case("lti_allocates_nothing", try_lti);
+    response_data(); /* the shared record's statistics, before any count */
+    run_case("harmonic_freqs", try_harmonic_freqs);
+    run_case("fir_stats_init", try_fir_stats_init);
+    run_case("fir_stats_compute", try_fir_stats_compute);
+    run_case("fir_stats_dense", try_fir_stats_dense);
+    run_case("fir_ls", try_fir_ls);
+    run_case("tc_fit", try_tc_fit);
+    run_case("tc_neg2ll_posterior_profile_share_form", try_tc_small);
+    run_case("oe_fit_select_factor", try_oe);
+    run_case("sysid_estimate", try_sysid);
+    if (r_ready) pc_fir_stats_free(&r_st);
     pc_test_ok(total_points > 0, "oom_library_points_total got=%lu", total_points);
     cleanup();
     return pc_test_summary();
