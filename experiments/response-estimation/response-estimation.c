@@ -27,7 +27,7 @@
  *   response-estimation record CONFIG LEN_S SEED AMP NOISE OUT.tsv
  *       the record as the grid builds it (t_s u_mm fc_N fc_noisy_N), for the
  *       test against pcsim
- *   response-estimation summary TARGETS.tsv OTHER.par OUT.tsv TARGETS_OUT.tsv MACROS.tex RUNS.tsv...
+ *   response-estimation summary TARGETS.tsv OTHER.par OUT.tsv TARGETS_OUT.tsv MACROS.tex FIG.tsv RUNS.tsv...
  *       per cell and estimator: the median and 10-90 % range of the errors,
  *       the coverage and width of the share intervals; each target of
  *       TARGETS.tsv against the best estimator and the criterion's choice */
@@ -451,12 +451,12 @@ static group_t *find_group(group_t *g, size_t ng, const char *config, double len
 
 static int summary_main(int argc, char **argv)
 {
-    if (argc < 8)
-        pc_cli_die("usage: response-estimation summary TARGETS.tsv OTHER.par OUT.tsv TARGETS_OUT.tsv MACROS.tex RUNS.tsv...");
+    if (argc < 9)
+        pc_cli_die("usage: response-estimation summary TARGETS.tsv OTHER.par OUT.tsv TARGETS_OUT.tsv MACROS.tex FIG.tsv RUNS.tsv...");
     size_t cap = 4096, nr = 0;
     row_t *rows = malloc(cap * sizeof *rows);
     if (!rows) pc_cli_die("out of memory");
-    for (int a = 7; a < argc; a++) {
+    for (int a = 8; a < argc; a++) {
         FILE *fp = fopen(argv[a], "r");
         if (!fp) pc_cli_die("%s: cannot open", argv[a]);
         char line[4096];
@@ -543,6 +543,22 @@ static int summary_main(int argc, char **argv)
                 G->freq_med, G->freq_q10, G->freq_q90, G->n_cover, G->cover, G->width_med, G->truth_med,
                 G->n_oe, G->n_free0, G->spread, G->post_sd, G->n_first);
     }
+    /* The figure's table: one block per noise level and estimator (gnuplot
+     * index = 4 noise + estimator), the paper's pantograph at 0.5 mm. */
+    FILE *fig = pc_cli_create(argv[5 + 2]);
+    pc_io_provenance(fig, "response-estimation summary");
+    fprintf(fig, "# blocks: noise 0, 0.01, 0.05 x estimator fir-ls, tc, oe, choice (index 4 k + e); "
+                 "the paper's configuration at 0.5 mm\n# len_s\trel_median\trel_q10\trel_q90\n");
+    for (int k = 0; k < 3; k++)
+        for (int e = 0; e <= E_CHOICE; e++) {
+            fprintf(fig, "# noise %g, %s\n", NOISES[k], EST_NAME[e]);
+            for (int l = 0; l < 3; l++) {
+                static const double LENS[3] = {20, 100, 600};
+                const group_t *G = find_group(g, ng, "paper", LENS[l], NOISES[k], 0.5, EST_NAME[e]);
+                if (G) fprintf(fig, "%g\t%.5g\t%.5g\t%.5g\n", G->len, G->rel_med, G->rel_q10, G->rel_q90);
+            }
+            fprintf(fig, "\n\n");
+        }
     /* Targets: name config len noise amp metric bound expected macro */
     FILE *tf = fopen(argv[2], "r");
     if (!tf) pc_cli_die("%s: cannot open", argv[2]);

@@ -21,11 +21,11 @@ $(RE_DIR)/runs-%.tsv: $(B)/exp/$(RE) $(RE_OTHER) experiments/$(RE)/rules.mk
 	$(call msg,RUN,$(RE) $*)
 	$(Q)mkdir -p $(RE_DIR)
 	$(Q)$(call timed,$(RE)) $(B)/exp/$(RE) grid $(RE_JOB_$*) $@
-results/$(RE).tsv results/$(RE)-targets.tsv results/macros/$(RE).tex &: $(B)/exp/$(RE) experiments/$(RE)/targets.tsv $(RE_OTHER) $(RE_RUNS)
+results/$(RE).tsv results/$(RE)-targets.tsv results/$(RE)-figure.tsv results/macros/$(RE).tex &: $(B)/exp/$(RE) experiments/$(RE)/targets.tsv $(RE_OTHER) $(RE_RUNS)
 	$(call msg,RUN,$(RE) summary)
 	$(Q)mkdir -p results/macros
-	$(Q)$(call timed,$(RE)) $(B)/exp/$(RE) summary experiments/$(RE)/targets.tsv $(RE_OTHER) results/$(RE).tsv results/$(RE)-targets.tsv results/macros/$(RE).tex $(RE_RUNS)
-$(RE)_DATA := results/$(RE).tsv
+	$(Q)$(call timed,$(RE)) $(B)/exp/$(RE) summary experiments/$(RE)/targets.tsv $(RE_OTHER) results/$(RE).tsv results/$(RE)-targets.tsv results/macros/$(RE).tex results/$(RE)-figure.tsv $(RE_RUNS)
+$(RE)_DATA := results/$(RE)-figure.tsv
 MACROS += results/macros/$(RE).tex
 CHECK_DEPS += results/$(RE)-targets.tsv
 estimation: figures/$(RE).pdf figures/$(RE)-standalone.pdf results/macros/$(RE).tex
@@ -36,4 +36,4 @@ BENCH_SCRIPTS += bench/bench_response_estimation.sh
 response-estimation_ITEM := beyond the paper (estimating the response from one record)
 response-estimation_TARGET := estimation
 response-estimation_IN := experiments/response-estimation/targets.tsv experiments/response-estimation/other.par
-response-estimation_OUT := $(RE_RUNS) results/$(RE).tsv results/$(RE)-targets.tsv results/macros/$(RE).tex figures/$(RE).pdf figures/$(RE)-standalone.pdf
+response-estimation_OUT := $(RE_RUNS) results/$(RE).tsv results/$(RE)-targets.tsv results/$(RE)-figure.tsv results/macros/$(RE).tex figures/$(RE).pdf figures/$(RE)-standalone.pdf
