@@ -202,6 +202,7 @@ static void test_stats(void)
     pc_test_ok(pc_fir_stats_compute(u, y, N, 39, f, nf, 0, 0, &st) == PC_EINVAL, "fir_zero_rate_einval");
     pc_test_ok(pc_fir_stats_compute(u, y, N, 39, f, nf, 100, 7, &st) == PC_EINVAL, "fir_unknown_mode_einval");
     pc_test_ok(pc_fir_stats_compute(NULL, y, N, 39, f, nf, 100, 0, &st) == PC_EINVAL, "fir_null_einval");
+    pc_fir_stats_free(&st);
     pc_test_ok(pc_fir_stats_init(&st, 0) == PC_EINVAL, "fir_init_zero_lags_einval");
     pc_fir_stats_init(&st, P);
     pc_fir_stats_compute(u, y, N, 39, f, nf, 100, 0, &st);

@@ -27,7 +27,7 @@ results/$(RE).tsv results/$(RE)-targets.tsv results/$(RE)-figure.tsv results/mac
 	$(Q)$(call timed,$(RE)) $(B)/exp/$(RE) summary experiments/$(RE)/targets.tsv $(RE_OTHER) results/$(RE).tsv results/$(RE)-targets.tsv results/macros/$(RE).tex results/$(RE)-figure.tsv $(RE_RUNS)
 $(RE)_DATA := results/$(RE)-figure.tsv
 MACROS += results/macros/$(RE).tex
-CHECK_DEPS += results/$(RE)-targets.tsv
+CHECK_DEPS += results/$(RE)-targets.tsv $(B)/exp/$(RE)
 estimation: figures/$(RE).pdf figures/$(RE)-standalone.pdf results/macros/$(RE).tex
 .PHONY: estimation
 BENCH_SCRIPTS += bench/bench_response_estimation.sh
