@@ -22,6 +22,7 @@
 #include "pc_progress.h"
 #include "pc_protocol.h"
 #include "pc_records.h"
+#include "pc_respfit.h"
 #include "pc_rng.h"
 #include <math.h>
 #include <stdio.h>
@@ -82,7 +83,8 @@ static void usage(void)
 "  --zero-input           replace the input by zeros after scaling (a control: what the\n"
 "                         model does without u); off by default\n"
 "Model\n"
-"  --model M              narx (default), arx, bp, elman or elman-exact\n"
+"  --model M              narx (default), arx, bp, elman or elman-exact; or a response\n"
+"                         estimator fir, fir-ls, oe or auto (pcfit --model fir --help)\n"
 "  --in-delays R          input taps u(t)..u(t-R) (narx, arx, bp; default 45)\n"
 "  --fb-delays Q          feedback taps y(t-1)..y(t-Q) (narx, arx; default 45)\n"
 "  --hidden H             hidden nodes (default narx 17, bp 10, elman 20)\n"
@@ -312,7 +314,7 @@ static void parse(config *c, int argc, char **argv)
         else if (!strcmp(model_arg, "elman")) c->kind = PC_MODEL_ELMAN;
         else if (!strcmp(model_arg, "elman-exact")) c->kind = PC_MODEL_ELMAN, c->exact = 1;
         else if (!strcmp(model_arg, "arx")) c->kind = PC_MODEL_ARX;
-        else pc_cli_die("--model: '%s' is not narx, bp, elman, elman-exact or arx", model_arg);
+        else pc_cli_die("--model: '%s' is not narx, bp, elman, elman-exact, arx, fir, fir-ls, oe or auto", model_arg);
     }
     if (jac) {
         if (c->kind != PC_MODEL_ELMAN) pc_cli_die("--jacobian applies to elman only (the model is %s)", c->model_name);
@@ -706,6 +708,7 @@ static void init_weights(const config *c, model_t *m)
 int main(int argc, char **argv)
 {
     pc_cli_init("pcfit");
+    if (pc_respfit_requested(argc, argv)) return pc_respfit_main(argc, argv); /* src/cli/pc_respfit.h */
     config c;
     parse(&c, argc, argv);
     if (c.predict) return predict_main(&c);
