@@ -110,7 +110,7 @@ static void response_usage(void)
 "                              (default 50, at most --lags; fir-ls uses --lags)\n"
 "  --first-target N            first target sample, 1-based (default --lags: the first\n"
 "                              with every lag); the samples before it are the warm-up\n"
-"  --periodic SPEC             none; pcsim (the fundamental 1 / stiffness period =\n"
+"  --periodic LIST             none; pcsim (the fundamental 1 / stiffness period =\n"
 "                              v / lcm(L, L1) of the record's '# param' lines, as pcsim\n"
 "                              writes them); f:F1[,F2...] fundamentals in Hz;\n"
 "                              T:T1[,T2...] periods in s (default: pcsim when the record\n"
