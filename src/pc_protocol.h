@@ -9,12 +9,13 @@
 #include <stddef.h>
 #include <stdio.h>
 #include "pc_data.h"
+#include "pc_paper.h"
 #include "pc_scores.h"
 #include "pc_stream.h"
 
 
 /* The paper's split: samples 1..1300 train, 1301..2000 test. */
-#define PC_PROTOCOL_NTRAIN 1300
+#define PC_PROTOCOL_NTRAIN PC_PAPER_NTRAIN
 
 /* Where the paper is silent on validation (BP's early stopping, the
  * hyper-parameter selection), the first 80 % of the training targets are fitted

@@ -35,6 +35,7 @@
 #include "pc_io.h"
 #include "pc_lm.h"
 #include "pc_narx.h"
+#include "pc_paper.h"
 #include "pc_protocol.h"
 #include "pc_rng.h"
 #include "pc_sim.h"
@@ -67,7 +68,7 @@ static const size_t NARX_EPOCHS[] = {500, 1000};
 static const size_t BP_WINDOW[] = {5, 10, 20};
 static const size_t BP_HIDDEN[] = {5, 10};
 static const size_t BP_EPOCHS_ES_OFF[] = {10, 30, 100, 300};
-enum { BP_EPOCHS_ES_ON = 1000 };
+enum { BP_EPOCHS_ES_ON = PC_PAPER_BP_EPOCHS };
 
 /* Elman-LM (20 hidden, trainlm): the start, the output layer fitted by least
  * squares on the training block before training or not, and the Jacobian. */
@@ -93,7 +94,8 @@ static const size_t ELMAN_EPOCHS[] = {25, 50, 100, 300};
 
 /* The protocol of Table 1 (as the principled experiments): NARX-R and BP
  * targets from sample 46, Elman run over the whole record from h(0) = 0. */
-enum { FIRST_TARGET = 45, NARX_R = 45, NARX_Q = 45, NARX_HID = 17, ELMAN_HID = 20 };
+enum { FIRST_TARGET = PC_PAPER_FIRST_TARGET, NARX_R = PC_PAPER_NARX_R, NARX_Q = PC_PAPER_NARX_Q,
+       NARX_HID = PC_PAPER_NARX_HIDDEN, ELMAN_HID = PC_PAPER_ELMAN_HIDDEN };
 
 /* ---- one evaluation ------------------------------------------------------- */
 

@@ -27,6 +27,7 @@
 #include "pc_fit.h"
 #include "pc_io.h"
 #include "pc_lm.h"
+#include "pc_paper.h"
 #include "pc_protocol.h"
 #include "pc_rng.h"
 #include "pc_sim.h"
@@ -37,7 +38,7 @@
 
 /* The threshold of "learned": a little below the paper's Elman R (0.70). */
 #define R_LEARNED 0.65
-enum { N_HID = 20, EPOCHS = 300 };
+enum { N_HID = PC_PAPER_ELMAN_HIDDEN, EPOCHS = PC_PAPER_ELMAN_EPOCHS };
 
 typedef struct {
     const char *name; /* file-name stem and row label */

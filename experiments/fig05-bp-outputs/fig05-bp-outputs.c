@@ -10,6 +10,7 @@
 #include "pc_fit.h"
 #include "pc_lm.h"
 #include "pc_nn.h"
+#include "pc_paper.h"
 #include "pc_protocol.h"
 #include "pc_rng.h"
 #include "pc_tdl.h"
@@ -23,7 +24,7 @@
 
 /* First target: sample 46, as NARX-R, so every window size is scored on the
  * same targets. */
-enum { FIRST_TARGET = 45, EPOCHS = 1000, MAX_FAIL = 6 };
+enum { FIRST_TARGET = PC_PAPER_FIRST_TARGET, EPOCHS = PC_PAPER_BP_EPOCHS, MAX_FAIL = PC_PAPER_BP_MAX_FAIL };
 
 int main(int argc, char **argv)
 {

@@ -9,6 +9,7 @@
 #include "pc_elman.h"
 #include "pc_fit.h"
 #include "pc_lm.h"
+#include "pc_paper.h"
 #include "pc_protocol.h"
 #include "pc_rng.h"
 #include "pc_cli.h"
@@ -19,7 +20,7 @@
 #include <stdlib.h>
 #include <stdio.h>
 
-enum { N_HID = 20, EPOCHS = 300 };
+enum { N_HID = PC_PAPER_ELMAN_HIDDEN, EPOCHS = PC_PAPER_ELMAN_EPOCHS };
 /* The weight stream (PC_STREAM_ELMAN_INIT) is the same for both Jacobians,
  * so the two variants start from identical weights. */
 
@@ -39,7 +40,7 @@ int main(int argc, char **argv)
     if (pc_dataset_load(rec, "u_mm", "fc_noisy_N", PC_PROTOCOL_NTRAIN, &ds, err, sizeof err))
         pc_cli_die("%s", err);
     pc_elman net;
-    pc_elman_shape(&net, N_HID, 2.0);
+    pc_elman_shape(&net, N_HID, PC_NN_LAMBDA_TANSIG);
     const size_t P = pc_elman_nparam(&net), ntr = ds.n_train, nte = ds.n - ds.n_train;
     double *w = malloc(P * sizeof *w), *out = malloc(ds.n * sizeof *out);
     double *mse = malloc((EPOCHS + 1) * sizeof *mse), *mu = malloc((EPOCHS + 1) * sizeof *mu),

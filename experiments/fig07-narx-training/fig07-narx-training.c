@@ -9,6 +9,7 @@
  *   narx_init_a: 0 = Nguyen-Widrow, a > 0 = uniform on [-a, a]). */
 #include "pc_fit.h"
 #include "pc_narx.h"
+#include "pc_paper.h"
 #include "pc_protocol.h"
 #include "pc_rng.h"
 #include "pc_sgdreg.h"
@@ -21,7 +22,8 @@
 #include <stdio.h>
 
 /* The paper's structure (section 4.2). */
-enum { R_DELAYS = 45, Q_DELAYS = 45, N_HID = 17, EPOCHS = 500 };
+enum { R_DELAYS = PC_PAPER_NARX_R, Q_DELAYS = PC_PAPER_NARX_Q, N_HID = PC_PAPER_NARX_HIDDEN,
+       EPOCHS = PC_PAPER_NARX_EPOCHS };
 
 int main(int argc, char **argv)
 {

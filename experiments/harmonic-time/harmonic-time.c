@@ -14,6 +14,7 @@
 #include "pc_fit.h"
 #include "pc_io.h"
 #include "pc_metrics.h"
+#include "pc_paper.h"
 #include "pc_protocol.h"
 #include "pc_sim.h"
 #include <math.h>
@@ -21,9 +22,9 @@
 #include <stdlib.h>
 
 /* Targets as Table 1: samples 46..1300 train, 1301..2000 test. */
-enum { FIRST_TARGET = 45, K_MAX = 40 };
+enum { FIRST_TARGET = PC_PAPER_FIRST_TARGET, K_MAX = 40 };
 static const double PI = 3.14159265358979323846;
-static const double RATE_HZ = 100.0; /* the records' sampling rate (pcsim's default) */
+static const double RATE_HZ = PC_PAPER_RATE_HZ; /* the records' sampling rate (pcsim's default) */
 
 /* Design row of sample index t: 1, cos(k w t), sin(k w t) for k = 1..K. */
 static void row(double w0, size_t K, size_t t, double *x)

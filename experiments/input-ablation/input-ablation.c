@@ -8,6 +8,7 @@
 #include "pc_data.h"
 #include "pc_fit.h"
 #include "pc_narx.h"
+#include "pc_paper.h"
 #include "pc_protocol.h"
 #include "pc_rng.h"
 #include "pc_chosen.h"
@@ -17,7 +18,8 @@
 #include <stdlib.h>
 #include <stdio.h>
 
-enum { R_DELAYS = 45, Q_DELAYS = 45, N_HID = 17, EPOCHS = 500 };
+enum { R_DELAYS = PC_PAPER_NARX_R, Q_DELAYS = PC_PAPER_NARX_Q, N_HID = PC_PAPER_NARX_HIDDEN,
+       EPOCHS = PC_PAPER_NARX_EPOCHS };
 /* Weights from NARX-R's stream (identical initial weights); the replacement
  * input from a stream of its own. */
 

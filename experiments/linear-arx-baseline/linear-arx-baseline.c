@@ -6,6 +6,7 @@
  * what makes NARX-R work.
  * usage: linear-arx-baseline SEED RECORD OUTPREFIX  (writes OUTPREFIX-metrics.tsv) */
 #include "pc_fit.h"
+#include "pc_paper.h"
 #include "pc_protocol.h"
 #include "pc_tdl.h"
 #include "pc_cli.h"
@@ -14,7 +15,7 @@
 #include <stdlib.h>
 #include <stdio.h>
 
-enum { R_DELAYS = 45, Q_DELAYS = 45 };
+enum { R_DELAYS = PC_PAPER_NARX_R, Q_DELAYS = PC_PAPER_NARX_Q };
 
 int main(int argc, char **argv)
 {

@@ -13,6 +13,7 @@
  *                ignored.
  * usage: noise-ceiling OUT.tsv MACROS.tex RECORD... */
 #include "pc_metrics.h"
+#include "pc_paper.h"
 #include "pc_protocol.h"
 #include "pc_sim.h"
 #include "pc_cli.h"
@@ -24,7 +25,7 @@
 #include <stdlib.h>
 #include <stdio.h>
 
-enum { FIRST_TARGET = 45, N_ORACLE = 3 };
+enum { FIRST_TARGET = PC_PAPER_FIRST_TARGET, N_ORACLE = 3 };
 static const char *const ORACLE[N_ORACLE] = {"noise-free", "u-only", "periodic"};
 static const char *const ORACLE_TEX[N_ORACLE] = {"NoiseFree", "UOnly", "Periodic"};
 

@@ -12,6 +12,7 @@
 #include "pc_fit.h"
 #include "pc_metrics.h"
 #include "pc_narx.h"
+#include "pc_paper.h"
 #include "pc_protocol.h"
 #include "pc_rng.h"
 #include "pc_cli.h"
@@ -22,7 +23,8 @@
 #include <stdlib.h>
 #include <stdio.h>
 
-enum { FIRST_TARGET = 45, NARX_R = 45, NARX_Q = 45, NARX_HID = 17, NARX_EPOCHS = 500 };
+enum { FIRST_TARGET = PC_PAPER_FIRST_TARGET, NARX_R = PC_PAPER_NARX_R, NARX_Q = PC_PAPER_NARX_Q,
+       NARX_HID = PC_PAPER_NARX_HIDDEN, NARX_EPOCHS = PC_PAPER_NARX_EPOCHS };
 enum { SELECT_SEED = 1 };
 
 static const double GAMMAS[] = {0.0, 0.1, 0.3, 0.6};
