@@ -9,7 +9,19 @@
  *                             lines never cross a record's boundary);
  * and pcfit predict -m MODEL RECORD... applies a saved model (pc_model.h).
  * Evaluation one-step, k-step and free run (simulation), optional free-run
- * training (pc_fit_freerun_lm), metrics per record and pooled. */
+ * training (pc_fit_freerun_lm), metrics per record and pooled.
+ *
+ * The file reads top to bottom as a run does:
+ *   options      the option table, parse_args, check_config;
+ *   records      load_records, fit_scaling, make_segments;
+ *   model kinds  the KINDS table (one entry per model: its defaults and its
+ *                fit function), model_shape, init_weights, fit_model;
+ *   free run     freerun_train;
+ *   evaluation   evaluate (pc_model_predict, the code predict runs);
+ *   save         open_outputs (before any training), save_predictions,
+ *                save_model;
+ *   report       the stdout rows;
+ *   main         run_fit and run_predict. */
 #define _POSIX_C_SOURCE 200809L
 #include "pc_cli.h"
 #include "pc_elman.h"
@@ -19,11 +31,13 @@
 #include "pc_metrics.h"
 #include "pc_model.h"
 #include "pc_narx.h"
+#include "pc_paper.h"
 #include "pc_progress.h"
 #include "pc_protocol.h"
 #include "pc_records.h"
 #include "pc_rng.h"
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -40,8 +54,8 @@ typedef struct {
     int predict;                     /* pcfit predict */
     int kind;                        /* PC_MODEL_* */
     int exact;                       /* elman: exact Jacobian */
-    int jacobian_given;
     const char *model_name;
+    const char *model_arg, *jacobian_arg; /* as given, resolved by check_config */
     const char *incol, *outcol;
     int incol_given, outcol_given;
     size_t ntrain, R, Q, hidden, epochs, first, horizon, fr_epochs;
@@ -56,6 +70,7 @@ typedef struct {
     const char *record;
     const char *est[MAX_RECORDS], *val[MAX_RECORDS];
     size_t n_est, n_val;
+    int stdin_used;
 } config;
 
 static void usage(void)
@@ -70,8 +85,8 @@ static void usage(void)
 "Data\n"
 "  --input COL            input column, a name or 1-based number (default u_mm)\n"
 "  --output COL           output column (default fc_noisy_N)\n"
-"  --train N              RECORD mode: samples 1..N train, the rest test (default 65 %%\n"
-"                         of the record, 1300 of 2000 as the paper)\n"
+"  --train N              RECORD mode: samples 1..N train, the rest test (default %d %%%%\n"
+"                         of the record, %d of %d as the paper)\n"
 "  --estimation FILE      an estimation record (repeatable, up to %d; default: none)\n"
 "  --validation FILE      a validation record (repeatable, up to %d; default: none)\n"
 "  --first-target N       first target sample of each record, 1-based (default: largest\n"
@@ -83,9 +98,9 @@ static void usage(void)
 "                         model does without u); off by default\n"
 "Model\n"
 "  --model M              narx (default), arx, bp, elman or elman-exact\n"
-"  --in-delays R          input taps u(t)..u(t-R) (narx, arx, bp; default 45)\n"
-"  --fb-delays Q          feedback taps y(t-1)..y(t-Q) (narx, arx; default 45)\n"
-"  --hidden H             hidden nodes (default narx 17, bp 10, elman 20)\n"
+"  --in-delays R          input taps u(t)..u(t-R) (narx, arx, bp; default %d)\n"
+"  --fb-delays Q          feedback taps y(t-1)..y(t-Q) (narx, arx; default %d)\n"
+"  --hidden H             hidden nodes (default narx %d, bp %d, elman %d)\n"
 "  --init I               initial weights: nw (Nguyen-Widrow, default), uniform:A (on\n"
 "                         [-A, A]), spectral:RADIUS[:IN[:OUT]] or\n"
 "                         oscillator:PERIOD[:GAIN[:BIAS[:OUT]]] (elman only; defaults\n"
@@ -98,12 +113,12 @@ static void usage(void)
 "  --seed N               seed of the weight initialisation (default 1; sub-streams as\n"
 "                         the experiments: narx %d, elman %d, bp %d)\n"
 "Training\n"
-"  --epochs E             epochs (default narx 500, bp 1000, elman 300; not arx)\n"
+"  --epochs E             epochs (default narx %d, bp %d, elman %d; not arx)\n"
 "  --gamma G              narx: regularisation ratio of eq. 6, 0..1 (default 0.1)\n"
 "  --eta E                narx: learning rate of eqs. 11-12 (default 0.01)\n"
 "  --sample-order O       narx: time (default) or shuffle (a fresh order every epoch\n"
 "                         from the seed's sub-stream %d)\n"
-"  --early-stopping S     bp: on (default; MATLAB's max_fail 6 on the last 20 %% of the\n"
+"  --early-stopping S     bp: on (default; MATLAB's max_fail %d on the last 20 %% of the\n"
 "                         training targets) or off (Levenberg-Marquardt on all of them)\n"
 "  --jacobian J           elman: static (default, MATLAB's elmannet) or exact (RTRL);\n"
 "                         --model elman-exact is --jacobian exact\n"
@@ -135,9 +150,29 @@ static void usage(void)
 "(default 1).  pcfit predict prints the validation rows the training run printed for\n"
 "the same records (a RECORD-mode testing block continues the training block, which\n"
 "a new record cannot).\n",
-        MAX_RECORDS, MAX_RECORDS, PC_STREAM_NARX_INIT, PC_STREAM_ELMAN_INIT, PC_STREAM_BP_INIT,
-        PC_STREAM_NARX_ORDER);
+        (int)(100 * PC_PAPER_TRAIN_FRACTION + 0.5), PC_PAPER_NTRAIN, PC_PAPER_NSAMPLES,
+        MAX_RECORDS, MAX_RECORDS, PC_PAPER_NARX_R, PC_PAPER_NARX_Q, PC_PAPER_NARX_HIDDEN,
+        PC_PAPER_BP_HIDDEN, PC_PAPER_ELMAN_HIDDEN, PC_STREAM_NARX_INIT, PC_STREAM_ELMAN_INIT,
+        PC_STREAM_BP_INIT, PC_PAPER_NARX_EPOCHS, PC_PAPER_BP_EPOCHS, PC_PAPER_ELMAN_EPOCHS,
+        PC_STREAM_NARX_ORDER, PC_PAPER_BP_MAX_FAIL);
 }
+
+/* ==== options ============================================================= */
+
+/* Where an option may be used. */
+enum { IN_TRAINING = 1, IN_PREDICT = 2, ANYWHERE = IN_TRAINING | IN_PREDICT };
+
+/* One option: its name, whether it takes a value, where it may be used, and
+ * either a count field (size_t at `field`, in lo..hi, with an optional
+ * "given" int at `given`) or a setter. */
+typedef struct {
+    const char *name;
+    int takes_value;
+    int where;
+    void (*set)(config *c, const char *opt, const char *v);
+    size_t field, given;        /* offsetof into config; given 0 = none */
+    size_t lo, hi;
+} option;
 
 static size_t count_arg(const char *opt, const char *v, size_t lo, size_t hi)
 {
@@ -147,9 +182,18 @@ static size_t count_arg(const char *opt, const char *v, size_t lo, size_t hi)
     return (size_t)x;
 }
 
-/* --init VALUE: KIND[:X[:Y[:Z]]]. */
-static void parse_init(config *c, const char *v)
+/* A value that is one of two words, e.g. on/off. */
+static int choice(const char *opt, const char *v, const char *yes, const char *no)
 {
+    if (!strcmp(v, yes)) return 1;
+    if (!strcmp(v, no)) return 0;
+    pc_cli_die("%s: '%s' is not %s or %s", opt, v, yes, no);
+}
+
+/* --init VALUE: KIND[:X[:Y[:Z]]]. */
+static void set_init(config *c, const char *opt, const char *v)
+{
+    (void)opt;
     char buf[256];
     if (strlen(v) >= sizeof buf) pc_cli_die("--init: '%.40s...' is too long", v);
     strcpy(buf, v);
@@ -189,108 +233,213 @@ static void parse_init(config *c, const char *v)
     c->init_given = 1;
 }
 
-static void parse(config *c, int argc, char **argv)
+static void set_init_uniform(config *c, const char *opt, const char *v)
+{
+    double x = pc_cli_double(opt, v);
+    if (!(x > 0)) pc_cli_die("--init-uniform: must be positive, got %s", v);
+    c->init = INIT_UNIFORM, c->init_v[0] = x, c->init_given = 1;
+}
+
+static void set_init_readout(config *c, const char *opt, const char *v)
+{
+    (void)opt;
+    if (!strcmp(v, "ls")) c->readout_ls = 1;
+    else if (strcmp(v, "none")) pc_cli_die("--init-readout: '%s' is neither none nor ls", v);
+}
+
+static void set_model(config *c, const char *opt, const char *v) { (void)opt; c->model_arg = v; }
+static void set_jacobian(config *c, const char *opt, const char *v) { (void)opt; c->jacobian_arg = v; }
+static void set_input(config *c, const char *opt, const char *v) { (void)opt; c->incol = v, c->incol_given = 1; }
+static void set_output(config *c, const char *opt, const char *v) { (void)opt; c->outcol = v, c->outcol_given = 1; }
+static void set_seed(config *c, const char *opt, const char *v) { c->seed = pc_cli_u64(opt, v); }
+
+static void set_gamma(config *c, const char *opt, const char *v)
+{
+    c->gamma = pc_cli_double(opt, v), c->gamma_given = 1;
+    if (!(c->gamma >= 0 && c->gamma <= 1)) pc_cli_die("--gamma: must lie in [0, 1], got %s", v);
+}
+
+static void set_eta(config *c, const char *opt, const char *v)
+{
+    c->eta = pc_cli_double(opt, v), c->eta_given = 1;
+    if (!(c->eta > 0)) pc_cli_die("--eta: must be positive, got %s", v);
+}
+
+static void set_order(config *c, const char *opt, const char *v)
+{
+    c->shuffle = !choice(opt, v, "time", "shuffle"), c->order_given = 1;
+}
+
+static void set_es(config *c, const char *opt, const char *v)
+{
+    c->early_stopping = choice(opt, v, "on", "off"), c->es_given = 1;
+}
+
+static void set_fr_es(config *c, const char *opt, const char *v)
+{
+    c->fr_early_stopping = choice(opt, v, "on", "off"), c->fr_es_given = 1;
+}
+
+static void set_scale(config *c, const char *opt, const char *v)
+{
+    if (!strcmp(v, "estimation")) c->scale_whole = 0;
+    else if (!strcmp(v, "whole-record")) c->scale_whole = 1;
+    else pc_cli_die("%s: '%s' is not estimation or whole-record", opt, v);
+}
+
+static void set_zero_input(config *c, const char *opt, const char *v) { (void)opt, (void)v; c->zero_input = 1; }
+
+static void use_stdin_once(config *c, const char *path)
+{
+    if (!strcmp(path, "-") && c->stdin_used++) pc_cli_die("standard input ('-') can be read only once");
+}
+
+static void set_estimation(config *c, const char *opt, const char *v)
+{
+    (void)opt;
+    if (c->n_est == MAX_RECORDS) pc_cli_die("more than %d %s records", MAX_RECORDS, SET_NAME[SET_EST]);
+    use_stdin_once(c, v);
+    c->est[c->n_est++] = v;
+}
+
+static void set_validation(config *c, const char *opt, const char *v)
+{
+    (void)opt;
+    if (c->n_val == MAX_RECORDS) pc_cli_die("more than %d %s records", MAX_RECORDS, SET_NAME[SET_VAL]);
+    use_stdin_once(c, v);
+    c->val[c->n_val++] = v;
+}
+
+static void set_out(config *c, const char *opt, const char *v) { (void)opt; c->out = v; }
+
+static void set_m(config *c, const char *opt, const char *v)
+{
+    (void)opt;
+    if (c->predict) c->model_in = v;
+    else c->model_out = v;
+}
+
+#define COUNT(NAME, WHERE, FIELD, GIVEN, LO, HI) \
+    {NAME, 1, WHERE, NULL, offsetof(config, FIELD), GIVEN, LO, HI}
+#define SETTER(NAME, ARG, WHERE, FN) {NAME, ARG, WHERE, FN, 0, 0, 0, 0}
+static const option OPTIONS[] = {
+    SETTER("--model", 1, IN_TRAINING, set_model),
+    SETTER("--jacobian", 1, IN_TRAINING, set_jacobian),
+    SETTER("--input", 1, ANYWHERE, set_input),
+    SETTER("--output", 1, ANYWHERE, set_output),
+    COUNT("--train", IN_TRAINING, ntrain, 0, 1, (size_t)-1 / 2),
+    COUNT("--first-target", IN_TRAINING, first, 0, 1, (size_t)-1 / 2),
+    COUNT("--in-delays", IN_TRAINING, R, offsetof(config, R_given), 0, 10000),
+    COUNT("--fb-delays", IN_TRAINING, Q, offsetof(config, Q_given), 0, 10000),
+    COUNT("--hidden", IN_TRAINING, hidden, 0, 1, 10000),
+    COUNT("--epochs", IN_TRAINING, epochs, 0, 1, 1000000),
+    COUNT("--freerun-epochs", IN_TRAINING, fr_epochs, 0, 0, 1000000),
+    COUNT("--horizon", ANYWHERE, horizon, 0, 1, (size_t)-1 / 2),
+    SETTER("--seed", 1, IN_TRAINING, set_seed),
+    SETTER("--gamma", 1, IN_TRAINING, set_gamma),
+    SETTER("--eta", 1, IN_TRAINING, set_eta),
+    SETTER("--init-uniform", 1, IN_TRAINING, set_init_uniform),
+    SETTER("--init", 1, IN_TRAINING, set_init),
+    SETTER("--sample-order", 1, IN_TRAINING, set_order),
+    SETTER("--early-stopping", 1, IN_TRAINING, set_es),
+    SETTER("--freerun-early-stopping", 1, IN_TRAINING, set_fr_es),
+    SETTER("--scale", 1, IN_TRAINING, set_scale),
+    SETTER("--zero-input", 0, IN_TRAINING, set_zero_input),
+    SETTER("--init-readout", 1, IN_TRAINING, set_init_readout),
+    SETTER("--estimation", 1, IN_TRAINING, set_estimation),
+    SETTER("--validation", 1, ANYWHERE, set_validation),
+    SETTER("-o", 1, ANYWHERE, set_out),
+    SETTER("-m", 1, ANYWHERE, set_m),
+};
+#undef COUNT
+#undef SETTER
+
+static const option *find_option(const char *name)
+{
+    for (size_t i = 0; i < sizeof OPTIONS / sizeof OPTIONS[0]; i++)
+        if (!strcmp(OPTIONS[i].name, name)) return &OPTIONS[i];
+    return NULL;
+}
+
+/* A positional argument: the RECORD, or a record to predict. */
+static void positional(config *c, const char *a)
+{
+    if (c->predict) {
+        if (c->n_val == MAX_RECORDS) pc_cli_die("more than %d records", MAX_RECORDS);
+        use_stdin_once(c, a);
+        c->val[c->n_val++] = a;
+    } else if (c->record) {
+        pc_cli_die("more than one RECORD given ('%s', '%s')", c->record, a);
+    } else {
+        use_stdin_once(c, a);
+        c->record = a;
+    }
+}
+
+/* Fill *c from the command line, one option at a time; the checks that
+ * involve several options are check_config's. */
+static void parse_args(config *c, int argc, char **argv)
 {
     memset(c, 0, sizeof *c);
     c->model_name = "narx";
     c->kind = PC_MODEL_NARX;
     c->incol = "u_mm";
     c->outcol = "fc_noisy_N";
-    c->R = 45, c->Q = 45;
+    c->R = PC_PAPER_NARX_R, c->Q = PC_PAPER_NARX_Q;
     c->gamma = 0.1, c->eta = 0.01;
     c->early_stopping = 1;
     c->fr_early_stopping = 1;
     c->seed = 1;
     int i0 = 1;
     if (argc > 1 && !strcmp(argv[1], "predict")) c->predict = 1, i0 = 2;
-    const char *model_arg = NULL, *jac = NULL;
-    int stdin_used = 0;
     for (int i = i0; i < argc; i++) {
-        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-#define NEEDV() do { if (!v) pc_cli_die("%s needs a value", a); i++; } while (0)
-#define TRAINING_ONLY() do { if (c->predict) pc_cli_die("%s is a training option; predict takes -m, --validation, --horizon, --input, --output and -o", a); } while (0)
+        const char *a = argv[i];
         if (!strcmp(a, "--help") || !strcmp(a, "-h")) { usage(); exit(0); }
-        else if (!strcmp(a, "--model")) { TRAINING_ONLY(); NEEDV(); model_arg = v; }
-        else if (!strcmp(a, "--jacobian")) { TRAINING_ONLY(); NEEDV(); jac = v; }
-        else if (!strcmp(a, "--input")) { NEEDV(); c->incol = v; c->incol_given = 1; }
-        else if (!strcmp(a, "--output")) { NEEDV(); c->outcol = v; c->outcol_given = 1; }
-        else if (!strcmp(a, "--train")) { TRAINING_ONLY(); c->ntrain = count_arg(a, v, 1, (size_t)-1 / 2); i++; }
-        else if (!strcmp(a, "--first-target")) { TRAINING_ONLY(); c->first = count_arg(a, v, 1, (size_t)-1 / 2); i++; }
-        else if (!strcmp(a, "--in-delays")) { TRAINING_ONLY(); c->R = count_arg(a, v, 0, 10000); c->R_given = 1; i++; }
-        else if (!strcmp(a, "--fb-delays")) { TRAINING_ONLY(); c->Q = count_arg(a, v, 0, 10000); c->Q_given = 1; i++; }
-        else if (!strcmp(a, "--hidden")) { TRAINING_ONLY(); c->hidden = count_arg(a, v, 1, 10000); i++; }
-        else if (!strcmp(a, "--epochs")) { TRAINING_ONLY(); c->epochs = count_arg(a, v, 1, 1000000); i++; }
-        else if (!strcmp(a, "--freerun-epochs")) { TRAINING_ONLY(); c->fr_epochs = count_arg(a, v, 0, 1000000); i++; }
-        else if (!strcmp(a, "--horizon")) { c->horizon = count_arg(a, v, 1, (size_t)-1 / 2); i++; }
-        else if (!strcmp(a, "--seed")) { TRAINING_ONLY(); NEEDV(); c->seed = pc_cli_u64(a, v); }
-        else if (!strcmp(a, "--gamma")) {
-            TRAINING_ONLY(); NEEDV();
-            c->gamma = pc_cli_double(a, v), c->gamma_given = 1;
-            if (!(c->gamma >= 0 && c->gamma <= 1)) pc_cli_die("--gamma: must lie in [0, 1], got %s", v);
-        } else if (!strcmp(a, "--eta")) {
-            TRAINING_ONLY(); NEEDV();
-            c->eta = pc_cli_double(a, v), c->eta_given = 1;
-            if (!(c->eta > 0)) pc_cli_die("--eta: must be positive, got %s", v);
-        } else if (!strcmp(a, "--init-uniform")) {
-            TRAINING_ONLY(); NEEDV();
-            double x = pc_cli_double(a, v);
-            if (!(x > 0)) pc_cli_die("--init-uniform: must be positive, got %s", v);
-            c->init = INIT_UNIFORM, c->init_v[0] = x, c->init_given = 1;
-        } else if (!strcmp(a, "--init")) { TRAINING_ONLY(); NEEDV(); parse_init(c, v); }
-        else if (!strcmp(a, "--sample-order")) {
-            TRAINING_ONLY(); NEEDV();
-            if (!strcmp(v, "time")) c->shuffle = 0;
-            else if (!strcmp(v, "shuffle")) c->shuffle = 1;
-            else pc_cli_die("--sample-order: '%s' is not time or shuffle", v);
-            c->order_given = 1;
-        } else if (!strcmp(a, "--early-stopping")) {
-            TRAINING_ONLY(); NEEDV();
-            if (!strcmp(v, "on")) c->early_stopping = 1;
-            else if (!strcmp(v, "off")) c->early_stopping = 0;
-            else pc_cli_die("--early-stopping: '%s' is not on or off", v);
-            c->es_given = 1;
-        } else if (!strcmp(a, "--freerun-early-stopping")) {
-            TRAINING_ONLY(); NEEDV();
-            if (!strcmp(v, "on")) c->fr_early_stopping = 1;
-            else if (!strcmp(v, "off")) c->fr_early_stopping = 0;
-            else pc_cli_die("--freerun-early-stopping: '%s' is not on or off", v);
-            c->fr_es_given = 1;
-        } else if (!strcmp(a, "--scale")) {
-            TRAINING_ONLY(); NEEDV();
-            if (!strcmp(v, "estimation")) c->scale_whole = 0;
-            else if (!strcmp(v, "whole-record")) c->scale_whole = 1;
-            else pc_cli_die("--scale: '%s' is not estimation or whole-record", v);
-        } else if (!strcmp(a, "--zero-input")) { TRAINING_ONLY(); c->zero_input = 1; }
-        else if (!strcmp(a, "--init-readout")) {
-            TRAINING_ONLY();
-            if (!v) pc_cli_die("--init-readout needs a value");
-            if (!strcmp(v, "ls")) c->readout_ls = 1;
-            else if (strcmp(v, "none")) pc_cli_die("--init-readout: '%s' is neither none nor ls", v);
-            i++;
+        if (a[0] != '-' || !a[1]) { positional(c, a); continue; }
+        const option *o = find_option(a);
+        if (!o) pc_cli_die("unknown option '%s' (see pcfit --help)", a);
+        if (c->predict && !(o->where & IN_PREDICT))
+            pc_cli_die("%s is a training option; predict takes -m, --validation, --horizon, --input, --output and -o", a);
+        const char *v = NULL;
+        if (o->takes_value) {
+            if (i + 1 >= argc) pc_cli_die("%s needs a value", a);
+            v = argv[++i];
         }
-        else if (!strcmp(a, "--estimation") || !strcmp(a, "--validation")) {
-            NEEDV();
-            int val = a[2] == 'v';
-            if (!val) TRAINING_ONLY();
-            size_t *n = val ? &c->n_val : &c->n_est;
-            if (*n == MAX_RECORDS) pc_cli_die("more than %d %s records", MAX_RECORDS, SET_NAME[val]);
-            if (!strcmp(v, "-") && stdin_used++) pc_cli_die("standard input ('-') can be read only once");
-            (val ? c->val : c->est)[(*n)++] = v;
-        } else if (!strcmp(a, "-o")) { NEEDV(); c->out = v; }
-        else if (!strcmp(a, "-m")) { NEEDV(); if (c->predict) c->model_in = v; else c->model_out = v; }
-        else if (a[0] == '-' && a[1]) pc_cli_die("unknown option '%s' (see pcfit --help)", a);
-        else if (c->predict) {
-            if (c->n_val == MAX_RECORDS) pc_cli_die("more than %d records", MAX_RECORDS);
-            if (!strcmp(a, "-") && stdin_used++) pc_cli_die("standard input ('-') can be read only once");
-            c->val[c->n_val++] = a;
-        } else if (c->record) pc_cli_die("more than one RECORD given ('%s', '%s')", c->record, a);
-        else {
-            if (!strcmp(a, "-") && stdin_used++) pc_cli_die("standard input ('-') can be read only once");
-            c->record = a;
+        if (o->set) {
+            o->set(c, a, v);
+        } else {
+            *(size_t *)((char *)c + o->field) = count_arg(a, v, o->lo, o->hi);
+            if (o->given) *(int *)((char *)c + o->given) = 1;
         }
-#undef NEEDV
-#undef TRAINING_ONLY
     }
+}
+
+/* The model named by --model and --jacobian. */
+static void resolve_model(config *c)
+{
+    if (c->model_arg) {
+        const char *m = c->model_arg;
+        c->model_name = m;
+        if (!strcmp(m, "narx")) c->kind = PC_MODEL_NARX;
+        else if (!strcmp(m, "bp")) c->kind = PC_MODEL_BP;
+        else if (!strcmp(m, "elman")) c->kind = PC_MODEL_ELMAN;
+        else if (!strcmp(m, "elman-exact")) c->kind = PC_MODEL_ELMAN, c->exact = 1;
+        else if (!strcmp(m, "arx")) c->kind = PC_MODEL_ARX;
+        else pc_cli_die("--model: '%s' is not narx, bp, elman, elman-exact or arx", m);
+    }
+    if (c->jacobian_arg) {
+        const char *jac = c->jacobian_arg;
+        if (c->kind != PC_MODEL_ELMAN) pc_cli_die("--jacobian applies to elman only (the model is %s)", c->model_name);
+        int exact = !strcmp(jac, "exact");
+        if (!exact && strcmp(jac, "static")) pc_cli_die("--jacobian: '%s' is not static or exact", jac);
+        if (c->exact && !exact) pc_cli_die("--model elman-exact and --jacobian static contradict each other");
+        c->exact = exact;
+    }
+}
+
+/* The checks that involve more than one option. */
+static void check_config(config *c)
+{
     if (c->predict) {
         if (!c->model_in) pc_cli_die("predict needs -m MODEL (a file saved by pcfit -m)");
         if (c->n_val == 0) pc_cli_die("predict needs at least one RECORD (or --validation FILE)");
@@ -303,22 +452,7 @@ static void parse(config *c, int argc, char **argv)
         pc_cli_die("no RECORD given (see pcfit --help)");
     }
     if (!c->record && c->ntrain) pc_cli_die("--train splits a single RECORD; with --estimation records it has no use");
-    if (model_arg) {
-        c->model_name = model_arg;
-        if (!strcmp(model_arg, "narx")) c->kind = PC_MODEL_NARX;
-        else if (!strcmp(model_arg, "bp")) c->kind = PC_MODEL_BP;
-        else if (!strcmp(model_arg, "elman")) c->kind = PC_MODEL_ELMAN;
-        else if (!strcmp(model_arg, "elman-exact")) c->kind = PC_MODEL_ELMAN, c->exact = 1;
-        else if (!strcmp(model_arg, "arx")) c->kind = PC_MODEL_ARX;
-        else pc_cli_die("--model: '%s' is not narx, bp, elman, elman-exact or arx", model_arg);
-    }
-    if (jac) {
-        if (c->kind != PC_MODEL_ELMAN) pc_cli_die("--jacobian applies to elman only (the model is %s)", c->model_name);
-        int exact = !strcmp(jac, "exact");
-        if (!exact && strcmp(jac, "static")) pc_cli_die("--jacobian: '%s' is not static or exact", jac);
-        if (c->exact && !exact) pc_cli_die("--model elman-exact and --jacobian static contradict each other");
-        c->exact = exact;
-    }
+    resolve_model(c);
     const char *m = c->model_name;
     if (c->init_given && (c->init == INIT_SPECTRAL || c->init == INIT_OSCILLATOR) && c->kind != PC_MODEL_ELMAN)
         pc_cli_die("--init %s applies to elman only (the model is %s)",
@@ -334,7 +468,7 @@ static void parse(config *c, int argc, char **argv)
         pc_cli_die("--horizon applies to narx and arx (the model is %s: its simulation is scored)", m);
 }
 
-/* ---- data ---- */
+/* ==== records ============================================================= */
 
 /* A record in use: its raw columns and its scaled copies. */
 typedef struct {
@@ -351,6 +485,14 @@ typedef struct {
     size_t t0, n;      /* targets t0 .. t0+n-1 (0-based) */
     double *pred[N_MODES]; /* predictions (scaled), NULL when the mode is not scored */
 } seg_t;
+
+static void *xmalloc(size_t n, size_t size)
+{
+    if (size && n > (size_t)-1 / size) pc_cli_die("out of memory");
+    void *p = malloc(n && size ? n * size : 1);
+    if (!p) pc_cli_die("out of memory");
+    return p;
+}
 
 static void load(rec_t *r, pc_record *raw, const char *path, const char *incol, const char *outcol)
 {
@@ -369,15 +511,7 @@ static void scale(rec_t *r, const pc_model *pm)
     pc_model_scale(pm, r->rec->u, r->rec->y, n, r->u, r->y);
 }
 
-static void *xmalloc(size_t n, size_t size)
-{
-    if (size && n > (size_t)-1 / size) pc_cli_die("out of memory");
-    void *p = malloc(n && size ? n * size : 1);
-    if (!p) pc_cli_die("out of memory");
-    return p;
-}
-
-/* ---- the model ---- */
+/* ==== the model =========================================================== */
 
 typedef struct {
     int kind, exact;
@@ -388,6 +522,45 @@ typedef struct {
     size_t P, t0;
     double *w;
 } model_t;
+
+/* The state of one training run, from the records to the report.  Static in
+ * run_fit, so that memory still held when a fatal error exits (pc_cli_die)
+ * stays reachable and LeakSanitizer (SAN=1) reports only real leaks. */
+typedef struct {
+    int single;              /* RECORD mode */
+    size_t n_rec;            /* records read (RECORD mode: 1) */
+    rec_t *recs;
+    pc_record *raw;
+    size_t t0, ntrain;       /* first target (0-based); RECORD mode: training block */
+    pc_minmax su, sy;        /* the scalings */
+    seg_t *seg;              /* RECORD mode: training and testing block; else one per record */
+    size_t n_seg;
+    pc_narx_segment *es;     /* the estimation targets, as the fitting code takes them */
+    size_t n_es, n_targets;
+    size_t hidden;
+    model_t m;
+    pc_model pm;             /* the fitted model: scaling, shape, weights (m.w) */
+    pc_progress prog;
+    pc_lm_record lrec;
+    /* free-run training */
+    double fr_initial, fr_final;
+    size_t fr_epochs_done, fr_best;
+    const char *fr_stop;
+    /* outputs, created before training so that a bad path fails first */
+    FILE *out_fp, *model_fp;
+    char what[2048];         /* one line: what was fitted on what */
+} fit_run;
+
+/* A model kind: its name in messages, whether it feeds back the output, its
+ * defaults in the paper's protocol and its fit function.  One entry per kind;
+ * a new estimator adds an entry and a function. */
+typedef struct {
+    int kind;
+    int feedback;               /* uses y(t-1).. (narx, arx): one-step and k-step are scored */
+    size_t hidden, epochs;      /* defaults (0: not used) */
+    const char *progress;       /* what the progress line calls the fit */
+    void (*fit)(const config *c, fit_run *r);
+} model_kind;
 
 static void model_shape(model_t *m, int kind, const pc_tdl *tdl, size_t hidden, double lambda)
 {
@@ -410,6 +583,324 @@ static void model_shape(model_t *m, int kind, const pc_tdl *tdl, size_t hidden, 
     if (rc) pc_cli_die("invalid model shape: %s", pc_strerror(rc));
     m->w = xmalloc(m->P, sizeof *m->w);
 }
+
+static void init_weights(const config *c, model_t *m)
+{
+    pc_rng rng;
+    /* The weight stream of each model is the one the experiments use, so
+     * pcfit on a pcsim record with the same seed and settings gives the
+     * experiments' numbers exactly. */
+    pc_rng_seed_stream(&rng, c->seed, m->kind == PC_MODEL_NARX ? PC_STREAM_NARX_INIT
+                                      : m->kind == PC_MODEL_BP ? PC_STREAM_BP_INIT
+                                                               : PC_STREAM_ELMAN_INIT);
+    int rc = 0;
+    const double *v = c->init_v;
+    if (m->kind == PC_MODEL_ELMAN) {
+        switch (c->init) {
+        case INIT_UNIFORM: rc = pc_elman_init_uniform(&m->elman, m->w, v[0], &rng); break;
+        case INIT_SPECTRAL: rc = pc_elman_init_spectral(&m->elman, m->w, v[0], v[1], v[2], &rng); break;
+        case INIT_OSCILLATOR:
+            rc = pc_elman_init_oscillator(&m->elman, m->w, v[0], v[1], v[2], v[3], &rng);
+            break;
+        default: rc = pc_elman_init_nw(&m->elman, m->w, 0, 1, &rng);
+        }
+    } else {
+        rc = c->init == INIT_UNIFORM ? pc_nn_init_uniform(&m->net, m->w, v[0], &rng)
+                                     : pc_nn_init_nw(&m->net, m->w, 0, 1, &rng);
+    }
+    if (rc) pc_cli_die("weight initialisation failed: %s", pc_strerror(rc));
+}
+
+static const model_kind *kind_of(int kind);
+
+/* NARX-R: the regularised gradient descent of eqs. (9)-(12). */
+static void fit_narx(const config *c, fit_run *r)
+{
+    model_t *m = &r->m;
+    init_weights(c, m);
+    pc_sgdreg_param sp;
+    pc_sgdreg_param_default(&sp);
+    sp.gamma = c->gamma, sp.eta = c->eta, sp.shuffle = c->shuffle;
+    sp.epochs = c->epochs ? c->epochs : kind_of(m->kind)->epochs;
+    pc_rng order;
+    pc_rng_seed_stream(&order, c->seed, PC_STREAM_NARX_ORDER);
+    pc_progress_start(&r->prog, kind_of(m->kind)->progress);
+    if (r->prog.tty) sp.observe = pc_progress_sgd_observe, sp.observe_ctx = &r->prog;
+    int rc = pc_fit_narx_sgdreg_segments(&m->net, &m->tdl, r->es, r->n_es, &sp,
+                                         c->shuffle ? &order : NULL, m->w, NULL);
+    pc_progress_end(&r->prog);
+    if (rc) pc_cli_die("fitting failed: %s", pc_strerror(rc));
+}
+
+/* Linear ARX: least squares. */
+static void fit_arx(const config *c, fit_run *r)
+{
+    (void)c;
+    int rc = pc_fit_arx_ls_segments(&r->m.tdl, r->es, r->n_es, r->m.w);
+    if (rc == PC_ENUMERIC)
+        pc_cli_die("least squares failed: the normal equations are not positive definite "
+                   "(collinear or constant regressor columns)");
+    if (rc) pc_cli_die("fitting failed: %s", pc_strerror(rc));
+}
+
+/* BP: Levenberg-Marquardt, early stopping on the last 20 % of the targets. */
+static void fit_bp(const config *c, fit_run *r)
+{
+    model_t *m = &r->m;
+    init_weights(c, m);
+    pc_lm_param lp;
+    pc_lm_param_default(&lp);
+    lp.epochs = c->epochs ? c->epochs : kind_of(m->kind)->epochs;
+    const size_t N = r->n_targets;
+    size_t n_val = c->early_stopping ? N - (size_t)(PC_PROTOCOL_FIT_FRACTION * (double)N) : 0;
+    if (n_val == N) pc_cli_die("too few training targets for early stopping");
+    pc_progress_start(&r->prog, kind_of(m->kind)->progress);
+    int rc = pc_fit_ff_lm_segments(&m->net, &m->tdl, r->es, r->n_es, n_val, &lp, m->w, &r->lrec);
+    pc_progress_end(&r->prog);
+    if (rc) pc_cli_die("fitting failed: %s", pc_strerror(rc));
+}
+
+/* Elman-LM: Levenberg-Marquardt, static or exact Jacobian. */
+static void fit_elman(const config *c, fit_run *r)
+{
+    model_t *m = &r->m;
+    init_weights(c, m);
+    pc_lm_param lp;
+    pc_lm_param_default(&lp);
+    lp.epochs = c->epochs ? c->epochs : kind_of(m->kind)->epochs;
+    int rc;
+    if (c->readout_ls && (rc = pc_fit_elman_readout_segments(&m->elman, r->es, r->n_es, m->w)) != 0)
+        pc_cli_die("--init-readout ls: the least-squares output layer failed: %s", pc_strerror(rc));
+    pc_progress_start(&r->prog, kind_of(m->kind)->progress);
+    rc = pc_fit_elman_lm_segments(&m->elman, r->es, r->n_es,
+                                  c->exact ? PC_ELMAN_JAC_EXACT : PC_ELMAN_JAC_STATIC, &lp, m->w,
+                                  &r->lrec);
+    pc_progress_end(&r->prog);
+    if (rc) pc_cli_die("fitting failed: %s", pc_strerror(rc));
+}
+
+static const model_kind KINDS[] = {
+    {PC_MODEL_NARX, 1, PC_PAPER_NARX_HIDDEN, PC_PAPER_NARX_EPOCHS, "NARX-R training", fit_narx},
+    {PC_MODEL_ARX, 1, 0, 0, "arx fit", fit_arx},
+    {PC_MODEL_BP, 0, PC_PAPER_BP_HIDDEN, PC_PAPER_BP_EPOCHS, "bp training", fit_bp},
+    {PC_MODEL_ELMAN, 0, PC_PAPER_ELMAN_HIDDEN, PC_PAPER_ELMAN_EPOCHS, "elman training", fit_elman},
+};
+
+static const model_kind *kind_of(int kind)
+{
+    for (size_t i = 0; i < sizeof KINDS / sizeof KINDS[0]; i++)
+        if (KINDS[i].kind == kind) return &KINDS[i];
+    pc_cli_die("internal error: no model kind %d", kind);
+}
+
+/* Shape the model and fit it on the estimation segments. */
+static void fit_model(const config *c, fit_run *r)
+{
+    const model_kind *k = kind_of(c->kind);
+    r->hidden = c->hidden ? c->hidden : k->hidden;
+    pc_tdl shape;
+    if (pc_tdl_init(&shape, 0, c->kind == PC_MODEL_ELMAN ? 0 : c->R, k->feedback ? c->Q : 0))
+        pc_cli_die("invalid delays");
+    model_shape(&r->m, c->kind, &shape, r->hidden, PC_NN_LAMBDA_TANSIG);
+    r->m.t0 = r->t0;
+    memset(&r->lrec, 0, sizeof r->lrec);
+    r->lrec.observe = pc_progress_lm_observe;
+    r->lrec.observe_ctx = &r->prog;
+    k->fit(c, r);
+}
+
+/* ---- records, scaling and segments ---- */
+
+/* Read every record once and fix the targets (RECORD mode: the split). */
+static void load_records(const config *c, fit_run *r)
+{
+    r->single = c->record != NULL;
+    r->n_rec = r->single ? 1 : c->n_est + c->n_val;
+    r->recs = xmalloc(r->n_rec, sizeof *r->recs);
+    r->raw = xmalloc(r->n_rec, sizeof *r->raw);
+    if (r->single) load(&r->recs[0], &r->raw[0], c->record, c->incol, c->outcol);
+    for (size_t i = 0; i < c->n_est; i++) load(&r->recs[i], &r->raw[i], c->est[i], c->incol, c->outcol);
+    for (size_t i = 0; i < c->n_val; i++)
+        load(&r->recs[c->n_est + i], &r->raw[c->n_est + i], c->val[i], c->incol, c->outcol);
+
+    const int kind = c->kind;
+    const size_t R = c->R, Q = kind_of(kind)->feedback ? c->Q : 0;
+    size_t t0 = kind == PC_MODEL_ELMAN ? 0 : (R > Q ? R : Q);
+    if (c->first) {
+        if (c->first - 1 < t0) pc_cli_die("--first-target %zu: the delay lines need at least %zu", c->first, t0 + 1);
+        t0 = c->first - 1;
+    }
+    r->t0 = t0;
+    if (r->single) {
+        const pc_record *rec = r->recs[0].rec;
+        size_t ntrain = c->ntrain ? c->ntrain : (size_t)floor(PC_PAPER_TRAIN_FRACTION * (double)rec->n);
+        if (ntrain == 0 || ntrain >= rec->n)
+            pc_cli_die("%s: %zu samples cannot be split after sample %zu", c->record, rec->n, ntrain);
+        if (t0 + 2 > ntrain) pc_cli_die("--train %zu leaves fewer than 2 training targets after %zu delays", ntrain, t0);
+        if (rec->n - ntrain < 2) pc_cli_die("fewer than 2 testing samples after --train %zu", ntrain);
+        r->ntrain = ntrain;
+    } else {
+        for (size_t i = 0; i < r->n_rec; i++)
+            if (r->recs[i].rec->n < t0 + 2)
+                pc_cli_die("%s: %zu samples: %s leaves fewer than 2 targets (the first target is "
+                           "sample %zu; see --in-delays, --fb-delays, --first-target)",
+                           r->recs[i].rec->path, r->recs[i].rec->n,
+                           kind == PC_MODEL_ELMAN ? "--first-target" : "the delay lines' warm-up", t0 + 1);
+    }
+}
+
+/* Fit the scaling on the estimation data (RECORD mode: the training block) or
+ * on all of it, and scale every record. */
+static void fit_scaling(const config *c, fit_run *r)
+{
+    size_t *n_use = xmalloc(r->n_rec, sizeof *n_use);
+    size_t n_fit = r->n_rec;
+    for (size_t i = 0; i < r->n_rec; i++) n_use[i] = r->recs[i].rec->n;
+    if (!c->scale_whole) {
+        if (r->single) n_use[0] = r->ntrain;
+        else n_fit = c->n_est;
+    }
+    int which;
+    double value;
+    int rc = pc_records_scaling(r->raw, n_use, n_fit, c->zero_input, &r->su, &r->sy, &which, &value);
+    free(n_use);
+    if (rc) {
+        char where[600];
+        size_t k;
+        if (r->single)
+            snprintf(where, sizeof where, "%s%s", c->record, c->scale_whole ? "" : " (the training block)");
+        else {
+            k = (size_t)snprintf(where, sizeof where, "%s", c->scale_whole ? "all the data (" : "the estimation data (");
+            for (size_t i = 0; i < n_fit && k < sizeof where; i++)
+                k += (size_t)snprintf(where + k, sizeof where - k, "%s%s", i ? ", " : "", r->raw[i].path);
+            if (k < sizeof where) snprintf(where + k, sizeof where - k, ")");
+        }
+        pc_cli_die("column '%s' (%s) is constant (%.10g) over %s: min-max scaling (eq. 13) would "
+                   "divide by zero", which == PC_RECORDS_INPUT ? c->incol : c->outcol,
+                   which == PC_RECORDS_INPUT ? "input" : "output", value, where);
+    }
+    memset(&r->pm, 0, sizeof r->pm);
+    r->pm.su = r->su, r->pm.sy = r->sy, r->pm.zero_input = c->zero_input;
+    for (size_t i = 0; i < r->n_rec; i++) scale(&r->recs[i], &r->pm);
+}
+
+/* The scored segments (RECORD mode: the two blocks) and the estimation
+ * targets the fit sees. */
+static void make_segments(const config *c, fit_run *r)
+{
+    const size_t t0 = r->t0;
+    r->n_seg = r->single ? 2 : r->n_rec;
+    r->seg = xmalloc(r->n_seg, sizeof *r->seg);
+    if (r->single) {
+        const size_t n = r->recs[0].rec->n, ntrain = r->ntrain;
+        r->seg[0] = (seg_t){&r->recs[0], SET_EST, 1, ntrain, t0, ntrain - t0, {0}};
+        r->seg[1] = (seg_t){&r->recs[0], SET_VAL, 1, n, ntrain, n - ntrain, {0}};
+    } else {
+        for (size_t i = 0; i < r->n_rec; i++) {
+            const int set = i < c->n_est ? SET_EST : SET_VAL;
+            const size_t idx = set == SET_EST ? i + 1 : i - c->n_est + 1, n = r->recs[i].rec->n;
+            r->seg[i] = (seg_t){&r->recs[i], set, idx, n, t0, n - t0, {0}};
+        }
+    }
+    r->n_es = r->single ? 1 : c->n_est;
+    r->es = xmalloc(r->n_es, sizeof *r->es);
+    for (size_t s = 0; s < r->n_es; s++) {
+        const seg_t *g = &r->seg[s];
+        r->es[s] = (pc_narx_segment){g->r->u, g->r->y, g->n_series, g->t0, g->n};
+    }
+    r->n_targets = pc_fit_segments_total(r->es, r->n_es);
+}
+
+/* ==== free-run training =================================================== */
+
+/* The free-run NRMSE of the estimation segments at the model's weights. */
+static double freerun_nrmse(const model_t *m, const pc_narx_segment *es, size_t n_es)
+{
+    size_t N = pc_fit_segments_total(es, n_es), off = 0;
+    double *t = xmalloc(N, sizeof *t), *y = xmalloc(N, sizeof *y), v;
+    for (size_t s = 0; s < n_es; s++) {
+        double *work = xmalloc(pc_narx_sim_worklen(&m->pred, PC_NARX_FREERUN, es[s].n), sizeof *work);
+        int rc = pc_narx_simulate(&m->pred, m->w, &m->tdl, es[s].u, es[s].y, es[s].n_series, es[s].t0,
+                                  es[s].n, PC_NARX_FREERUN, work, y + off);
+        free(work);
+        if (rc) free(t), free(y), pc_cli_die("simulation failed: %s", pc_strerror(rc));
+        memcpy(t + off, es[s].y + es[s].t0, es[s].n * sizeof *t);
+        off += es[s].n;
+    }
+    pc_metrics_rmse(t, y, N, &v);
+    free(t), free(y);
+    return v;
+}
+
+/* Levenberg-Marquardt on the free-run error, from the series-parallel fit
+ * (--freerun-epochs); never ends worse than it started. */
+static void freerun_train(const config *c, fit_run *r)
+{
+    model_t *m = &r->m;
+    r->fr_initial = r->fr_final = NAN;
+    r->fr_epochs_done = r->fr_best = 0;
+    r->fr_stop = NULL;
+    if (!c->fr_epochs) return;
+    r->fr_initial = freerun_nrmse(m, r->es, r->n_es);
+    if (!isfinite(r->fr_initial)) {
+        r->fr_stop = "not started: the series-parallel model's free run is not finite";
+        return;
+    }
+    const size_t n_es = r->n_es;
+    pc_lm_param lp;
+    pc_lm_param_default(&lp);
+    lp.epochs = c->fr_epochs;
+    pc_narx_segment *fit = r->es, *tail = NULL;
+    size_t n_tail = 0;
+    if (c->fr_early_stopping) {
+        fit = xmalloc(n_es, sizeof *fit);
+        tail = xmalloc(n_es, sizeof *tail);
+        n_tail = n_es;
+        if (pc_fit_segments_split(r->es, n_es, PC_PROTOCOL_FIT_FRACTION, fit, tail)) {
+            free(fit), free(tail);
+            pc_cli_die("--freerun-early-stopping on: an estimation record has too few "
+                       "targets to keep 20 %% for validation");
+        }
+    }
+    double *w0 = xmalloc(m->P, sizeof *w0);
+    memcpy(w0, m->w, m->P * sizeof *w0);
+    pc_progress_start(&r->prog, "free-run training");
+    int rc = pc_fit_freerun_lm(&m->pred, &m->tdl, fit, n_es, tail, n_tail, &lp, m->w, &r->lrec);
+    pc_progress_end(&r->prog);
+    if (fit != r->es) free(fit);
+    free(tail);
+    if (rc) free(w0), pc_cli_die("free-run training failed: %s", pc_strerror(rc));
+    r->fr_epochs_done = r->lrec.n_epochs;
+    r->fr_best = r->lrec.best_epoch;
+    r->fr_stop = pc_gn_stop_name(r->lrec.stop);
+    r->fr_final = freerun_nrmse(m, r->es, n_es);
+    /* LM accepted only decreases of its sum of squares; the metric sums in
+     * another order, so guard the last bit as well. */
+    if (!(r->fr_final <= r->fr_initial)) {
+        memcpy(m->w, w0, m->P * sizeof *w0);
+        r->fr_final = r->fr_initial;
+        r->fr_stop = "no improvement: the series-parallel weights are kept";
+    }
+    free(w0);
+}
+
+/* The fitted model as pc_model (what -m saves and predict reads). */
+static void finish_model(const config *c, fit_run *r)
+{
+    pc_model *pm = &r->pm;
+    const int kind = c->kind;
+    pm->kind = kind;
+    pm->tdl = r->m.tdl;
+    pm->n_hid = kind == PC_MODEL_ARX ? 0 : r->hidden;
+    pm->lambda = kind == PC_MODEL_ARX ? 0.0 : PC_NN_LAMBDA_TANSIG;
+    pm->first_target = r->t0;
+    snprintf(pm->input_column, sizeof pm->input_column, "%s", c->incol);
+    snprintf(pm->output_column, sizeof pm->output_column, "%s", c->outcol);
+    pm->n_param = r->m.P;
+    pm->w = r->m.w; /* not owned: freed as m.w */
+}
+
+/* ==== evaluation ========================================================== */
 
 /* Predictions of every scored mode for each segment (pc_model_predict, the
  * code pcfit predict runs too); in RECORD mode an Elman network runs on through
@@ -437,7 +928,7 @@ static void evaluate(const pc_model *pm, seg_t *seg, size_t n_seg, size_t horizo
         }
         /* BP and Elman use no measured output: their simulation is all there
          * is, reported as the free run. */
-        const int feedback = kind == PC_MODEL_NARX || kind == PC_MODEL_ARX;
+        const int feedback = kind_of(kind)->feedback;
         const int modes[N_MODES] = {feedback, feedback && horizon > 0, 1};
         for (int k = 0; k < N_MODES; k++) {
             if (!modes[k]) continue;
@@ -477,6 +968,84 @@ static size_t gather(const seg_t *seg, size_t n_seg, int set, int k, const seg_t
     }
     return n;
 }
+
+/* ==== save ================================================================ */
+
+/* Create the outputs (-o, -m) before anything is fitted, so that a path that
+ * cannot be written, or a model that could not be saved, stops the run
+ * before the training time is spent. */
+static void open_outputs(const config *c, fit_run *r)
+{
+    if (c->model_out && (strlen(c->incol) > PC_MODEL_NAME_MAX || strlen(c->outcol) > PC_MODEL_NAME_MAX))
+        pc_cli_die("-m: a column name longer than %d bytes cannot be saved", PC_MODEL_NAME_MAX);
+    r->out_fp = c->out ? pc_cli_create(c->out) : NULL;
+    r->model_fp = c->model_out ? pc_cli_create(c->model_out) : NULL;
+}
+
+/* Write every target and prediction in the output's unit. */
+static void save_predictions(FILE *fp, const seg_t *seg, size_t n_seg, const pc_minmax *sy,
+                             const char *what)
+{
+    int have[N_MODES] = {0};
+    for (size_t s = 0; s < n_seg; s++)
+        for (int k = 0; k < N_MODES; k++) have[k] |= seg[s].pred[k] != NULL;
+    pc_io_provenance(fp, "pcfit");
+    fprintf(fp, "# %s\n", what);
+    fprintf(fp, "# scaling of the output: [%.17g, %.17g]; values below in the output's unit\n", sy->min, sy->max);
+    fprintf(fp, "# set: 0 estimation, 1 validation; record: its number in the set; sample: 1-based in the record\n");
+    fprintf(fp, "# set\trecord\tsample\ttarget");
+    for (int k = 0; k < N_MODES; k++)
+        if (have[k]) fprintf(fp, "\t%s", MODE_NAME[k]);
+    fputc('\n', fp);
+    for (size_t s = 0; s < n_seg; s++) {
+        const seg_t *g = &seg[s];
+        for (size_t i = 0; i < g->n; i++) {
+            fprintf(fp, "%d\t%zu\t%zu\t%.10g", g->set, g->index, g->t0 + i + 1, g->r->rec->y[g->t0 + i]);
+            for (int k = 0; k < N_MODES; k++) {
+                if (!have[k]) continue;
+                double v = g->pred[k] ? g->pred[k][i] : NAN;
+                pc_minmax_invert(sy, &v, 1, &v);
+                fprintf(fp, "\t%.10g", v);
+            }
+            fputc('\n', fp);
+        }
+    }
+}
+
+/* A command line as one printable line (control characters as '?'). */
+static char *join_args(int argc, char **argv)
+{
+    size_t len = 1;
+    for (int i = 0; i < argc; i++) len += strlen(argv[i]) + 1;
+    char *s = xmalloc(len, 1), *p = s;
+    for (int i = 0; i < argc; i++) {
+        for (const char *a = argv[i]; *a; a++) *p++ = (unsigned char)*a < 0x20 ? '?' : *a;
+        *p++ = i + 1 < argc ? ' ' : '\0';
+    }
+    if (argc == 0) *p = '\0';
+    return s;
+}
+
+/* Write the model file with its provenance notes. */
+static void save_model(const config *c, const fit_run *r, int argc, char **argv)
+{
+    char err[512];
+    if (pc_model_check(&r->pm, err, sizeof err)) pc_cli_die("-m: the model cannot be saved: %s", err);
+    char *cmd = join_args(argc, argv);
+    char *n1 = xmalloc(strlen(cmd) + 32, 1);
+    sprintf(n1, "command: %s", cmd);
+    char n2[256];
+    snprintf(n2, sizeof n2, "model: %s%s, seed %llu, scaling fitted on %s", c->model_name,
+             c->kind == PC_MODEL_ELMAN ? (c->exact ? " (exact Jacobian)" : " (static Jacobian)") : "",
+             (unsigned long long)c->seed, c->scale_whole ? "all the data given" :
+             r->single ? "the training block" : "the estimation records");
+    const char *notes[2] = {n1, n2};
+    int bad = pc_model_write(r->model_fp, &r->pm, "pcfit", notes, 2);
+    free(cmd), free(n1);
+    if (bad) pc_cli_die("-m %s: write failed", c->model_out);
+}
+
+/* ==== report ============================================================== */
 
 static void row(const char *name, double v, const char *why)
 {
@@ -555,79 +1124,94 @@ static void print_outside(const seg_t *seg, size_t n_seg, const pc_minmax *su, c
     printf("validation_input_outside_range\t%zu\nvalidation_output_outside_range\t%zu\n", nu, ny);
 }
 
-/* Write every target and prediction in the output's unit. */
-static void write_outputs(const char *path, const seg_t *seg, size_t n_seg, const pc_minmax *sy,
-                          const char *what)
+/* The one-line description of the run (stdout and -o). */
+static void describe(const config *c, fit_run *r)
 {
-    int have[N_MODES] = {0};
-    for (size_t s = 0; s < n_seg; s++)
-        for (int k = 0; k < N_MODES; k++) have[k] |= seg[s].pred[k] != NULL;
-    FILE *fp = pc_cli_create(path);
-    pc_io_provenance(fp, "pcfit");
-    fprintf(fp, "# %s\n", what);
-    fprintf(fp, "# scaling of the output: [%.17g, %.17g]; values below in the output's unit\n", sy->min, sy->max);
-    fprintf(fp, "# set: 0 estimation, 1 validation; record: its number in the set; sample: 1-based in the record\n");
-    fprintf(fp, "# set\trecord\tsample\ttarget");
-    for (int k = 0; k < N_MODES; k++)
-        if (have[k]) fprintf(fp, "\t%s", MODE_NAME[k]);
-    fputc('\n', fp);
-    for (size_t s = 0; s < n_seg; s++) {
-        const seg_t *g = &seg[s];
-        for (size_t i = 0; i < g->n; i++) {
-            fprintf(fp, "%d\t%zu\t%zu\t%.10g", g->set, g->index, g->t0 + i + 1, g->r->rec->y[g->t0 + i]);
-            for (int k = 0; k < N_MODES; k++) {
-                if (!have[k]) continue;
-                double v = g->pred[k] ? g->pred[k][i] : NAN;
-                pc_minmax_invert(sy, &v, 1, &v);
-                fprintf(fp, "\t%.10g", v);
-            }
-            fputc('\n', fp);
-        }
+    if (r->single)
+        snprintf(r->what, sizeof r->what, "pcfit: %s on %s (%s -> %s), %zu training and %zu testing targets",
+                 c->model_name, c->record, c->incol, c->outcol, r->seg[0].n, r->seg[1].n);
+    else
+        snprintf(r->what, sizeof r->what, "pcfit: %s (%s -> %s), %zu estimation record%s (%zu targets), %zu "
+                 "validation record%s", c->model_name, c->incol, c->outcol, c->n_est, c->n_est == 1 ? "" : "s",
+                 r->n_targets, c->n_val, c->n_val == 1 ? "" : "s");
+}
+
+/* stdout: the paper's rows first in RECORD mode, then the new ones. */
+static void report(const config *c, const fit_run *r)
+{
+    const seg_t *seg = r->seg;
+    printf("# %s\n", r->what);
+    if (r->single) {
+        const int k = kind_of(c->kind)->feedback ? MODE_ONESTEP : MODE_FREERUN;
+        double *t, *y;
+        gather(seg, r->n_seg, -1, k, NULL, &t, &y);
+        pc_scores s;
+        int bad = pc_scores_compute(t, y, seg[0].n, seg[1].n, &s);
+        free(t), free(y);
+        if (bad) pc_cli_die("metrics failed: constant output");
+        pc_scores_write(stdout, &s);
+    } else {
+        for (size_t i = 0; i < r->n_rec; i++)
+            printf("# %s%zu = %s (%zu samples, targets %zu..%zu)\n", SET_NAME[seg[i].set], seg[i].index,
+                   r->recs[i].rec->path, r->recs[i].rec->n, r->t0 + 1, r->recs[i].rec->n);
+    }
+    printf("# scaling (%s): input [%.10g, %.10g], output [%.10g, %.10g]; rmse in the output's unit, "
+           "nrmse on the scaled output\n", c->scale_whole ? "whole-record" : "estimation",
+           r->su.min, r->su.max, r->sy.min, r->sy.max);
+    printf("# metric\tvalue\n");
+    print_metrics(seg, r->n_seg, r->sy.max - r->sy.min, SET_EST);
+    print_outside(seg, r->n_seg, &r->su, &r->sy, c->zero_input, r->single);
+    if (c->fr_epochs) {
+        printf("# free-run training (Levenberg-Marquardt, exact Jacobian through the fed-back "
+               "outputs%s): estimation free-run nrmse %.10g -> %.10g; %zu epochs (%s), weights of "
+               "epoch %zu\n", c->fr_early_stopping ? ", early stopping on the last 20 % of each "
+               "estimation record" : "", r->fr_initial, r->fr_final, r->fr_epochs_done, r->fr_stop,
+               r->fr_best);
+        row("freerun_training_initial_nrmse", r->fr_initial, "the series-parallel model's free run diverged");
+        row("freerun_training_final_nrmse", r->fr_final, "the series-parallel model's free run diverged");
+        printf("freerun_training_epochs\t%zu\nfreerun_training_best_epoch\t%zu\n", r->fr_epochs_done,
+               r->fr_best);
     }
 }
 
-/* The free-run NRMSE of the estimation segments at the model's weights. */
-static double freerun_nrmse(const model_t *m, const pc_narx_segment *es, size_t n_es)
+static void free_records(rec_t *recs, size_t n)
 {
-    size_t N = pc_fit_segments_total(es, n_es), off = 0;
-    double *t = xmalloc(N, sizeof *t), *y = xmalloc(N, sizeof *y), v;
-    for (size_t s = 0; s < n_es; s++) {
-        double *work = xmalloc(pc_narx_sim_worklen(&m->pred, PC_NARX_FREERUN, es[s].n), sizeof *work);
-        int rc = pc_narx_simulate(&m->pred, m->w, &m->tdl, es[s].u, es[s].y, es[s].n_series, es[s].t0,
-                                  es[s].n, PC_NARX_FREERUN, work, y + off);
-        free(work);
-        if (rc) free(t), free(y), pc_cli_die("simulation failed: %s", pc_strerror(rc));
-        memcpy(t + off, es[s].y + es[s].t0, es[s].n * sizeof *t);
-        off += es[s].n;
+    for (size_t i = 0; i < n; i++) {
+        pc_record_free(recs[i].rec);
+        free(recs[i].u), free(recs[i].y);
     }
-    pc_metrics_rmse(t, y, N, &v);
-    free(t), free(y);
-    return v;
 }
 
-/* A command line as one printable line (control characters as '?'). */
-static char *join_args(int argc, char **argv)
+/* ==== main ================================================================ */
+
+static int run_fit(const config *c, int argc, char **argv)
 {
-    size_t len = 1;
-    for (int i = 0; i < argc; i++) len += strlen(argv[i]) + 1;
-    char *s = xmalloc(len, 1), *p = s;
-    for (int i = 0; i < argc; i++) {
-        for (const char *a = argv[i]; *a; a++) *p++ = (unsigned char)*a < 0x20 ? '?' : *a;
-        *p++ = i + 1 < argc ? ' ' : '\0';
-    }
-    if (argc == 0) *p = '\0';
-    return s;
+    static fit_run r; /* static: see fit_run */
+    memset(&r, 0, sizeof r);
+    load_records(c, &r);
+    open_outputs(c, &r);
+    fit_scaling(c, &r);
+    make_segments(c, &r);
+    fit_model(c, &r);
+    freerun_train(c, &r);
+    finish_model(c, &r);
+    evaluate(&r.pm, r.seg, r.n_seg, c->horizon, r.single && c->kind == PC_MODEL_ELMAN);
+    describe(c, &r);
+    if (r.out_fp) save_predictions(r.out_fp, r.seg, r.n_seg, &r.sy, r.what);
+    if (r.model_fp) save_model(c, &r, argc, argv);
+    report(c, &r);
+    free_preds(r.seg, r.n_seg);
+    free_records(r.recs, r.n_rec);
+    free(r.recs), free(r.raw), free(r.seg), free(r.es), free(r.m.w);
+    pc_cli_finish();
+    return 0;
 }
 
-/* ---- pcfit predict ---- */
-
-/* The long-lived state of a run is static, so that memory still held when a
- * fatal error exits (pc_cli_die) stays reachable and LeakSanitizer (SAN=1)
- * reports only real leaks. */
-static int predict_main(const config *c)
+/* pcfit predict: a saved model on new records. */
+static int run_predict(const config *c)
 {
     char err[512];
-    static pc_model pm;
+    static pc_model pm; /* static: see fit_run */
     static rec_t *recs;
     static pc_record *raw;
     static seg_t *seg;
@@ -649,12 +1233,13 @@ static int predict_main(const config *c)
         scale(&recs[i], &pm);
         seg[i] = (seg_t){&recs[i], SET_VAL, i + 1, recs[i].rec->n, t0, recs[i].rec->n - t0, {0}};
     }
+    FILE *out_fp = c->out ? pc_cli_create(c->out) : NULL;
     evaluate(&pm, seg, c->n_val, c->horizon, 0);
     char what[2048];
     snprintf(what, sizeof what, "pcfit predict: %s model %s (%s -> %s) on %zu record%s, first target "
              "sample %zu", pc_model_kind_name(pm.kind), c->model_in, incol, outcol, c->n_val,
              c->n_val == 1 ? "" : "s", t0 + 1);
-    if (c->out) write_outputs(c->out, seg, c->n_val, &pm.sy, what);
+    if (out_fp) save_predictions(out_fp, seg, c->n_val, &pm.sy, what);
     printf("# %s\n", what);
     for (size_t i = 0; i < c->n_val; i++)
         printf("# validation%zu = %s (%zu samples, targets %zu..%zu)\n", i + 1, c->val[i],
@@ -662,328 +1247,18 @@ static int predict_main(const config *c)
     print_metrics(seg, c->n_val, pm.sy.max - pm.sy.min, SET_VAL);
     print_outside(seg, c->n_val, &pm.su, &pm.sy, pm.zero_input, 0);
     free_preds(seg, c->n_val);
-    for (size_t i = 0; i < c->n_val; i++) {
-        pc_record_free(recs[i].rec);
-        free(recs[i].u), free(recs[i].y);
-    }
+    free_records(recs, c->n_val);
     free(recs), free(raw), free(seg);
     pc_model_free(&pm);
     pc_cli_finish();
     return 0;
 }
 
-/* ---- training ---- */
-
-static void init_weights(const config *c, model_t *m)
-{
-    pc_rng rng;
-    /* The weight stream of each model is the one the experiments use, so
-     * pcfit on a pcsim record with the same seed and settings gives the
-     * experiments' numbers exactly. */
-    pc_rng_seed_stream(&rng, c->seed, m->kind == PC_MODEL_NARX ? PC_STREAM_NARX_INIT
-                                      : m->kind == PC_MODEL_BP ? PC_STREAM_BP_INIT
-                                                               : PC_STREAM_ELMAN_INIT);
-    int rc = 0;
-    const double *v = c->init_v;
-    if (m->kind == PC_MODEL_ELMAN) {
-        switch (c->init) {
-        case INIT_UNIFORM: rc = pc_elman_init_uniform(&m->elman, m->w, v[0], &rng); break;
-        case INIT_SPECTRAL: rc = pc_elman_init_spectral(&m->elman, m->w, v[0], v[1], v[2], &rng); break;
-        case INIT_OSCILLATOR:
-            rc = pc_elman_init_oscillator(&m->elman, m->w, v[0], v[1], v[2], v[3], &rng);
-            break;
-        default: rc = pc_elman_init_nw(&m->elman, m->w, 0, 1, &rng);
-        }
-    } else {
-        rc = c->init == INIT_UNIFORM ? pc_nn_init_uniform(&m->net, m->w, v[0], &rng)
-                                     : pc_nn_init_nw(&m->net, m->w, 0, 1, &rng);
-    }
-    if (rc) pc_cli_die("weight initialisation failed: %s", pc_strerror(rc));
-}
-
 int main(int argc, char **argv)
 {
     pc_cli_init("pcfit");
-    config c;
-    parse(&c, argc, argv);
-    if (c.predict) return predict_main(&c);
-    const int single = c.record != NULL;
-    const int kind = c.kind;
-    char err[512];
-
-    /* Records: each file read once. */
-    const size_t n_rec = single ? 1 : c.n_est + c.n_val;
-    static rec_t *recs; /* static: see predict_main */
-    static pc_record *raw;
-    static seg_t *seg;
-    static pc_narx_segment *es;
-    static model_t m;
-    recs = xmalloc(n_rec, sizeof *recs);
-    raw = xmalloc(n_rec, sizeof *raw);
-    if (single) load(&recs[0], &raw[0], c.record, c.incol, c.outcol);
-    for (size_t i = 0; i < c.n_est; i++) load(&recs[i], &raw[i], c.est[i], c.incol, c.outcol);
-    for (size_t i = 0; i < c.n_val; i++)
-        load(&recs[c.n_est + i], &raw[c.n_est + i], c.val[i], c.incol, c.outcol);
-
-    /* Targets. */
-    const size_t R = c.R, Q = kind == PC_MODEL_BP || kind == PC_MODEL_ELMAN ? 0 : c.Q;
-    size_t t0 = kind == PC_MODEL_ELMAN ? 0 : (R > Q ? R : Q);
-    if (c.first) {
-        if (c.first - 1 < t0) pc_cli_die("--first-target %zu: the delay lines need at least %zu", c.first, t0 + 1);
-        t0 = c.first - 1;
-    }
-    size_t ntrain = 0;
-    if (single) {
-        const pc_record *r = recs[0].rec;
-        ntrain = c.ntrain ? c.ntrain : (size_t)floor(0.65 * (double)r->n);
-        if (ntrain == 0 || ntrain >= r->n)
-            pc_cli_die("%s: %zu samples cannot be split after sample %zu", c.record, r->n, ntrain);
-        if (t0 + 2 > ntrain) pc_cli_die("--train %zu leaves fewer than 2 training targets after %zu delays", ntrain, t0);
-        if (r->n - ntrain < 2) pc_cli_die("fewer than 2 testing samples after --train %zu", ntrain);
-    } else {
-        for (size_t i = 0; i < n_rec; i++)
-            if (recs[i].rec->n < t0 + 2)
-                pc_cli_die("%s: %zu samples: %s leaves fewer than 2 targets (the first target is "
-                           "sample %zu; see --in-delays, --fb-delays, --first-target)",
-                           recs[i].rec->path, recs[i].rec->n,
-                           kind == PC_MODEL_ELMAN ? "--first-target" : "the delay lines' warm-up", t0 + 1);
-    }
-
-    /* Scaling: the estimation data (RECORD mode: the training block) or all. */
-    pc_minmax su, sy;
-    {
-        size_t *n_use = xmalloc(n_rec, sizeof *n_use);
-        size_t n_fit = n_rec;
-        for (size_t i = 0; i < n_rec; i++) n_use[i] = recs[i].rec->n;
-        if (!c.scale_whole) {
-            if (single) n_use[0] = ntrain;
-            else n_fit = c.n_est;
-        }
-        int which;
-        double value;
-        int rc = pc_records_scaling(raw, n_use, n_fit, c.zero_input, &su, &sy, &which, &value);
-        free(n_use);
-        if (rc) {
-            char where[600];
-            size_t k;
-            if (single)
-                snprintf(where, sizeof where, "%s%s", c.record, c.scale_whole ? "" : " (the training block)");
-            else {
-                k = (size_t)snprintf(where, sizeof where, "%s", c.scale_whole ? "all the data (" : "the estimation data (");
-                for (size_t i = 0; i < n_fit && k < sizeof where; i++)
-                    k += (size_t)snprintf(where + k, sizeof where - k, "%s%s", i ? ", " : "", raw[i].path);
-                if (k < sizeof where) snprintf(where + k, sizeof where - k, ")");
-            }
-            pc_cli_die("column '%s' (%s) is constant (%.10g) over %s: min-max scaling (eq. 13) would "
-                       "divide by zero", which == PC_RECORDS_INPUT ? c.incol : c.outcol,
-                       which == PC_RECORDS_INPUT ? "input" : "output", value, where);
-        }
-    }
-    static pc_model pm; /* the fitted model: its scaling now, the rest after the fit */
-    memset(&pm, 0, sizeof pm);
-    pm.su = su, pm.sy = sy, pm.zero_input = c.zero_input;
-    for (size_t i = 0; i < n_rec; i++) scale(&recs[i], &pm);
-
-    /* Segments. */
-    const size_t n_seg = single ? 2 : n_rec;
-    seg = xmalloc(n_seg, sizeof *seg);
-    if (single) {
-        const size_t n = recs[0].rec->n;
-        seg[0] = (seg_t){&recs[0], SET_EST, 1, ntrain, t0, ntrain - t0, {0}};
-        seg[1] = (seg_t){&recs[0], SET_VAL, 1, n, ntrain, n - ntrain, {0}};
-    } else {
-        for (size_t i = 0; i < n_rec; i++) {
-            const int set = i < c.n_est ? SET_EST : SET_VAL;
-            const size_t idx = set == SET_EST ? i + 1 : i - c.n_est + 1;
-            seg[i] = (seg_t){&recs[i], set, idx, recs[i].rec->n, t0, recs[i].rec->n - t0, {0}};
-        }
-    }
-    const size_t n_es = single ? 1 : c.n_est;
-    es = xmalloc(n_es, sizeof *es);
-    for (size_t s = 0; s < n_es; s++)
-        es[s] = (pc_narx_segment){seg[s].r->u, seg[s].r->y, seg[s].n_series, seg[s].t0, seg[s].n};
-    const size_t n_targets = pc_fit_segments_total(es, n_es);
-
-    /* Fit. */
-    const size_t hidden = c.hidden ? c.hidden : kind == PC_MODEL_NARX ? 17 : kind == PC_MODEL_BP ? 10 : 20;
-    pc_tdl shape;
-    if (pc_tdl_init(&shape, 0, kind == PC_MODEL_ELMAN ? 0 : R, Q)) pc_cli_die("invalid delays");
-    model_shape(&m, kind, &shape, hidden, PC_NN_LAMBDA_TANSIG);
-    m.t0 = t0;
-    pc_progress prog;
-    pc_lm_record lrec;
-    memset(&lrec, 0, sizeof lrec);
-    lrec.observe = pc_progress_lm_observe;
-    lrec.observe_ctx = &prog;
-    int rc = 0;
-    if (kind == PC_MODEL_NARX) {
-        init_weights(&c, &m);
-        pc_sgdreg_param sp;
-        pc_sgdreg_param_default(&sp);
-        sp.gamma = c.gamma, sp.eta = c.eta, sp.epochs = c.epochs ? c.epochs : 500, sp.shuffle = c.shuffle;
-        pc_rng order;
-        pc_rng_seed_stream(&order, c.seed, PC_STREAM_NARX_ORDER);
-        pc_progress_start(&prog, "NARX-R training");
-        if (prog.tty) sp.observe = pc_progress_sgd_observe, sp.observe_ctx = &prog;
-        rc = pc_fit_narx_sgdreg_segments(&m.net, &m.tdl, es, n_es, &sp, c.shuffle ? &order : NULL, m.w, NULL);
-        pc_progress_end(&prog);
-    } else if (kind == PC_MODEL_ARX) {
-        rc = pc_fit_arx_ls_segments(&m.tdl, es, n_es, m.w);
-        if (rc == PC_ENUMERIC)
-            pc_cli_die("least squares failed: the normal equations are not positive definite "
-                       "(collinear or constant regressor columns)");
-    } else if (kind == PC_MODEL_BP) {
-        init_weights(&c, &m);
-        pc_lm_param lp;
-        pc_lm_param_default(&lp);
-        lp.epochs = c.epochs ? c.epochs : 1000;
-        size_t n_val = c.early_stopping ? n_targets - (size_t)(PC_PROTOCOL_FIT_FRACTION * (double)n_targets) : 0;
-        if (n_val == n_targets) pc_cli_die("too few training targets for early stopping");
-        pc_progress_start(&prog, "bp training");
-        rc = pc_fit_ff_lm_segments(&m.net, &m.tdl, es, n_es, n_val, &lp, m.w, &lrec);
-        pc_progress_end(&prog);
-    } else {
-        init_weights(&c, &m);
-        pc_lm_param lp;
-        pc_lm_param_default(&lp);
-        lp.epochs = c.epochs ? c.epochs : 300;
-        if (c.readout_ls && (rc = pc_fit_elman_readout_segments(&m.elman, es, n_es, m.w)) != 0)
-            pc_cli_die("--init-readout ls: the least-squares output layer failed: %s", pc_strerror(rc));
-        pc_progress_start(&prog, "elman training");
-        rc = pc_fit_elman_lm_segments(&m.elman, es, n_es, c.exact ? PC_ELMAN_JAC_EXACT : PC_ELMAN_JAC_STATIC,
-                                      &lp, m.w, &lrec);
-        pc_progress_end(&prog);
-    }
-    if (rc) pc_cli_die("fitting failed: %s", pc_strerror(rc));
-
-    /* Free-run training from the series-parallel fit. */
-    double fr_initial = NAN, fr_final = NAN;
-    size_t fr_epochs_done = 0, fr_best = 0;
-    const char *fr_stop = NULL;
-    if (c.fr_epochs) {
-        fr_initial = freerun_nrmse(&m, es, n_es);
-        if (!isfinite(fr_initial)) {
-            fr_stop = "not started: the series-parallel model's free run is not finite";
-        } else {
-            pc_lm_param lp;
-            pc_lm_param_default(&lp);
-            lp.epochs = c.fr_epochs;
-            pc_narx_segment *fit = es, *tail = NULL;
-            size_t n_tail = 0;
-            if (c.fr_early_stopping) {
-                fit = xmalloc(n_es, sizeof *fit);
-                tail = xmalloc(n_es, sizeof *tail);
-                n_tail = n_es;
-                if (pc_fit_segments_split(es, n_es, PC_PROTOCOL_FIT_FRACTION, fit, tail)) {
-                    free(fit), free(tail);
-                    pc_cli_die("--freerun-early-stopping on: an estimation record has too few "
-                               "targets to keep 20 %% for validation");
-                }
-            }
-            double *w0 = xmalloc(m.P, sizeof *w0);
-            memcpy(w0, m.w, m.P * sizeof *w0);
-            pc_progress_start(&prog, "free-run training");
-            rc = pc_fit_freerun_lm(&m.pred, &m.tdl, fit, n_es, tail, n_tail, &lp, m.w, &lrec);
-            pc_progress_end(&prog);
-            if (fit != es) free(fit);
-            free(tail);
-            if (rc) free(w0), pc_cli_die("free-run training failed: %s", pc_strerror(rc));
-            fr_epochs_done = lrec.n_epochs;
-            fr_best = lrec.best_epoch;
-            fr_stop = pc_gn_stop_name(lrec.stop);
-            fr_final = freerun_nrmse(&m, es, n_es);
-            /* LM accepted only decreases of its sum of squares; the metric
-             * sums in another order, so guard the last bit as well. */
-            if (!(fr_final <= fr_initial)) {
-                memcpy(m.w, w0, m.P * sizeof *w0);
-                fr_final = fr_initial;
-                fr_stop = "no improvement: the series-parallel weights are kept";
-            }
-            free(w0);
-        }
-    }
-
-    /* The fitted model (saved by -m), and its predictions: pc_model_predict,
-     * the code pcfit predict runs. */
-    pm.kind = kind;
-    pm.tdl = m.tdl;
-    pm.n_hid = kind == PC_MODEL_ARX ? 0 : hidden;
-    pm.lambda = kind == PC_MODEL_ARX ? 0.0 : PC_NN_LAMBDA_TANSIG;
-    pm.first_target = t0;
-    snprintf(pm.input_column, sizeof pm.input_column, "%s", c.incol);
-    snprintf(pm.output_column, sizeof pm.output_column, "%s", c.outcol);
-    pm.n_param = m.P;
-    pm.w = m.w; /* not owned: freed as m.w */
-    evaluate(&pm, seg, n_seg, c.horizon, single && kind == PC_MODEL_ELMAN);
-    const double range = sy.max - sy.min;
-    char what[2048];
-    if (single)
-        snprintf(what, sizeof what, "pcfit: %s on %s (%s -> %s), %zu training and %zu testing targets",
-                 c.model_name, c.record, c.incol, c.outcol, seg[0].n, seg[1].n);
-    else
-        snprintf(what, sizeof what, "pcfit: %s (%s -> %s), %zu estimation record%s (%zu targets), %zu "
-                 "validation record%s", c.model_name, c.incol, c.outcol, c.n_est, c.n_est == 1 ? "" : "s",
-                 n_targets, c.n_val, c.n_val == 1 ? "" : "s");
-
-    /* Outputs: the predictions file and the model. */
-    if (c.out) write_outputs(c.out, seg, n_seg, &sy, what);
-    if (c.model_out) {
-        if (strlen(c.incol) > PC_MODEL_NAME_MAX || strlen(c.outcol) > PC_MODEL_NAME_MAX)
-            pc_cli_die("-m: a column name longer than %d bytes cannot be saved", PC_MODEL_NAME_MAX);
-        if (pc_model_check(&pm, err, sizeof err)) pc_cli_die("-m: the model cannot be saved: %s", err);
-        char *cmd = join_args(argc, argv);
-        char *n1 = xmalloc(strlen(cmd) + 32, 1);
-        sprintf(n1, "command: %s", cmd);
-        char n2[256];
-        snprintf(n2, sizeof n2, "model: %s%s, seed %llu, scaling fitted on %s", c.model_name,
-                 kind == PC_MODEL_ELMAN ? (c.exact ? " (exact Jacobian)" : " (static Jacobian)") : "",
-                 (unsigned long long)c.seed, c.scale_whole ? "all the data given" :
-                 single ? "the training block" : "the estimation records");
-        const char *notes[2] = {n1, n2};
-        FILE *fp = pc_cli_create(c.model_out);
-        int bad = pc_model_write(fp, &pm, "pcfit", notes, 2);
-        free(cmd), free(n1);
-        if (bad) pc_cli_die("-m %s: write failed", c.model_out);
-    }
-
-    /* stdout: the paper's rows first in RECORD mode, then the new ones. */
-    printf("# %s\n", what);
-    if (single) {
-        const int k = kind == PC_MODEL_NARX || kind == PC_MODEL_ARX ? MODE_ONESTEP : MODE_FREERUN;
-        double *t, *y;
-        gather(seg, n_seg, -1, k, NULL, &t, &y);
-        pc_scores s;
-        int bad = pc_scores_compute(t, y, seg[0].n, seg[1].n, &s);
-        free(t), free(y);
-        if (bad) pc_cli_die("metrics failed: constant output");
-        pc_scores_write(stdout, &s);
-    } else {
-        for (size_t i = 0; i < n_rec; i++)
-            printf("# %s%zu = %s (%zu samples, targets %zu..%zu)\n", SET_NAME[seg[i].set], seg[i].index,
-                   recs[i].rec->path, recs[i].rec->n, t0 + 1, recs[i].rec->n);
-    }
-    printf("# scaling (%s): input [%.10g, %.10g], output [%.10g, %.10g]; rmse in the output's unit, "
-           "nrmse on the scaled output\n", c.scale_whole ? "whole-record" : "estimation",
-           su.min, su.max, sy.min, sy.max);
-    printf("# metric\tvalue\n");
-    print_metrics(seg, n_seg, range, SET_EST);
-    print_outside(seg, n_seg, &su, &sy, c.zero_input, single);
-    if (c.fr_epochs) {
-        printf("# free-run training (Levenberg-Marquardt, exact Jacobian through the fed-back "
-               "outputs%s): estimation free-run nrmse %.10g -> %.10g; %zu epochs (%s), weights of "
-               "epoch %zu\n", c.fr_early_stopping ? ", early stopping on the last 20 % of each "
-               "estimation record" : "", fr_initial, fr_final, fr_epochs_done, fr_stop, fr_best);
-        row("freerun_training_initial_nrmse", fr_initial, "the series-parallel model's free run diverged");
-        row("freerun_training_final_nrmse", fr_final, "the series-parallel model's free run diverged");
-        printf("freerun_training_epochs\t%zu\nfreerun_training_best_epoch\t%zu\n", fr_epochs_done, fr_best);
-    }
-
-    free_preds(seg, n_seg);
-    for (size_t i = 0; i < n_rec; i++) {
-        pc_record_free(recs[i].rec);
-        free(recs[i].u), free(recs[i].y);
-    }
-    free(recs), free(raw), free(seg), free(es), free(m.w);
-    pc_cli_finish();
-    return 0;
+    static config c;
+    parse_args(&c, argc, argv);
+    check_config(&c);
+    return c.predict ? run_predict(&c) : run_fit(&c, argc, argv);
 }
