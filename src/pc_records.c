@@ -8,57 +8,66 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* A copy of the column's name, or "column N". */
-static char *column_name(const pc_table *t, size_t c)
+/* A copy of column j's name, or "column N" (N its file column). */
+static char *column_name(const pc_table *t, size_t j)
 {
     char buf[32];
     const char *s = buf;
-    if (t->names) s = t->names[c];
-    else snprintf(buf, sizeof buf, "column %zu", c + 1);
+    if (t->names) s = t->names[j];
+    else snprintf(buf, sizeof buf, "column %zu", t->col[j] + 1);
     size_t len = strlen(s);
     char *name = malloc(len + 1);
     if (name) memcpy(name, s, len + 1);
     return name;
 }
 
-int pc_record_read(const char *path, const char *ucol, const char *ycol, pc_record *r,
-                   char *err, size_t errlen)
+int pc_record_read_opt(const char *path, const char *ucol, const char *ycol, int output_optional,
+                       pc_record *r, char *err, size_t errlen)
 {
     memset(r, 0, sizeof *r);
     if (!path || !ucol || !ycol) return PC_EINVAL;
+    const char *specs[2] = {ucol, ycol};
     pc_table t;
-    int rc = pc_table_read(path, &t, err, errlen);
+    int rc = pc_table_read_columns(path, specs, 2, output_optional ? 2u : 0u, &t, err, errlen);
     if (rc != PC_OK) return rc;
-    long cu = pc_table_find(&t, path, ucol, err, errlen), cy = -1;
-    if (cu >= 0) cy = pc_table_find(&t, path, ycol, err, errlen);
-    if (cu < 0 || cy < 0) {
+    const int has_y = t.col[1] != PC_TABLE_ABSENT;
+    if (has_y && t.col[0] == t.col[1]) {
+        pc_err_set(err, errlen, "%s: the input ('%s') and the output ('%s') are the same column "
+                   "(column %zu%s%s%s): choose two different columns", path, ucol, ycol,
+                   t.col[0] + 1, t.names ? ", '" : "", t.names ? t.names[0] : "", t.names ? "'" : "");
         pc_table_free(&t);
         return PC_EINVAL;
     }
     const size_t n = t.nrow, len = strlen(path);
     r->n = n;
-    r->ucol = (size_t)cu;
-    r->ycol = (size_t)cy;
+    r->ucol = t.col[0];
+    r->ycol = has_y ? t.col[1] : PC_TABLE_ABSENT;
     r->path = malloc(len + 1);
     r->u = malloc(n * sizeof *r->u); /* nrow * ncol doubles fit: no overflow */
-    r->y = malloc(n * sizeof *r->y);
+    r->y = has_y ? malloc(n * sizeof *r->y) : NULL;
     r->line = malloc(n * sizeof *r->line);
-    r->uname = column_name(&t, r->ucol);
-    r->yname = column_name(&t, r->ycol);
-    if (!r->path || !r->u || !r->y || !r->line || !r->uname || !r->yname) {
+    r->uname = column_name(&t, 0);
+    r->yname = has_y ? column_name(&t, 1) : NULL;
+    if (!r->path || !r->u || (has_y && !r->y) || !r->line || !r->uname || (has_y && !r->yname)) {
         pc_table_free(&t);
         pc_record_free(r);
-        snprintf(err, errlen, "%s: out of memory", path);
+        pc_err_set(err, errlen, "%s: out of memory", path);
         return PC_ENOMEM;
     }
     memcpy(r->path, path, len + 1);
     for (size_t i = 0; i < n; i++) {
-        r->u[i] = t.data[i * t.ncol + r->ucol];
-        r->y[i] = t.data[i * t.ncol + r->ycol];
+        r->u[i] = t.data[i * 2];
+        if (has_y) r->y[i] = t.data[i * 2 + 1];
         r->line[i] = t.line[i];
     }
     pc_table_free(&t);
     return PC_OK;
+}
+
+int pc_record_read(const char *path, const char *ucol, const char *ycol, pc_record *r,
+                   char *err, size_t errlen)
+{
+    return pc_record_read_opt(path, ucol, ycol, 0, r, err, errlen);
 }
 
 void pc_record_free(pc_record *r)

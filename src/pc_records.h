@@ -10,26 +10,36 @@
 
 #include <stddef.h>
 #include "pc_data.h"
+#include "pc_table.h"
 
 /* One record: two columns of one table, in the file's own units. */
 typedef struct {
     char *path;     /* the file as named ("-" = standard input) */
     size_t n;       /* number of samples (data rows) */
     double *u;      /* input column, n values */
-    double *y;      /* output column, n values */
+    double *y;      /* output column, n values (NULL when absent: see
+                       pc_record_read_opt) */
     size_t *line;   /* line number of each sample in the file (1-based) */
     size_t ucol;    /* 0-based column index of the input */
-    size_t ycol;    /* 0-based column index of the output */
+    size_t ycol;    /* 0-based column index of the output (PC_TABLE_ABSENT when absent) */
     char *uname;    /* the input column's name ("column N" when unnamed) */
-    char *yname;    /* the output column's name */
+    char *yname;    /* the output column's name (NULL when absent) */
 } pc_record;
 
 /* Read columns `ucol` and `ycol` (names or 1-based numbers, pc_table_find) of
- * the table `path` ('-' = standard input) into *r.  Returns 0, or a pc_table
- * error (PC_EIO, PC_EPARSE, PC_ESHORT, PC_ENOMEM) or PC_EINVAL (no such
- * column) with one line in err naming the file, and *r left empty. */
+ * the table `path` ('-' = standard input) into *r; only those two columns are
+ * checked (pc_table_read_columns), so other columns may be empty or text.
+ * Returns 0, or a pc_table error (PC_EIO, PC_EPARSE, PC_ESHORT, PC_ENOMEM) or
+ * PC_EINVAL (no such column, or the two specs name the same column) with one
+ * line in err naming the file, and *r left empty. */
 int pc_record_read(const char *path, const char *ucol, const char *ycol, pc_record *r,
                    char *err, size_t errlen);
+
+/* pc_record_read, except that with `output_optional` set a file without the
+ * column `ycol` is read too: r->y and r->yname are then NULL and r->ycol is
+ * PC_TABLE_ABSENT (a record of the input alone, for a simulation). */
+int pc_record_read_opt(const char *path, const char *ucol, const char *ycol, int output_optional,
+                       pc_record *r, char *err, size_t errlen);
 
 /* Release a record's memory; a zeroed record is fine. */
 void pc_record_free(pc_record *r);

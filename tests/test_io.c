@@ -11,6 +11,7 @@
 #include "pc_protocol.h"
 #include "pc_sim.h"
 #include "pc_table.h"
+#include <math.h>
 #include "pc_test.h"
 #include <float.h>
 #include <stdlib.h>
@@ -370,11 +371,96 @@ static void test_kv_and_params(void)
     pc_test_ok(rc == PC_EIO && strcmp(err, want) == 0, "params_missing_file msg=\"%s\"", err);
 }
 
+/* pc_table_read_columns: only the columns asked for are checked. */
+static void columns_refused(const char *name, const char *p, const char *const *specs, size_t n,
+                            int want_rc, const char *want)
+{
+    pc_table t;
+    char err[1024] = "", full[1024];
+    int rc = pc_table_read_columns(p, specs, n, 0, &t, err, sizeof err);
+    snprintf(full, sizeof full, "%s: %s", p, want);
+    pc_test_ok(rc == want_rc && strcmp(err, full) == 0 && t.nrow == 0 && !t.data,
+               "table_columns_%s rc=%d msg=\"%s\" want=\"%s\"", name, rc, err, full);
+    pc_table_free(&t);
+}
+
+static void test_table_columns(void)
+{
+    pc_table t;
+    char err[1024];
+    /* A benchmark CSV as shipped: a trailing comma (an empty, unnamed last
+     * column) and a sample-time column filled on its first row only. */
+    const char *p = file("bench.csv", "uEst,yEst,uVal,yVal,Ts,\n1,2,3,4,0.01,\n5,6,7,8,,\n9,10,11,12,,\n");
+    const char *val[2] = {"uVal", "yVal"};
+    int rc = pc_table_read_columns(p, val, 2, 0, &t, err, sizeof err);
+    pc_test_ok(rc == PC_OK && t.nrow == 3 && t.ncol == 2 && t.ncol_file == 6 && t.col[0] == 2 &&
+                   t.col[1] == 3 && t.data[0] == 3 && t.data[5] == 12 && t.names &&
+                   !strcmp(t.names[1], "yVal") && t.line[2] == 4,
+               "table_columns_trailing_comma_and_sparse_column rc=%d %s", rc, rc ? err : "");
+    pc_table_free(&t);
+    rc = pc_table_read(p, &t, err, sizeof err);
+    pc_test_ok(rc == PC_EPARSE && strstr(err, "line 1, column 6: empty name in the header row"),
+               "table_whole_read_still_strict msg=\"%s\"", err);
+    pc_table_free(&t);
+    const char *by_number[2] = {"1", "4"};
+    rc = pc_table_read_columns(p, by_number, 2, 0, &t, err, sizeof err);
+    pc_test_ok(rc == PC_OK && t.data[1] == 4 && t.data[4] == 9, "table_columns_by_number rc=%d", rc);
+    pc_table_free(&t);
+    /* A text column that is not asked for is not read. */
+    p = file("text.tsv", "t u y\nmon 1 2\ntue 3 4\n");
+    const char *uy[2] = {"u", "y"};
+    rc = pc_table_read_columns(p, uy, 2, 0, &t, err, sizeof err);
+    pc_test_ok(rc == PC_OK && t.nrow == 2 && t.data[3] == 4, "table_columns_text_column_skipped rc=%d", rc);
+    pc_table_free(&t);
+    /* An optional column that is absent: NAN, PC_TABLE_ABSENT. */
+    const char *uz[2] = {"u", "z"};
+    rc = pc_table_read_columns(p, uz, 2, 2u, &t, err, sizeof err);
+    pc_test_ok(rc == PC_OK && t.col[1] == PC_TABLE_ABSENT && isnan(t.data[1]) && t.data[2] == 3,
+               "table_columns_optional_absent rc=%d", rc);
+    pc_table_free(&t);
+    columns_refused("required_absent", p, uz, 2, PC_EINVAL, "no column named 'z' (columns: t, u, y)");
+    /* Semicolons: a delimiter of their own when line 1 has no comma. */
+    p = file("semi.csv", "u;y\n0.5;1.5\n-0.25;2\n");
+    rc = pc_table_read_columns(p, uy, 2, 0, &t, err, sizeof err);
+    pc_test_ok(rc == PC_OK && t.data[2] == -0.25 && t.data[3] == 2, "table_columns_semicolons rc=%d", rc);
+    pc_table_free(&t);
+    /* The delimiter hints. */
+    columns_refused("decimal_comma_hint", file("euro.csv", "u;y\n0,5;1\n"), uy, 2, PC_EPARSE,
+                    "line 2, column 1: '0,5' is not a number (a decimal comma? the file is "
+                    "';'-separated, and numbers take '.' as the decimal point)");
+    columns_refused("semicolon_in_csv_hint", file("mixed.csv", "u,y\n1;2,3\n"), uy, 2, PC_EPARSE,
+                    "line 2, column 1: '1;2' is not a number (it holds ';': the file is read as "
+                    "','-separated because line 1, its first, has a ','; a ';'-separated file "
+                    "must have no ',' on its first line)");
+    columns_refused("comma_in_blanks_hint", file("mixed.txt", "u y\n1,5 2\n"), uy, 2, PC_EPARSE,
+                    "line 2, column 1: '1,5' is not a number (it holds ',': the file is read as "
+                    "blank-separated because line 1, its first, has no ',' or ';')");
+    columns_refused("count_hint", file("mixed2.txt", "u y\n1;2\n"), uy, 2, PC_EPARSE,
+                    "line 2, column 2: the header row (line 1) has 2 names, the data 1 field (a "
+                    "name without data; the line holds ';', but the file is read as "
+                    "blank-separated, as decided by line 1, its first)");
+    /* Asked-for columns are checked: a missing value, an empty name. */
+    columns_refused("missing_value_in_asked_column", file("gap.csv", "u,y,z\n1,,3\n"), uy, 2,
+                    PC_EPARSE, "line 2, column 2: empty field (missing value)");
+    const char *second[1] = {"2"};
+    columns_refused("empty_name_of_asked_column", file("noname.csv", "a,,c\n1,2,3\n"), second, 1,
+                    PC_EPARSE, "line 1, column 2: empty name in the header row");
+    /* A file without the column is read whole, so that its first problem is
+     * named as well (it may be the wrong file). */
+    columns_refused("absent_and_malformed", file("bad.tsv", "# a\tb\n1\t2\n2\tx\n"), uy, 2,
+                    PC_EINVAL, "no column named 'u' (columns: a, b); and line 3, column 2: 'x' is "
+                    "not a number");
+    const char *empty[1] = {""};
+    rc = pc_table_read_columns(p, empty, 1, 0, &t, err, sizeof err);
+    pc_test_ok(rc == PC_EINVAL && t.nrow == 0, "table_columns_empty_spec_refused rc=%d", rc);
+}
+
 int main(void)
 {
     snprintf(dir, sizeof dir, "/tmp/pc-test-io-XXXXXX");
     if (!mkdtemp(dir)) return 1;
     test_table();
+    test_table_columns();
     test_long_lines();
     test_numbers();
     test_scores();
