@@ -36,7 +36,7 @@ static size_t muladd(size_t a, size_t b, size_t c)
 
 size_t pc_model_nparam(int kind, const pc_tdl *tdl, size_t n_hid)
 {
-    if (!tdl || tdl->in_first > 1 || tdl->in_first > tdl->in_last ||
+    if (!tdl || tdl->in_first > tdl->in_last ||
         tdl->in_last > MAX_DELAY || tdl->fb_last > MAX_DELAY || n_hid > MAX_HIDDEN)
         return 0;
     const size_t nc = pc_tdl_ncols(tdl);
@@ -356,9 +356,9 @@ int pc_model_parse(const char *buf, size_t len, const char *name, pc_model *m, c
         if (strcmp(tok[0], KINDS[k]) == 0) m->kind = k;
     if (!m->kind) BAD("unknown model kind '%s' (narx, arx, bp or elman)", tok[0]);
     LINE("input_delays", 2);
-    if (!get_u64(tok[0], &m->tdl.in_first, 1) || !get_u64(tok[1], &m->tdl.in_last, MAX_DELAY) ||
+    if (!get_u64(tok[0], &m->tdl.in_first, MAX_DELAY) || !get_u64(tok[1], &m->tdl.in_last, MAX_DELAY) ||
         m->tdl.in_first > m->tdl.in_last)
-        BAD("input delays '%s %s' are not A B with A = 0 or 1, A <= B <= %u", tok[0], tok[1], MAX_DELAY);
+        BAD("input delays '%s %s' are not A B with A <= B <= %u", tok[0], tok[1], MAX_DELAY);
     LINE("feedback_delays", 1);
     if (!get_u64(tok[0], &m->tdl.fb_last, MAX_DELAY))
         BAD("feedback delays '%s' are not a count up to %u", tok[0], MAX_DELAY);

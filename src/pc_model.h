@@ -9,7 +9,7 @@
  *   pcmodel 1                    magic word and format version
  *   kind K                       narx | arx | bp | elman
  *   input_delays A B             input taps u(t-A) .. u(t-B) (pc_tdl in_first,
- *                                in_last; elman: 0 0)
+ *                                in_last; A > 0 is a dead time; elman: 0 0)
  *   feedback_delays Q            output taps y(t-1) .. y(t-Q) (bp, elman: 0)
  *   hidden H                     hidden nodes (arx: 0)
  *   lambda L                     activation steepness of eq. (5) (arx: 0)

@@ -6,7 +6,7 @@
 
 int pc_tdl_init(pc_tdl *tdl, size_t in_first, size_t in_last, size_t fb_last)
 {
-    if (!tdl || in_first > 1 || in_first > in_last) return PC_EINVAL;
+    if (!tdl || in_first > in_last) return PC_EINVAL;
     /* pc_tdl_ncols = in_last - in_first + 1 + fb_last must not wrap around. */
     if (fb_last > SIZE_MAX - 1 || in_last - in_first > SIZE_MAX - 1 - fb_last) return PC_EINVAL;
     tdl->in_first = in_first;

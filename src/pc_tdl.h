@@ -1,7 +1,8 @@
 /* pc_tdl.h -- tapped delay lines: regressor rows from an input series u and an
- * output series y.  Input delays in_first..in_last (0..R or 1..R) and feedback
- * delays 1..fb_last (Q); fb_last = 0 gives the BP regressor (input window only),
- * fb_last > 0 the NARX regressor of eq. (5).
+ * output series y.  Input delays in_first..in_last (0..R as eq. (5), or NK..NK+R
+ * with a dead time of NK samples, MATLAB's nk) and feedback delays 1..fb_last
+ * (Q); fb_last = 0 gives the BP regressor (input window only), fb_last > 0 the
+ * NARX regressor of eq. (5).
  *
  * Column order of a row for target time t (0-based sample index):
  *   u(t-in_first), u(t-in_first-1), ..., u(t-in_last),   then
@@ -14,12 +15,12 @@
 
 /* Delay structure of a regressor. */
 typedef struct {
-    size_t in_first; /* smallest input delay: 0 (u(t) used) or 1 */
+    size_t in_first; /* smallest input delay: 0 (u(t) used), or the dead time */
     size_t in_last;  /* largest input delay R (>= in_first) */
     size_t fb_last;  /* largest output-feedback delay Q; 0 = no feedback */
 } pc_tdl;
 
-/* Fill `tdl`; PC_EINVAL if in_first > in_last or in_first > 1. */
+/* Fill `tdl`; PC_EINVAL if in_first > in_last or the width would overflow. */
 int pc_tdl_init(pc_tdl *tdl, size_t in_first, size_t in_last, size_t fb_last);
 
 /* Number of regressor columns: (in_last - in_first + 1) + fb_last. */

@@ -685,7 +685,14 @@ static void test_freerun(void)
     double Xb[5];
     pc_test_ok(pc_tdl_build(&tdl, u, y, NS, 1, 1, Xb, NULL) == PC_ESHORT, "tdl_err_short");
     pc_test_ok(pc_tdl_build(&tdl, u, NULL, NS, 5, 1, Xb, NULL) == PC_EINVAL, "tdl_err_null_y_with_feedback");
-    pc_test_ok(pc_tdl_init(&tdl, 2, 5, 0) == PC_EINVAL, "tdl_err_first_delay_2");
+    /* A dead time: first input delay 2 (u(t-2)..u(t-5)); a first delay past
+     * the last is refused. */
+    pc_tdl dead;
+    pc_test_ok(pc_tdl_init(&dead, 2, 5, 0) == PC_OK && pc_tdl_ncols(&dead) == 4 &&
+                   pc_tdl_maxdelay(&dead) == 5, "tdl_dead_time_first_delay_2");
+    pc_tdl_row(&dead, u, NULL, 7, Xb);
+    pc_test_ok(Xb[0] == u[5] && Xb[3] == u[2], "tdl_dead_time_row");
+    pc_test_ok(pc_tdl_init(&tdl, 6, 5, 0) == PC_EINVAL, "tdl_err_first_delay_past_last");
 }
 
 /* ---- metrics on known answers ---- */

@@ -21,7 +21,8 @@ le() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a + 0 <= b + 0) }'; }
 awk -v seed=1 -v n=2000 -f tests/sysid-system.awk > "$T/est.csv"
 awk -v seed=2 -v n=1000 -f tests/sysid-system.awk > "$T/val.csv"
 E="--estimation $T/est.csv --validation $T/val.csv"
-C="--input u --output y --in-delays 10 --fb-delays 10 --hidden 10"
+# taps u(t)..u(t-10): no dead time (the measured-data default is 1)
+C="--input u --output y --input-delay 0 --in-delays 10 --fb-delays 10 --hidden 10"
 
 # ---- series-parallel, then free-run training ----
 $PCFIT --model narx $C $E > "$T/sp.txt" 2> "$T/sp.err"
@@ -125,13 +126,57 @@ fi
 
 # ---- --help lists every option with its default ----
 $PCFIT --help > "$T/help"
-for o in --input --output --train --estimation --validation --first-target --scale --zero-input --model \
-    --in-delays --fb-delays --hidden --init --init-uniform --seed --epochs --gamma --eta --sample-order \
+for o in --input --output --validation-input --validation-output --train --estimation --validation \
+    --first-target --scale --zero-input --model --input-delay --in-delays --fb-delays --hidden --init --init-uniform --seed --epochs --gamma --eta --sample-order \
     --early-stopping --jacobian --freerun-epochs --freerun-early-stopping --horizon -o -m; do
     grep -q -- "^  $o " "$T/help" || echo "$o"
 done > "$T/missing"
 check "pcfit_help_lists_every_option $(cat "$T/missing")" [ ! -s "$T/missing" ]
 check pcfit_help_gives_defaults [ "$(grep -c 'default' "$T/help")" -ge 20 ]
+
+# ---- benchmark files as shipped: a trailing comma, a sparse column, two sets ----
+# one file with uEst, yEst, uVal, yVal and a sample time on its first row only,
+# every line ending in a comma (an empty, unnamed last column)
+paste -d, "$T/est.csv" "$T/val.csv" | awk -F, 'NR == 1 { print "uEst,yEst,uVal,yVal,Ts,"; next }
+    NR <= 1001 { printf "%s,%s,%s,%s,%s,\n", $2, $3, $5, $6, NR == 2 ? "0.01" : "" }' > "$T/bench.csv"
+head -1001 "$T/est.csv" > "$T/est1000.csv"
+$PCFIT --model arx --input-delay 0 --in-delays 3 --fb-delays 3 --input uEst --output yEst \
+    --estimation "$T/bench.csv" --validation "$T/bench.csv" --validation-input uVal --validation-output yVal \
+    > "$T/b1.txt" 2> "$T/b1.err"
+$PCFIT --model arx --input-delay 0 --in-delays 3 --fb-delays 3 --estimation "$T/est1000.csv" \
+    --validation "$T/val.csv" > "$T/b2.txt"
+check "pcfit_trailing_comma_sparse_column_csv_reads $(cat "$T/b1.err")" grep -q '^validation_freerun_rmse' "$T/b1.txt"
+grep '^[ev]' "$T/b1.txt" > "$T/a"; grep '^[ev]' "$T/b2.txt" > "$T/b"
+check "pcfit_per_set_column_names_same_rows rows=$(wc -l < "$T/a")" cmp -s "$T/a" "$T/b"
+check pcfit_per_set_columns_reported grep -q '^# pcfit: arx (uEst -> yEst; validation uVal -> yVal)' "$T/b1.txt"
+# --opt=value is --opt value
+$PCFIT --model=arx --input-delay=0 --in-delays=3 --fb-delays=3 --estimation="$T/est1000.csv" \
+    --validation="$T/val.csv" > "$T/b3.txt"
+grep -v '^#' "$T/b2.txt" > "$T/a"; grep -v '^#' "$T/b3.txt" > "$T/b"
+check pcfit_equals_form_same_rows cmp -s "$T/a" "$T/b"
+# semicolons are a delimiter of their own
+tr ',' ';' < "$T/est1000.csv" > "$T/semi.csv"
+$PCFIT --model arx --input-delay 0 --in-delays 3 --fb-delays 3 --estimation "$T/semi.csv" \
+    --validation "$T/val.csv" | grep -v '^#' > "$T/b"
+check pcfit_semicolon_file_same_rows cmp -s "$T/a" "$T/b"
+
+# ---- dead time: y(t) = 0.5 y(t-1) + u(t-3) exactly ----
+awk 'BEGIN { print "u,y"; s = 7; y1 = 0; for (t = 0; t < 400; t++) { s = (16807 * s) % 2147483647
+    u[t] = s / 2147483647 - 0.5; y = 0.5 * y1 + (t >= 3 ? u[t - 3] : 0); printf "%.17g,%.17g\n", u[t], y; y1 = y } }' \
+    > "$T/dead.csv"
+$PCFIT --model arx --input-delay 3 --in-delays 0 --fb-delays 1 --estimation "$T/dead.csv" -m "$T/dead.model" > "$T/d3.txt"
+$PCFIT --model arx --input-delay 2 --in-delays 0 --fb-delays 1 --estimation "$T/dead.csv" > "$T/d2.txt"
+d3=$(row estimation_onestep_nrmse "$T/d3.txt"); d2=$(row estimation_onestep_nrmse "$T/d2.txt")
+# the exact system is in the model class with NK = 3 (rounding only), not with NK = 2
+check "pcfit_dead_time_3_fits_exactly nrmse=$d3 bound=1e-12" lt "$d3" 1e-12
+check "pcfit_dead_time_2_cannot nrmse=$d2 bound=0.05" lt 0.05 "$d2"
+check pcfit_dead_time_saved grep -q '^input_delays 3 3$' "$T/dead.model"
+$PCFIT predict -m "$T/dead.model" "$T/dead.csv" | grep '^validation_onestep_nrmse' > "$T/a"
+check "pcfit_dead_time_predicted $(cat "$T/a")" awk -F'\t' '{ exit !($2 < 1e-12) }' "$T/a"
+# the measured-data defaults: u(t-1), u(t-2), y(t-1), y(t-2), 10 hidden nodes
+$PCFIT --model narx --epochs 2 --estimation "$T/est1000.csv" -m "$T/def.model" > /dev/null
+check pcfit_measured_defaults_narxnet [ "$(sed -n 's/^input_delays //p; s/^feedback_delays //p; s/^hidden //p' \
+    "$T/def.model" | tr '\n' ' ')" = "1 2 2 10 " ]
 
 # ---- bad input: exit status, one line, no output file ----
 bad() {
@@ -197,3 +242,22 @@ bad predict_column "no column named 'u': the columns are unnamed" predict -m "$T
 bad predict_short "short.csv: 8 samples: the model's first target is sample 11" predict -m "$T/model.txt" -o "$T/o.tsv" "$T/short.csv"
 bad predict_training_option "--freerun-epochs is a training option" predict -m "$T/model.txt" --freerun-epochs 3 "$T/val.csv"
 bad predict_no_model "predict needs -m MODEL" predict "$T/val.csv"
+# -o and -m are created before the fit: a bad path is named, not the fit's
+# problem (here the constant output it would meet next)
+bad outputs_before_fit "/nonexistent-dir/o.model: cannot open for writing" -m /nonexistent-dir/o.model \
+    -o "$T/o.tsv" --estimation "$T/cy.csv"
+bad same_column "est.csv: the input ('u') and the output ('u') are the same column (column 2, 'u')" \
+    --input u --output u $O --estimation "$T/est.csv"
+bad same_column_by_number "the input ('2') and the output ('u') are the same column" \
+    --input 2 --output u $O --estimation "$T/est.csv"
+sed 's/,/;/; s/\./,/g' "$T/semi.csv" > "$T/euro.csv"
+bad decimal_comma "a decimal comma?" --model arx $O --estimation "$T/euro.csv"
+{ echo "t u y"; tail -n +2 "$T/semi.csv"; } > "$T/mixed.txt"
+bad delimiter_hint "the line holds ';', but the file is read as blank-separated" --model arx $O --estimation "$T/mixed.txt"
+bad column_not_found_benchmark "no column named 'uest' (columns: uEst, yEst, uVal, yVal, Ts, (unnamed))" \
+    --input uest --output yEst $O --estimation "$T/bench.csv"
+bad validation_columns_record_mode "RECORD mode has none" --validation-input u $O "$T/est.csv"
+bad equals_no_value "--zero-input takes no value" --zero-input=1 $O --estimation "$T/est.csv"
+bad equals_empty "--input= needs a value" --input= $O --estimation "$T/est.csv"
+bad input_delay_elman "--input-delay does not apply to elman" --model elman --input-delay 2 $O --estimation "$T/est.csv"
+bad input_delay_range "--input-delay: must be between 0 and 10000" --input-delay 10001 $O --estimation "$T/est.csv"

@@ -50,16 +50,24 @@ enum { MODE_ONESTEP = 0, MODE_KSTEP = 1, MODE_FREERUN = 2, N_MODES = 3 };
 static const char *const SET_NAME[2] = {"estimation", "validation"};
 static const char *const MODE_NAME[N_MODES] = {"onestep", "kstep", "freerun"};
 
+/* Defaults for measured records (--estimation): MATLAB narxnet's input delays
+ * 1:2, feedback delays 1:2 and 10 hidden nodes (SysIdentPy's input lags also
+ * start at u(t-1)), trainlm's 1000 epochs for the Levenberg-Marquardt fits. */
+enum { MEASURED_NK = 1, MEASURED_R = 1, MEASURED_Q = 2, MEASURED_HIDDEN = 10,
+       MEASURED_LM_EPOCHS = 1000 };
+
 typedef struct {
     int predict;                     /* pcfit predict */
     int kind;                        /* PC_MODEL_* */
     int exact;                       /* elman: exact Jacobian */
     const char *model_name;
     const char *model_arg, *jacobian_arg; /* as given, resolved by check_config */
-    const char *incol, *outcol;
+    const char *incol, *outcol;      /* estimation (and RECORD) columns */
+    const char *vincol, *voutcol;    /* validation columns (NULL: incol, outcol) */
     int incol_given, outcol_given;
-    size_t ntrain, R, Q, hidden, epochs, first, horizon, fr_epochs;
-    int R_given, Q_given, gamma_given, eta_given, order_given, es_given, init_given;
+    size_t ntrain, R, Q, NK, hidden, epochs, first, horizon, fr_epochs;
+    int R_given, Q_given, NK_given, gamma_given, eta_given, order_given, es_given, init_given;
+    int measured;       /* --estimation mode: the measured-data defaults */
     int readout_ls;     /* elman: least-squares output layer before training */
     double gamma, eta;
     int shuffle, early_stopping, fr_early_stopping, fr_es_given, zero_input, scale_whole;
@@ -82,10 +90,16 @@ static void usage(void)
 "Fit a model from an input column to an output column of measured records (tables:\n"
 "TSV with '#' lines as pcsim writes, CSV or whitespace columns, with or without a\n"
 "header row; CRLF and a UTF-8 byte-order mark are fine; '-' = standard input).\n\n"
+"Defaults differ by mode: in RECORD mode they are the paper's (section 4.2); with\n"
+"--estimation records they are what a user of measured data expects (MATLAB\n"
+"narxnet's delays 1:2 and 10 hidden nodes).  Both are given below as RECORD / measured.\n\n"
 "Data\n"
-"  --input COL            input column, a name or 1-based number (default u_mm)\n"
-"  --output COL           output column (default fc_noisy_N)\n"
-"  --train N              RECORD mode: samples 1..N train, the rest test (default %d %%%%\n"
+"  --input COL            input column, a name or 1-based number (default u_mm / u)\n"
+"  --output COL           output column (default fc_noisy_N / y)\n"
+"  --validation-input COL  the input column of the --validation records when it has\n"
+"                         another name (e.g. uVal beside uEst in one file; default: --input)\n"
+"  --validation-output COL  their output column (default: --output)\n"
+"  --train N              RECORD mode: samples 1..N train, the rest test (default %d %%\n"
 "                         of the record, %d of %d as the paper)\n"
 "  --estimation FILE      an estimation record (repeatable, up to %d; default: none)\n"
 "  --validation FILE      a validation record (repeatable, up to %d; default: none)\n"
@@ -96,11 +110,15 @@ static void usage(void)
 "                         whole-record: on all the data given (the paper's protocol)\n"
 "  --zero-input           replace the input by zeros after scaling (a control: what the\n"
 "                         model does without u); off by default\n"
+"  Only the columns asked for are read and checked: other columns may be empty or\n"
+"  text.  Options take their value as --opt VALUE or --opt=VALUE.\n"
 "Model\n"
 "  --model M              narx (default), arx, bp, elman or elman-exact\n"
-"  --in-delays R          input taps u(t)..u(t-R) (narx, arx, bp; default %d)\n"
-"  --fb-delays Q          feedback taps y(t-1)..y(t-Q) (narx, arx; default %d)\n"
-"  --hidden H             hidden nodes (default narx %d, bp %d, elman %d)\n"
+"  --input-delay NK       dead time: the input taps start at u(t-NK) (narx, arx, bp;\n"
+"                         MATLAB's nk; default 0 / %d)\n"
+"  --in-delays R          input taps u(t-NK)..u(t-NK-R) (narx, arx, bp; default %d / %d)\n"
+"  --fb-delays Q          feedback taps y(t-1)..y(t-Q) (narx, arx; default %d / %d)\n"
+"  --hidden H             hidden nodes (default narx %d, bp %d, elman %d / all %d)\n"
 "  --init I               initial weights: nw (Nguyen-Widrow, default), uniform:A (on\n"
 "                         [-A, A]), spectral:RADIUS[:IN[:OUT]] or\n"
 "                         oscillator:PERIOD[:GAIN[:BIAS[:OUT]]] (elman only; defaults\n"
@@ -113,7 +131,8 @@ static void usage(void)
 "  --seed N               seed of the weight initialisation (default 1; sub-streams as\n"
 "                         the experiments: narx %d, elman %d, bp %d)\n"
 "Training\n"
-"  --epochs E             epochs (default narx %d, bp %d, elman %d; not arx)\n"
+"  --epochs E             epochs (default narx %d, bp %d, elman %d / narx %d, bp and\n"
+"                         elman %d; not arx)\n"
 "  --gamma G              narx: regularisation ratio of eq. 6, 0..1 (default 0.1)\n"
 "  --eta E                narx: learning rate of eqs. 11-12 (default 0.01)\n"
 "  --sample-order O       narx: time (default) or shuffle (a fresh order every epoch\n"
@@ -151,10 +170,11 @@ static void usage(void)
 "the same records (a RECORD-mode testing block continues the training block, which\n"
 "a new record cannot).\n",
         (int)(100 * PC_PAPER_TRAIN_FRACTION + 0.5), PC_PAPER_NTRAIN, PC_PAPER_NSAMPLES,
-        MAX_RECORDS, MAX_RECORDS, PC_PAPER_NARX_R, PC_PAPER_NARX_Q, PC_PAPER_NARX_HIDDEN,
-        PC_PAPER_BP_HIDDEN, PC_PAPER_ELMAN_HIDDEN, PC_STREAM_NARX_INIT, PC_STREAM_ELMAN_INIT,
-        PC_STREAM_BP_INIT, PC_PAPER_NARX_EPOCHS, PC_PAPER_BP_EPOCHS, PC_PAPER_ELMAN_EPOCHS,
-        PC_STREAM_NARX_ORDER, PC_PAPER_BP_MAX_FAIL);
+        MAX_RECORDS, MAX_RECORDS, MEASURED_NK, PC_PAPER_NARX_R, MEASURED_R, PC_PAPER_NARX_Q,
+        MEASURED_Q, PC_PAPER_NARX_HIDDEN, PC_PAPER_BP_HIDDEN, PC_PAPER_ELMAN_HIDDEN,
+        MEASURED_HIDDEN, PC_STREAM_NARX_INIT, PC_STREAM_ELMAN_INIT, PC_STREAM_BP_INIT,
+        PC_PAPER_NARX_EPOCHS, PC_PAPER_BP_EPOCHS, PC_PAPER_ELMAN_EPOCHS, PC_PAPER_NARX_EPOCHS,
+        MEASURED_LM_EPOCHS, PC_STREAM_NARX_ORDER, PC_PAPER_BP_MAX_FAIL);
 }
 
 /* ==== options ============================================================= */
@@ -251,6 +271,8 @@ static void set_model(config *c, const char *opt, const char *v) { (void)opt; c-
 static void set_jacobian(config *c, const char *opt, const char *v) { (void)opt; c->jacobian_arg = v; }
 static void set_input(config *c, const char *opt, const char *v) { (void)opt; c->incol = v, c->incol_given = 1; }
 static void set_output(config *c, const char *opt, const char *v) { (void)opt; c->outcol = v, c->outcol_given = 1; }
+static void set_vinput(config *c, const char *opt, const char *v) { (void)opt; c->vincol = v; }
+static void set_voutput(config *c, const char *opt, const char *v) { (void)opt; c->voutcol = v; }
 static void set_seed(config *c, const char *opt, const char *v) { c->seed = pc_cli_u64(opt, v); }
 
 static void set_gamma(config *c, const char *opt, const char *v)
@@ -327,8 +349,11 @@ static const option OPTIONS[] = {
     SETTER("--jacobian", 1, IN_TRAINING, set_jacobian),
     SETTER("--input", 1, ANYWHERE, set_input),
     SETTER("--output", 1, ANYWHERE, set_output),
+    SETTER("--validation-input", 1, ANYWHERE, set_vinput),
+    SETTER("--validation-output", 1, ANYWHERE, set_voutput),
     COUNT("--train", IN_TRAINING, ntrain, 0, 1, (size_t)-1 / 2),
     COUNT("--first-target", IN_TRAINING, first, 0, 1, (size_t)-1 / 2),
+    COUNT("--input-delay", IN_TRAINING, NK, offsetof(config, NK_given), 0, 10000),
     COUNT("--in-delays", IN_TRAINING, R, offsetof(config, R_given), 0, 10000),
     COUNT("--fb-delays", IN_TRAINING, Q, offsetof(config, Q_given), 0, 10000),
     COUNT("--hidden", IN_TRAINING, hidden, 0, 1, 10000),
@@ -383,9 +408,6 @@ static void parse_args(config *c, int argc, char **argv)
     memset(c, 0, sizeof *c);
     c->model_name = "narx";
     c->kind = PC_MODEL_NARX;
-    c->incol = "u_mm";
-    c->outcol = "fc_noisy_N";
-    c->R = PC_PAPER_NARX_R, c->Q = PC_PAPER_NARX_Q;
     c->gamma = 0.1, c->eta = 0.01;
     c->early_stopping = 1;
     c->fr_early_stopping = 1;
@@ -396,12 +418,23 @@ static void parse_args(config *c, int argc, char **argv)
         const char *a = argv[i];
         if (!strcmp(a, "--help") || !strcmp(a, "-h")) { usage(); exit(0); }
         if (a[0] != '-' || !a[1]) { positional(c, a); continue; }
+        /* --name=value, the GNU form, as well as --name value */
+        char name[64];
+        const char *eq = a[1] == '-' ? strchr(a, '=') : NULL, *v = NULL;
+        if (eq) {
+            if ((size_t)(eq - a) >= sizeof name) pc_cli_die("unknown option '%.40s...' (see pcfit --help)", a);
+            memcpy(name, a, (size_t)(eq - a));
+            name[eq - a] = '\0';
+            a = name;
+            v = eq + 1;
+        }
         const option *o = find_option(a);
         if (!o) pc_cli_die("unknown option '%s' (see pcfit --help)", a);
         if (c->predict && !(o->where & IN_PREDICT))
-            pc_cli_die("%s is a training option; predict takes -m, --validation, --horizon, --input, --output and -o", a);
-        const char *v = NULL;
-        if (o->takes_value) {
+            pc_cli_die("%s is a training option; predict takes -m, --validation, --horizon, --input, --output, --initial, --plot and -o", a);
+        if (eq && !o->takes_value) pc_cli_die("%s takes no value (got '%s')", a, v);
+        if (eq && !*v) pc_cli_die("%s= needs a value after the '='", a);
+        if (o->takes_value && !eq) {
             if (i + 1 >= argc) pc_cli_die("%s needs a value", a);
             v = argv[++i];
         }
@@ -443,8 +476,22 @@ static void check_config(config *c)
     if (c->predict) {
         if (!c->model_in) pc_cli_die("predict needs -m MODEL (a file saved by pcfit -m)");
         if (c->n_val == 0) pc_cli_die("predict needs at least one RECORD (or --validation FILE)");
+        /* predict's records are validation records: their own column names win */
+        if (c->vincol) c->incol = c->vincol, c->incol_given = 1;
+        if (c->voutcol) c->outcol = c->voutcol, c->outcol_given = 1;
         return;
     }
+    c->measured = c->record == NULL;
+    if (!c->incol) c->incol = c->measured ? "u" : "u_mm";
+    if (!c->outcol) c->outcol = c->measured ? "y" : "fc_noisy_N";
+    if (!c->measured && (c->vincol || c->voutcol))
+        pc_cli_die("--validation-input and --validation-output name the columns of --validation "
+                   "records; RECORD mode has none");
+    if (!c->vincol) c->vincol = c->incol;
+    if (!c->voutcol) c->voutcol = c->outcol;
+    if (!c->R_given) c->R = c->measured ? MEASURED_R : PC_PAPER_NARX_R;
+    if (!c->Q_given) c->Q = c->measured ? MEASURED_Q : PC_PAPER_NARX_Q;
+    if (!c->NK_given) c->NK = c->measured ? MEASURED_NK : 0;
     if (c->record && (c->n_est || c->n_val))
         pc_cli_die("give either RECORD (the paper's split) or --estimation/--validation records, not both");
     if (!c->record && !c->n_est) {
@@ -466,6 +513,11 @@ static void check_config(config *c)
     if (c->fr_es_given && !c->fr_epochs) pc_cli_die("--freerun-early-stopping needs --freerun-epochs N");
     if (c->horizon && c->kind != PC_MODEL_NARX && c->kind != PC_MODEL_ARX)
         pc_cli_die("--horizon applies to narx and arx (the model is %s: its simulation is scored)", m);
+    /* Elman's input is u(t), its memory the context layer: no delay lines
+     * (--in-delays and --fb-delays are ignored, as they always were). */
+    if (c->kind == PC_MODEL_ELMAN && c->NK_given)
+        pc_cli_die("--input-delay does not apply to elman (its input is u(t))");
+    if (c->kind == PC_MODEL_ELMAN) c->NK = 0;
 }
 
 /* ==== records ============================================================= */
@@ -557,10 +609,12 @@ typedef struct {
 typedef struct {
     int kind;
     int feedback;               /* uses y(t-1).. (narx, arx): one-step and k-step are scored */
-    size_t hidden, epochs;      /* defaults (0: not used) */
+    size_t hidden, epochs;      /* defaults in RECORD mode, the paper's (0: not used) */
+    size_t hidden_measured, epochs_measured; /* defaults with --estimation records */
     const char *progress;       /* what the progress line calls the fit */
     void (*fit)(const config *c, fit_run *r);
 } model_kind;
+
 
 static void model_shape(model_t *m, int kind, const pc_tdl *tdl, size_t hidden, double lambda)
 {
@@ -612,6 +666,7 @@ static void init_weights(const config *c, model_t *m)
 }
 
 static const model_kind *kind_of(int kind);
+static size_t default_epochs(const config *c);
 
 /* NARX-R: the regularised gradient descent of eqs. (9)-(12). */
 static void fit_narx(const config *c, fit_run *r)
@@ -621,7 +676,7 @@ static void fit_narx(const config *c, fit_run *r)
     pc_sgdreg_param sp;
     pc_sgdreg_param_default(&sp);
     sp.gamma = c->gamma, sp.eta = c->eta, sp.shuffle = c->shuffle;
-    sp.epochs = c->epochs ? c->epochs : kind_of(m->kind)->epochs;
+    sp.epochs = c->epochs ? c->epochs : default_epochs(c);
     pc_rng order;
     pc_rng_seed_stream(&order, c->seed, PC_STREAM_NARX_ORDER);
     pc_progress_start(&r->prog, kind_of(m->kind)->progress);
@@ -650,7 +705,7 @@ static void fit_bp(const config *c, fit_run *r)
     init_weights(c, m);
     pc_lm_param lp;
     pc_lm_param_default(&lp);
-    lp.epochs = c->epochs ? c->epochs : kind_of(m->kind)->epochs;
+    lp.epochs = c->epochs ? c->epochs : default_epochs(c);
     const size_t N = r->n_targets;
     size_t n_val = c->early_stopping ? N - (size_t)(PC_PROTOCOL_FIT_FRACTION * (double)N) : 0;
     if (n_val == N) pc_cli_die("too few training targets for early stopping");
@@ -667,7 +722,7 @@ static void fit_elman(const config *c, fit_run *r)
     init_weights(c, m);
     pc_lm_param lp;
     pc_lm_param_default(&lp);
-    lp.epochs = c->epochs ? c->epochs : kind_of(m->kind)->epochs;
+    lp.epochs = c->epochs ? c->epochs : default_epochs(c);
     int rc;
     if (c->readout_ls && (rc = pc_fit_elman_readout_segments(&m->elman, r->es, r->n_es, m->w)) != 0)
         pc_cli_die("--init-readout ls: the least-squares output layer failed: %s", pc_strerror(rc));
@@ -680,11 +735,27 @@ static void fit_elman(const config *c, fit_run *r)
 }
 
 static const model_kind KINDS[] = {
-    {PC_MODEL_NARX, 1, PC_PAPER_NARX_HIDDEN, PC_PAPER_NARX_EPOCHS, "NARX-R training", fit_narx},
-    {PC_MODEL_ARX, 1, 0, 0, "arx fit", fit_arx},
-    {PC_MODEL_BP, 0, PC_PAPER_BP_HIDDEN, PC_PAPER_BP_EPOCHS, "bp training", fit_bp},
-    {PC_MODEL_ELMAN, 0, PC_PAPER_ELMAN_HIDDEN, PC_PAPER_ELMAN_EPOCHS, "elman training", fit_elman},
+    {PC_MODEL_NARX, 1, PC_PAPER_NARX_HIDDEN, PC_PAPER_NARX_EPOCHS, MEASURED_HIDDEN,
+     PC_PAPER_NARX_EPOCHS, "NARX-R training", fit_narx},
+    {PC_MODEL_ARX, 1, 0, 0, 0, 0, "arx fit", fit_arx},
+    {PC_MODEL_BP, 0, PC_PAPER_BP_HIDDEN, PC_PAPER_BP_EPOCHS, MEASURED_HIDDEN, MEASURED_LM_EPOCHS,
+     "bp training", fit_bp},
+    {PC_MODEL_ELMAN, 0, PC_PAPER_ELMAN_HIDDEN, PC_PAPER_ELMAN_EPOCHS, MEASURED_HIDDEN,
+     MEASURED_LM_EPOCHS, "elman training", fit_elman},
 };
+
+/* The default hidden size and epochs of the run's kind and mode. */
+static size_t default_hidden(const config *c)
+{
+    const model_kind *k = kind_of(c->kind);
+    return c->measured ? k->hidden_measured : k->hidden;
+}
+
+static size_t default_epochs(const config *c)
+{
+    const model_kind *k = kind_of(c->kind);
+    return c->measured ? k->epochs_measured : k->epochs;
+}
 
 static const model_kind *kind_of(int kind)
 {
@@ -697,10 +768,11 @@ static const model_kind *kind_of(int kind)
 static void fit_model(const config *c, fit_run *r)
 {
     const model_kind *k = kind_of(c->kind);
-    r->hidden = c->hidden ? c->hidden : k->hidden;
+    r->hidden = c->hidden ? c->hidden : default_hidden(c);
     pc_tdl shape;
-    if (pc_tdl_init(&shape, 0, c->kind == PC_MODEL_ELMAN ? 0 : c->R, k->feedback ? c->Q : 0))
-        pc_cli_die("invalid delays");
+    int rc = c->kind == PC_MODEL_ELMAN ? pc_tdl_init(&shape, 0, 0, 0)
+                                       : pc_tdl_init(&shape, c->NK, c->NK + c->R, k->feedback ? c->Q : 0);
+    if (rc) pc_cli_die("invalid delays");
     model_shape(&r->m, c->kind, &shape, r->hidden, PC_NN_LAMBDA_TANSIG);
     r->m.t0 = r->t0;
     memset(&r->lrec, 0, sizeof r->lrec);
@@ -721,11 +793,11 @@ static void load_records(const config *c, fit_run *r)
     if (r->single) load(&r->recs[0], &r->raw[0], c->record, c->incol, c->outcol);
     for (size_t i = 0; i < c->n_est; i++) load(&r->recs[i], &r->raw[i], c->est[i], c->incol, c->outcol);
     for (size_t i = 0; i < c->n_val; i++)
-        load(&r->recs[c->n_est + i], &r->raw[c->n_est + i], c->val[i], c->incol, c->outcol);
+        load(&r->recs[c->n_est + i], &r->raw[c->n_est + i], c->val[i], c->vincol, c->voutcol);
 
     const int kind = c->kind;
-    const size_t R = c->R, Q = kind_of(kind)->feedback ? c->Q : 0;
-    size_t t0 = kind == PC_MODEL_ELMAN ? 0 : (R > Q ? R : Q);
+    const size_t last = c->NK + c->R, Q = kind_of(kind)->feedback ? c->Q : 0;
+    size_t t0 = kind == PC_MODEL_ELMAN ? 0 : (last > Q ? last : Q);
     if (c->first) {
         if (c->first - 1 < t0) pc_cli_die("--first-target %zu: the delay lines need at least %zu", c->first, t0 + 1);
         t0 = c->first - 1;
@@ -1130,10 +1202,14 @@ static void describe(const config *c, fit_run *r)
     if (r->single)
         snprintf(r->what, sizeof r->what, "pcfit: %s on %s (%s -> %s), %zu training and %zu testing targets",
                  c->model_name, c->record, c->incol, c->outcol, r->seg[0].n, r->seg[1].n);
-    else
-        snprintf(r->what, sizeof r->what, "pcfit: %s (%s -> %s), %zu estimation record%s (%zu targets), %zu "
-                 "validation record%s", c->model_name, c->incol, c->outcol, c->n_est, c->n_est == 1 ? "" : "s",
-                 r->n_targets, c->n_val, c->n_val == 1 ? "" : "s");
+    else {
+        char vcols[600] = "";
+        if (c->n_val && (strcmp(c->vincol, c->incol) || strcmp(c->voutcol, c->outcol)))
+            snprintf(vcols, sizeof vcols, "; validation %s -> %s", c->vincol, c->voutcol);
+        snprintf(r->what, sizeof r->what, "pcfit: %s (%s -> %s%s), %zu estimation record%s (%zu targets), %zu "
+                 "validation record%s", c->model_name, c->incol, c->outcol, vcols, c->n_est,
+                 c->n_est == 1 ? "" : "s", r->n_targets, c->n_val, c->n_val == 1 ? "" : "s");
+    }
 }
 
 /* stdout: the paper's rows first in RECORD mode, then the new ones. */
