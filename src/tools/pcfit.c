@@ -35,6 +35,7 @@
 #include "pc_progress.h"
 #include "pc_protocol.h"
 #include "pc_records.h"
+#include "pc_resid.h"
 #include "pc_rng.h"
 #include <math.h>
 #include <stddef.h>
@@ -53,6 +54,9 @@ static const char *const MODE_NAME[N_MODES] = {"onestep", "kstep", "freerun"};
 /* Defaults for measured records (--estimation): MATLAB narxnet's input delays
  * 1:2, feedback delays 1:2 and 10 hidden nodes (SysIdentPy's input lags also
  * start at u(t-1)), trainlm's 1000 epochs for the Levenberg-Marquardt fits. */
+/* Lags of the residual tests: MATLAB resid's default M. */
+enum { RESID_LAGS = 25 };
+
 enum { MEASURED_NK = 1, MEASURED_R = 1, MEASURED_Q = 2, MEASURED_HIDDEN = 10,
        MEASURED_LM_EPOCHS = 1000 };
 
@@ -65,7 +69,7 @@ typedef struct {
     const char *incol, *outcol;      /* estimation (and RECORD) columns */
     const char *vincol, *voutcol;    /* validation columns (NULL: incol, outcol) */
     int incol_given, outcol_given;
-    size_t ntrain, R, Q, NK, hidden, epochs, first, horizon, fr_epochs;
+    size_t ntrain, R, Q, NK, hidden, epochs, first, horizon, fr_epochs, resid_lags;
     int R_given, Q_given, NK_given, gamma_given, eta_given, order_given, es_given, init_given;
     int measured;       /* --estimation mode: the measured-data defaults */
     int readout_ls;     /* elman: least-squares output layer before training */
@@ -151,6 +155,7 @@ static void usage(void)
 "                         keeping its best epoch; off: fit all targets for N epochs\n"
 "Evaluation and output\n"
 "  --horizon K            narx, arx: also score K-step-ahead prediction (default: off)\n"
+"  --resid-lags M         lags of the residual tests (default %d, MATLAB resid's)\n"
 "  -o FILE                write every target and prediction, in the output's unit\n"
 "                         (default: none)\n"
 "  -m FILE                save the model (training) / the model to apply (predict;\n"
@@ -163,7 +168,10 @@ static void usage(void)
 "METRIC rmse (output's unit), nrmse (normalised scale), r, fit_pct (100 (1 - |y - yhat|\n"
 "/ |y - mean y|), MATLAB's compare); SETk_MODE_METRIC for record k of a set of several;\n"
 "validation_input_outside_range and validation_output_outside_range count validation\n"
-"samples beyond the estimation range.  Progress of every fit (its epoch, and the\n"
+"samples beyond the estimation range; validation_resid_TEST_{max,band,outside,in_band}\n"
+"are the residual tests of the validation records (one-step residuals; bp and elman:\n"
+"simulation residuals): Billings and Voon's ee, ue, u2e, u2e2, eeu and MATLAB resid's\n"
+"ccf (see pc_resid.h).  Progress of every fit (its epoch, and the\n"
 "error of the Levenberg-Marquardt fits) goes to stderr only when it is a terminal.\n"
 "Results are bit-reproducible for a given OPENBLAS_NUM_THREADS\n"
 "(default 1).  pcfit predict prints the validation rows the training run printed for\n"
@@ -174,7 +182,7 @@ static void usage(void)
         MEASURED_Q, PC_PAPER_NARX_HIDDEN, PC_PAPER_BP_HIDDEN, PC_PAPER_ELMAN_HIDDEN,
         MEASURED_HIDDEN, PC_STREAM_NARX_INIT, PC_STREAM_ELMAN_INIT, PC_STREAM_BP_INIT,
         PC_PAPER_NARX_EPOCHS, PC_PAPER_BP_EPOCHS, PC_PAPER_ELMAN_EPOCHS, PC_PAPER_NARX_EPOCHS,
-        MEASURED_LM_EPOCHS, PC_STREAM_NARX_ORDER, PC_PAPER_BP_MAX_FAIL);
+        MEASURED_LM_EPOCHS, PC_STREAM_NARX_ORDER, PC_PAPER_BP_MAX_FAIL, RESID_LAGS);
 }
 
 /* ==== options ============================================================= */
@@ -360,6 +368,7 @@ static const option OPTIONS[] = {
     COUNT("--epochs", IN_TRAINING, epochs, 0, 1, 1000000),
     COUNT("--freerun-epochs", IN_TRAINING, fr_epochs, 0, 0, 1000000),
     COUNT("--horizon", ANYWHERE, horizon, 0, 1, (size_t)-1 / 2),
+    COUNT("--resid-lags", ANYWHERE, resid_lags, 0, 1, 100000),
     SETTER("--seed", 1, IN_TRAINING, set_seed),
     SETTER("--gamma", 1, IN_TRAINING, set_gamma),
     SETTER("--eta", 1, IN_TRAINING, set_eta),
@@ -412,6 +421,7 @@ static void parse_args(config *c, int argc, char **argv)
     c->early_stopping = 1;
     c->fr_early_stopping = 1;
     c->seed = 1;
+    c->resid_lags = RESID_LAGS;
     int i0 = 1;
     if (argc > 1 && !strcmp(argv[1], "predict")) c->predict = 1, i0 = 2;
     for (int i = i0; i < argc; i++) {
@@ -1196,6 +1206,60 @@ static void print_outside(const seg_t *seg, size_t n_seg, const pc_minmax *su, c
     printf("validation_input_outside_range\t%zu\nvalidation_output_outside_range\t%zu\n", nu, ny);
 }
 
+/* The residual tests (pc_resid.h) of the validation segments: the one-step
+ * residuals of a model with feedback (the prediction errors the tests are
+ * defined on), the simulation residuals of bp and elman (all they have); the
+ * raw input (the tests do not depend on its scaling). */
+static void print_resid(const seg_t *seg, size_t n_seg, size_t lags, int feedback, int single)
+{
+    const int k = feedback ? MODE_ONESTEP : MODE_FREERUN;
+    size_t n_v = 0;
+    for (size_t s = 0; s < n_seg; s++) n_v += seg[s].set == SET_VAL && seg[s].pred[k];
+    if (!n_v) return;
+    pc_resid_series *rs = xmalloc(n_v, sizeof *rs);
+    double **e = xmalloc(n_v, sizeof *e);
+    size_t j = 0;
+    int finite = 1;
+    for (size_t s = 0; s < n_seg; s++) {
+        const seg_t *g = &seg[s];
+        if (g->set != SET_VAL || !g->pred[k]) continue;
+        e[j] = xmalloc(g->n, sizeof **e);
+        for (size_t i = 0; i < g->n; i++) {
+            e[j][i] = g->r->y[g->t0 + i] - g->pred[k][i];
+            finite &= isfinite(e[j][i]) != 0;
+        }
+        rs[j] = (pc_resid_series){g->r->rec->u + g->t0, e[j], g->n};
+        j++;
+    }
+    pc_resid_result res;
+    int rc = finite ? pc_resid_compute(rs, n_v, lags, &res, NULL) : PC_ENUMERIC;
+    for (j = 0; j < n_v; j++) free(e[j]);
+    free(e), free(rs);
+    if (rc) {
+        printf("# residual tests: not available (%s)\n", rc == PC_ESHORT ?
+               "every validation record is shorter than --resid-lags + 2 targets" :
+               rc == PC_ENUMERIC ? "the predictions are not finite" : pc_strerror(rc));
+        return;
+    }
+    printf("# residual tests on the %s %s residuals (%zu targets, lags up to %zu): Billings and "
+           "Voon's ee, ue, u2e (u2'e), u2e2 (u2'e2), eeu (e(eu)) and MATLAB resid's ccf; per test "
+           "the largest |correlation|, its 95 %% band, the lags outside it (a valid model has "
+           "about 5 %% of them outside by chance) and in_band 1 if none is\n",
+           single ? "testing block's" : "validation", feedback ? "one-step" : "simulation",
+           res.n, lags);
+    printf("validation_resid_lags\t%zu\n", lags);
+    for (int t = 0; t < PC_RESID_NTESTS; t++) {
+        const pc_resid_test *x = &res.test[t];
+        const char *nm = pc_resid_name(t);
+        char name[64];
+        snprintf(name, sizeof name, "validation_resid_%s_max", nm);
+        row(name, x->max, "a constant residual or input");
+        printf("validation_resid_%s_band\t%.10g\n", nm, x->band);
+        printf("validation_resid_%s_outside\t%zu\n", nm, x->outside);
+        printf("validation_resid_%s_in_band\t%d\n", nm, isfinite(x->max) && x->outside == 0);
+    }
+}
+
 /* The one-line description of the run (stdout and -o). */
 static void describe(const config *c, fit_run *r)
 {
@@ -1237,6 +1301,7 @@ static void report(const config *c, const fit_run *r)
     printf("# metric\tvalue\n");
     print_metrics(seg, r->n_seg, r->sy.max - r->sy.min, SET_EST);
     print_outside(seg, r->n_seg, &r->su, &r->sy, c->zero_input, r->single);
+    print_resid(seg, r->n_seg, c->resid_lags, kind_of(c->kind)->feedback, r->single);
     if (c->fr_epochs) {
         printf("# free-run training (Levenberg-Marquardt, exact Jacobian through the fed-back "
                "outputs%s): estimation free-run nrmse %.10g -> %.10g; %zu epochs (%s), weights of "
@@ -1322,6 +1387,7 @@ static int run_predict(const config *c)
                recs[i].rec->n, t0 + 1, recs[i].rec->n);
     print_metrics(seg, c->n_val, pm.sy.max - pm.sy.min, SET_VAL);
     print_outside(seg, c->n_val, &pm.su, &pm.sy, pm.zero_input, 0);
+    print_resid(seg, c->n_val, c->resid_lags, kind_of(pm.kind)->feedback, 0);
     free_preds(seg, c->n_val);
     free_records(recs, c->n_val);
     free(recs), free(raw), free(seg);
