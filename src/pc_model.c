@@ -19,12 +19,33 @@
  * use, small enough that the parameter count cannot overflow. */
 #define MAX_DELAY 1000000u
 #define MAX_HIDDEN 1000000u
+#define MAX_TERMS 1000000u
 
-static const char *const KINDS[] = {NULL, "narx", "arx", "bp", "elman"};
+static const char *const KINDS[] = {NULL, "narx", "arx", "bp", "elman", "poly"};
 
 const char *pc_model_kind_name(int kind)
 {
-    return kind >= PC_MODEL_NARX && kind <= PC_MODEL_ELMAN ? KINDS[kind] : NULL;
+    return kind >= PC_MODEL_NARX && kind <= PC_MODEL_POLY ? KINDS[kind] : NULL;
+}
+
+/* A poly model's terms fit its delay line: 1 if so. */
+static int terms_ok(const pc_model *m)
+{
+    if (m->n_terms == 0 || !m->terms || m->n_terms > MAX_TERMS) return 0;
+    const size_t nc = pc_tdl_ncols(&m->tdl);
+    for (size_t j = 0; j < m->n_terms; j++)
+        if (!pc_poly_term_valid(&m->terms[j], nc)) return 0;
+    return 1;
+}
+
+/* The number of parameters of m's kind and shape (poly: its terms), or 0. */
+static size_t model_nparam(const pc_model *m)
+{
+    if (m->kind != PC_MODEL_POLY) return pc_model_nparam(m->kind, &m->tdl, m->n_hid);
+    if (m->n_hid != 0 || m->tdl.in_first > m->tdl.in_last || m->tdl.in_last > MAX_DELAY ||
+        m->tdl.fb_last > MAX_DELAY || !terms_ok(m))
+        return 0;
+    return m->n_terms;
 }
 
 /* a * b + c without overflow, or 0. */
@@ -75,7 +96,12 @@ int pc_model_check(const pc_model *m, char *err, size_t errlen)
         pc_err_set(err, errlen, "unknown model kind %d", m->kind);
         return PC_EINVAL;
     }
-    size_t P = pc_model_nparam(m->kind, &m->tdl, m->n_hid);
+    size_t P = model_nparam(m);
+    if (P == 0 && m->kind == PC_MODEL_POLY) {
+        pc_err_set(err, errlen, "the terms of a poly model do not fit taps %zu..%zu and feedback %zu "
+                   "(or hidden is not 0)", m->tdl.in_first, m->tdl.in_last, m->tdl.fb_last);
+        return PC_EINVAL;
+    }
     if (P == 0) {
         pc_err_set(err, errlen, "taps %zu..%zu, feedback %zu and %zu hidden nodes do not fit a model of kind %s",
                m->tdl.in_first, m->tdl.in_last, m->tdl.fb_last, m->n_hid, k);
@@ -85,7 +111,8 @@ int pc_model_check(const pc_model *m, char *err, size_t errlen)
         pc_err_set(err, errlen, "a %s model of this shape has %zu parameters, not %zu", k, P, m->n_param);
         return PC_EINVAL;
     }
-    if (m->kind == PC_MODEL_ARX ? m->lambda != 0.0 : !(isfinite(m->lambda) && m->lambda > 0.0)) {
+    const int linear = m->kind == PC_MODEL_ARX || m->kind == PC_MODEL_POLY;
+    if (linear ? m->lambda != 0.0 : !(isfinite(m->lambda) && m->lambda > 0.0)) {
         pc_err_set(err, errlen, "lambda %.17g is not valid for a %s model", m->lambda, k);
         return PC_EINVAL;
     }
@@ -171,6 +198,11 @@ int pc_model_write(FILE *fp, const pc_model *m, const char *program,
     fprintf(ms, "output_column %s\n", m->output_column);
     fprintf(ms, "input_scale %.17g %.17g\n", m->su.min, m->su.max);
     fprintf(ms, "output_scale %.17g %.17g\n", m->sy.min, m->sy.max);
+    if (m->kind == PC_MODEL_POLY) {
+        fprintf(ms, "terms %zu\n", m->n_terms);
+        for (size_t j = 0; j < m->n_terms; j++)
+            fprintf(ms, "%u %u %u\n", m->terms[j].f[0], m->terms[j].f[1], m->terms[j].f[2]);
+    }
     fprintf(ms, "parameters %zu\n", m->n_param);
     for (size_t p = 0; p < m->n_param; p++) fprintf(ms, "%.17g\n", m->w[p]);
     int bad = ferror(ms);
@@ -352,9 +384,9 @@ int pc_model_parse(const char *buf, size_t len, const char *name, pc_model *m, c
         goto fail;                                                                       \
     } while (0)
     LINE("kind", 1);
-    for (int k = PC_MODEL_NARX; k <= PC_MODEL_ELMAN; k++)
+    for (int k = PC_MODEL_NARX; k <= PC_MODEL_POLY; k++)
         if (strcmp(tok[0], KINDS[k]) == 0) m->kind = k;
-    if (!m->kind) BAD("unknown model kind '%s' (narx, arx, bp or elman)", tok[0]);
+    if (!m->kind) BAD("unknown model kind '%s' (narx, arx, bp, elman or poly)", tok[0]);
     LINE("input_delays", 2);
     if (!get_u64(tok[0], &m->tdl.in_first, MAX_DELAY) || !get_u64(tok[1], &m->tdl.in_last, MAX_DELAY) ||
         m->tdl.in_first > m->tdl.in_last)
@@ -402,8 +434,52 @@ int pc_model_parse(const char *buf, size_t len, const char *name, pc_model *m, c
             !(s->min < s->max))
             BAD("%s '%s %s' is not MIN MAX with MIN < MAX", SCALES[i], tok[0], tok[1]);
     }
+    if (m->kind == PC_MODEL_POLY) {
+        char t3[3][64];
+        LINE("terms", 1);
+        if (!get_u64(tok[0], &m->n_terms, MAX_TERMS) || m->n_terms == 0)
+            BAD("term count '%s' is not a count from 1 to %u", tok[0], MAX_TERMS);
+        /* each term line holds at least six bytes */
+        if (m->n_terms > (L.end - L.pos) / 6) BAD("the file is too short for %zu terms", m->n_terms);
+        m->terms = calloc(m->n_terms, sizeof *m->terms);
+        if (!m->terms) {
+            pc_err_set(err, errlen, "%s: out of memory", name);
+            rc = PC_ENOMEM;
+            goto fail;
+        }
+        const size_t nc = pc_tdl_ncols(&m->tdl);
+        for (size_t j = 0; j < m->n_terms; j++) {
+            if (!next(&L)) {
+                pc_err_set(err, errlen, "%s: line %zu: %zu of %zu terms, then the checksum line", name,
+                           L.lineno + 1, j, m->n_terms);
+                goto fail;
+            }
+            /* "A B C": the fields parser takes a key, so split by hand */
+            char line[200];
+            size_t n = L.n < sizeof line - 1 ? L.n : sizeof line - 1;
+            memcpy(line, L.s, n);
+            line[n] = '\0';
+            size_t f[3];
+            int ok = sscanf(line, "%63[0-9] %63[0-9] %63[0-9]", t3[0], t3[1], t3[2]) == 3;
+            if (ok) {
+                char again[200];
+                snprintf(again, sizeof again, "%s %s %s", t3[0], t3[1], t3[2]);
+                ok = strlen(again) == L.n && memcmp(again, L.s, L.n) == 0;
+            }
+            for (int i = 0; ok && i < 3; i++) ok = get_u64(t3[i], &f[i], 65535);
+            if (ok) {
+                for (int i = 0; i < 3; i++) m->terms[j].f[i] = (unsigned)f[i];
+                ok = pc_poly_term_valid(&m->terms[j], nc);
+            }
+            if (!ok) {
+                show(&L, shown, sizeof shown);
+                BAD("term %zu '%s' is not 'A B C': columns 1..%zu, non-increasing, 0 unused", j + 1,
+                    shown, nc);
+            }
+        }
+    }
     LINE("parameters", 1);
-    size_t P = pc_model_nparam(m->kind, &m->tdl, m->n_hid);
+    size_t P = model_nparam(m);
     if (!get_u64(tok[0], &m->n_param, SIZE_MAX)) BAD("parameter count '%s' is not a number", tok[0]);
     if (P == 0) BAD("taps %zu..%zu, feedback %zu and %zu hidden nodes do not fit a model of kind %s",
                     m->tdl.in_first, m->tdl.in_last, m->tdl.fb_last, m->n_hid, KINDS[m->kind]);
@@ -507,8 +583,7 @@ int pc_model_predict(const pc_model *m, const double *u, const double *y, size_t
                      size_t t0, size_t n, size_t horizon, double *out)
 {
     if (!m || !m->w || !u || !out || n == 0) return PC_EINVAL;
-    if (pc_model_nparam(m->kind, &m->tdl, m->n_hid) != m->n_param || m->n_param == 0)
-        return PC_EINVAL;
+    if (model_nparam(m) != m->n_param || m->n_param == 0) return PC_EINVAL;
     if (t0 > n_series || n > n_series - t0) return PC_ESHORT;
     if (m->kind == PC_MODEL_ELMAN) {
         pc_elman net;
@@ -521,8 +596,11 @@ int pc_model_predict(const pc_model *m, const double *u, const double *y, size_t
     }
     pc_nn net;
     pc_narx_predictor p;
+    pc_poly poly = {pc_tdl_ncols(&m->tdl), m->n_terms, m->terms};
     if (m->kind == PC_MODEL_ARX) {
         pc_narx_predictor_arx(&p, &m->tdl);
+    } else if (m->kind == PC_MODEL_POLY) {
+        if (pc_narx_predictor_poly(&p, &poly)) return PC_EINVAL;
     } else {
         if (pc_nn_shape(&net, pc_tdl_ncols(&m->tdl), m->n_hid, m->lambda)) return PC_EINVAL;
         pc_narx_predictor_nn(&p, &net);
@@ -539,5 +617,6 @@ void pc_model_free(pc_model *m)
 {
     if (!m) return;
     free(m->w);
+    free(m->terms);
     memset(m, 0, sizeof *m);
 }

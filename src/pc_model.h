@@ -7,7 +7,7 @@
  *                                header (program, commit, OpenBLAS threads, what
  *                                the model was trained on); only before `pcmodel`
  *   pcmodel 1                    magic word and format version
- *   kind K                       narx | arx | bp | elman
+ *   kind K                       narx | arx | bp | elman | poly
  *   input_delays A B             input taps u(t-A) .. u(t-B) (pc_tdl in_first,
  *                                in_last; A > 0 is a dead time; elman: 0 0)
  *   feedback_delays Q            output taps y(t-1) .. y(t-Q) (bp, elman: 0)
@@ -21,10 +21,14 @@
  *   output_column NAME           the line, 1..255 printable characters)
  *   input_scale MIN MAX          min-max scaling of eq. (13) of the input and
  *   output_scale MIN MAX         of the output, in their own units, MIN < MAX
+ *   terms T                      poly only: T lines "A B C", the
+ *                                factors of each term (pc_poly_term: 1-based
+ *                                regressor columns, non-increasing, 0 unused)
  *   parameters P                 number of parameters, then P lines of one
  *                                number each, in the layout of the kind's module:
  *                                pc_nn.h (narx, bp), pc_elman.h (elman),
- *                                pc_narx_predictor_arx (arx: taps, intercept)
+ *                                pc_narx_predictor_arx (arx: taps, intercept),
+ *                                pc_poly.h (poly: one coefficient per term)
  *   checksum CRC LEN             POSIX cksum (CRC-32 and length) of every byte
  *                                before this line: the output of
  *                                `head -n -1 FILE | cksum`
@@ -35,13 +39,17 @@
  * keys in this order, each once; anything else, a NUL byte, a missing final
  * newline, a version other than 1, a checksum that does not match, sizes that
  * do not fit each other, or any line after the checksum is refused with one
- * line "PATH: [line N: ]reason", never a crash (a fuzz harness's contract). */
+ * line "PATH: [line N: ]reason", never a crash (a fuzz harness's contract).
+ * The kind poly and its terms section were added to format 1 without a new
+ * version: files of the other kinds are unchanged, byte for byte, and a
+ * reader without poly refuses a poly file by its kind. */
 #ifndef PC_MODEL_H
 #define PC_MODEL_H
 
 #include <stddef.h>
 #include <stdio.h>
 #include "pc_data.h"
+#include "pc_poly.h"
 #include "pc_tdl.h"
 
 /* The format version this module writes and reads. */
@@ -52,7 +60,8 @@ enum {
     PC_MODEL_NARX = 1,  /* pc_nn on the regressor of tdl (input and feedback taps) */
     PC_MODEL_ARX = 2,   /* linear ARX on the regressor of tdl, intercept last */
     PC_MODEL_BP = 3,    /* pc_nn on an input window (feedback_delays 0) */
-    PC_MODEL_ELMAN = 4  /* pc_elman: input u(t) only */
+    PC_MODEL_ELMAN = 4, /* pc_elman: input u(t) only */
+    PC_MODEL_POLY = 5   /* polynomial NARX on the regressor of tdl (pc_poly.h) */
 };
 
 /* Longest column name kept (bytes, without the terminating NUL). */
@@ -71,13 +80,16 @@ typedef struct {
     pc_minmax su, sy;         /* scaling of input and output, in their units */
     size_t n_param;           /* number of parameters */
     double *w;                /* n_param parameters (owned: pc_model_free) */
+    size_t n_terms;           /* poly: number of terms (= n_param); else 0 */
+    pc_poly_term *terms;      /* poly: the terms (owned: pc_model_free); else NULL */
 } pc_model;
 
 /* Name of a kind ("narx", ...), or NULL for an unknown one. */
 const char *pc_model_kind_name(int kind);
 
 /* Number of parameters a kind has for a shape, or 0 if the shape is invalid
- * for the kind or the count overflows. */
+ * for the kind or the count overflows (poly: 0, its count is its number of
+ * terms). */
 size_t pc_model_nparam(int kind, const pc_tdl *tdl, size_t n_hid);
 
 /* Check a model's fields against each other (the kind's shape rules, P, the

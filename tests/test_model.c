@@ -339,9 +339,88 @@ static void test_predict(void)
                "model_scale_zero_input_and_eq13");
 }
 
+/* Kind poly: its terms section round-trips, its predictions are the
+ * polynomial predictor's, and a bad term is refused; and a dead time (a
+ * first input delay above 1) round-trips for the other kinds. */
+static void test_poly_model(void)
+{
+    pc_poly_term terms[3] = {{{3, 0, 0}}, {{4, 4, 0}}, {{2, 1, 0}}};
+    double w[3] = {-0.605, -0.163, 0.1 + 0.2};
+    pc_model m;
+    memset(&m, 0, sizeof m);
+    m.kind = PC_MODEL_POLY;
+    pc_tdl_init(&m.tdl, 1, 2, 2);
+    m.first_target = 2;
+    strcpy(m.input_column, "u");
+    strcpy(m.output_column, "y");
+    m.su = (pc_minmax){0, 1}, m.sy = (pc_minmax){0, 1};
+    m.n_param = m.n_terms = 3;
+    m.terms = terms;
+    m.w = w;
+    char err[512] = "";
+    pc_test_ok(pc_model_check(&m, err, sizeof err) == PC_OK, "model_poly_check %s", err);
+    size_t len, el;
+    char *buf = write_str(&m, &len);
+    pc_model r;
+    int rc = buf ? pc_model_parse(buf, len, "mem", &r, err, sizeof err) : -99;
+    pc_test_ok(rc == PC_OK && r.kind == PC_MODEL_POLY && r.n_terms == 3 &&
+                   !memcmp(r.terms, terms, sizeof terms) && !memcmp(r.w, w, sizeof w) &&
+                   r.tdl.in_first == 1 && strstr(buf, "\nterms 3\n3 0 0\n4 4 0\n2 1 0\nparameters 3\n"),
+               "model_poly_roundtrip_bitwise rc=%d %s", rc, err);
+    enum { N = 20 };
+    double u[N], y[N], a[N], b[N], work[16];
+    pc_rng rng;
+    pc_rng_seed(&rng, 7);
+    for (int i = 0; i < N; i++) u[i] = pc_rng_uniform(&rng), y[i] = pc_rng_uniform(&rng);
+    pc_poly poly = {4, 3, terms};
+    pc_narx_predictor p;
+    pc_narx_predictor_poly(&p, &poly);
+    int ok = rc == PC_OK;
+    const size_t hs[3] = {1, 3, PC_NARX_FREERUN};
+    for (int i = 0; ok && i < 3; i++) {
+        ok &= pc_model_predict(&r, u, y, N, 2, N - 2, hs[i], a) == PC_OK;
+        pc_narx_simulate(&p, w, &r.tdl, u, y, N, 2, N - 2, hs[i], work, b);
+        ok &= memcmp(a, b, (N - 2) * sizeof *a) == 0;
+    }
+    pc_test_ok(ok, "model_poly_predict_is_simulate_bitwise");
+    pc_model_free(&r);
+    char *e = edit(buf, len, "\n4 4 0\n", "\n5 4 0\n", &el);
+    refuse("poly_term_out_of_range", e, el, PC_EPARSE, "line 20: term 2 '5 4 0' is not 'A B C': columns 1..4");
+    free(e);
+    e = edit(buf, len, "\n2 1 0\n", "\n1 2 0\n", &el);
+    refuse("poly_term_increasing", e, el, PC_EPARSE, "term 3 '1 2 0' is not 'A B C'");
+    free(e);
+    e = edit(buf, len, "\n2 1 0\n", "\n2 1\n", &el);
+    refuse("poly_term_two_fields", e, el, PC_EPARSE, "term 3 '2 1' is not 'A B C'");
+    free(e);
+    e = edit(buf, len, "terms 3\n", "terms 0\n", &el);
+    refuse("poly_no_terms", e, el, PC_EPARSE, "term count '0' is not a count from 1");
+    free(e);
+    e = edit(buf, len, "terms 3\n", "terms 4\n", &el);
+    refuse("poly_term_count_short", e, el, PC_EPARSE, "term 4 'parameters 3' is not 'A B C'");
+    free(e);
+    e = edit(buf, len, "hidden 0\n", "hidden 2\n", &el);
+    refuse("poly_hidden", e, el, PC_EPARSE, "2 hidden nodes do not fit a model of kind poly");
+    free(e);
+    free(buf);
+    /* a dead time: taps u(t-3)..u(t-5) */
+    double wn[64];
+    make(&m, PC_MODEL_ARX, wn);
+    pc_tdl_init(&m.tdl, 3, 5, 2);
+    m.first_target = 5;
+    m.n_param = pc_model_nparam(PC_MODEL_ARX, &m.tdl, 0);
+    buf = write_str(&m, &len);
+    rc = buf ? pc_model_parse(buf, len, "mem", &r, err, sizeof err) : -99;
+    pc_test_ok(rc == PC_OK && r.tdl.in_first == 3 && r.tdl.in_last == 5 && r.n_param == 6 &&
+                   strstr(buf, "\ninput_delays 3 5\n"), "model_dead_time_roundtrip rc=%d %s", rc, err);
+    pc_model_free(&r);
+    free(buf);
+}
+
 int main(void)
 {
     test_roundtrip();
+    test_poly_model();
     test_predict();
     test_refusals();
     test_mutations();

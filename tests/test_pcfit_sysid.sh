@@ -127,7 +127,8 @@ fi
 # ---- --help lists every option with its default ----
 $PCFIT --help > "$T/help"
 for o in --input --output --validation-input --validation-output --train --estimation --validation \
-    --first-target --scale --zero-input --model --input-delay --in-delays --fb-delays --hidden --init --init-uniform --seed --epochs --gamma --eta --sample-order \
+    --first-target --scale --zero-input --model --input-delay --in-delays --fb-delays --degree --terms \
+    --max-terms --resid-lags --hidden --init --init-uniform --seed --epochs --gamma --eta --sample-order \
     --early-stopping --jacobian --freerun-epochs --freerun-early-stopping --horizon -o -m; do
     grep -q -- "^  $o " "$T/help" || echo "$o"
 done > "$T/missing"
@@ -177,6 +178,46 @@ check "pcfit_dead_time_predicted $(cat "$T/a")" awk -F'\t' '{ exit !($2 < 1e-12)
 $PCFIT --model narx --epochs 2 --estimation "$T/est1000.csv" -m "$T/def.model" > /dev/null
 check pcfit_measured_defaults_narxnet [ "$(sed -n 's/^input_delays //p; s/^feedback_delays //p; s/^hidden //p' \
     "$T/def.model" | tr '\n' ' ')" = "1 2 2 10 " ]
+
+# ---- polynomial NARX: FROLS on a system with known terms ----
+awk -v seed=1 -v n=2000 -f tests/billings-system.awk > "$T/be.csv"
+awk -v seed=2 -v n=1000 -f tests/billings-system.awk > "$T/bv.csv"
+PE="--estimation $T/be.csv --validation $T/bv.csv"
+# the measured-data defaults give u(k-1), u(k-2), y(k-1), y(k-2): 15 candidates at degree 2
+$PCFIT --model poly --in-delays 1 $PE -m "$T/poly.model" -o "$T/poly.tsv" > "$T/p2.txt" 2> "$T/p2.err"
+terms=$(awk -F'\t' '/^# [0-9]+\t/ && $5 !~ /not in/ { print $2 }' "$T/p2.txt" | sort | tr '\n' ' ')
+check "pcfit_poly_frols_recovers_terms got='$terms'" [ "$terms" = "u(k-1) u(k-2) y(k-1) y(k-2)^2 " ]
+coef() { awk -F'\t' -v t="$1" '/^# [0-9]+\t/ && $2 == t { print $5 }' "$T/p2.txt"; }
+near() { awk -v a="$1" -v b="$2" 'BEGIN { d = a - b; exit !(d < 0.015 && d > -0.015) }'; }
+# 5 standard errors of least squares at sigma 0.02 and 2000 samples, rounded up
+for tv in "y(k-1) -0.605" "y(k-2)^2 -0.163" "u(k-1) 0.588" "u(k-2) -0.240"; do
+    set -- $tv
+    check "pcfit_poly_coefficient $1 got=$(coef "$1") want=$2 tol=0.015" near "$(coef "$1")" "$2"
+done
+check "pcfit_poly_rows $(cat "$T/p2.err")" [ "$(row poly_terms "$T/p2.txt") $(row poly_candidates "$T/p2.txt")" = "4 15" ]
+check pcfit_poly_model_saved_with_terms grep -q '^kind poly$' "$T/poly.model"
+grep '^validation' "$T/p2.txt" > "$T/a"
+$PCFIT predict -m "$T/poly.model" "$T/bv.csv" | grep '^validation' > "$T/b"
+check "pcfit_poly_predict_rows_identical rows=$(wc -l < "$T/a")" cmp -s "$T/a" "$T/b"
+# free run near the noise floor (sigma 0.02)
+vf=$(row validation_freerun_rmse "$T/p2.txt")
+check "pcfit_poly_freerun_near_noise rmse=$vf bound=0.03" lt "$vf" 0.03
+# the residual tests flag the model that misses y(k-2)^2 (degree 1), not the full one
+$PCFIT --model poly --degree 1 --in-delays 1 $PE > "$T/p1.txt"
+m1=$(row validation_resid_u2e_max "$T/p1.txt"); b1=$(row validation_resid_u2e_band "$T/p1.txt")
+m2=$(row validation_resid_u2e_max "$T/p2.txt")
+check "pcfit_resid_flags_missed_term u2e_max=$m1 band=$b1" awk -v m="$m1" -v b="$b1" 'BEGIN { exit !(m > 3 * b) }'
+check "pcfit_resid_u2e_in_band_0_when_missed" [ "$(row validation_resid_u2e_in_band "$T/p1.txt")" = 0 ]
+check "pcfit_resid_full_model_near_band u2e_max=$m2 band=$b1" awk -v m="$m2" -v b="$b1" 'BEGIN { exit !(m < 1.5 * b) }'
+# a fixed count of terms; free-run training of a poly model
+$PCFIT --model poly --terms 6 --in-delays 1 $PE | grep -q '^poly_terms	6$'
+check pcfit_poly_fixed_terms [ $? -eq 0 ]
+$PCFIT --model poly --in-delays 1 --freerun-epochs 20 $PE > "$T/pf.txt"
+f0=$(row freerun_training_initial_nrmse "$T/pf.txt"); f1=$(row freerun_training_final_nrmse "$T/pf.txt")
+check "pcfit_poly_freerun_training final=$f1 initial=$f0" le "$f1" "$f0"
+# scaled, FROLS needs more terms for the same model (the reason for --scale none)
+$PCFIT --model poly --scale estimation --in-delays 1 $PE > "$T/ps.txt"
+check "pcfit_poly_scaled_needs_more_terms n=$(row poly_terms "$T/ps.txt")" lt 4 "$(row poly_terms "$T/ps.txt")"
 
 # ---- bad input: exit status, one line, no output file ----
 bad() {
@@ -261,3 +302,9 @@ bad equals_no_value "--zero-input takes no value" --zero-input=1 $O --estimation
 bad equals_empty "--input= needs a value" --input= $O --estimation "$T/est.csv"
 bad input_delay_elman "--input-delay does not apply to elman" --model elman --input-delay 2 $O --estimation "$T/est.csv"
 bad input_delay_range "--input-delay: must be between 0 and 10000" --input-delay 10001 $O --estimation "$T/est.csv"
+bad poly_degree "--degree: must be between 1 and 3" --model poly --degree 4 $O $PE
+bad poly_option_narx "--degree, --terms and --max-terms apply to poly only" --degree 2 $O $PE
+bad poly_terms_value "--terms: 'abc' is not a non-negative integer" --model poly --terms abc $O $PE
+bad scale_none_narx "--scale none applies to arx and poly" --scale none $O $PE
+bad poly_too_few_rows "6 targets are too few for 15 FROLS steps" --model poly $O --estimation "$T/short.csv"
+bad poly_init "--init: poly is fitted by least squares" --model poly --init nw $O $PE

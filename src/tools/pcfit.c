@@ -32,6 +32,7 @@
 #include "pc_model.h"
 #include "pc_narx.h"
 #include "pc_paper.h"
+#include "pc_poly.h"
 #include "pc_progress.h"
 #include "pc_protocol.h"
 #include "pc_records.h"
@@ -54,8 +55,20 @@ static const char *const MODE_NAME[N_MODES] = {"onestep", "kstep", "freerun"};
 /* Defaults for measured records (--estimation): MATLAB narxnet's input delays
  * 1:2, feedback delays 1:2 and 10 hidden nodes (SysIdentPy's input lags also
  * start at u(t-1)), trainlm's 1000 epochs for the Levenberg-Marquardt fits. */
+/* The kinds that feed back the output (one-step and k-step are scored,
+ * free-run training applies); the KINDS table below says the same. */
+static int has_feedback(int kind)
+{
+    return kind == PC_MODEL_NARX || kind == PC_MODEL_ARX || kind == PC_MODEL_POLY;
+}
+
 /* Lags of the residual tests: MATLAB resid's default M. */
 enum { RESID_LAGS = 25 };
+
+/* Polynomial NARX defaults: degree 2 (SysIdentPy's examples), at most 20
+ * FROLS steps, the number of terms by BIC (AIC kept a spurious term on
+ * Billings' example system in tests/test_poly.c; BIC did not). */
+enum { POLY_DEGREE = 2, POLY_MAX_TERMS = 20 };
 
 enum { MEASURED_NK = 1, MEASURED_R = 1, MEASURED_Q = 2, MEASURED_HIDDEN = 10,
        MEASURED_LM_EPOCHS = 1000 };
@@ -75,6 +88,11 @@ typedef struct {
     int readout_ls;     /* elman: least-squares output layer before training */
     double gamma, eta;
     int shuffle, early_stopping, fr_early_stopping, fr_es_given, zero_input, scale_whole;
+    int scale_none;     /* --scale none: the data as they are (arx, poly) */
+    int scale_given;
+    size_t degree, max_terms;   /* poly: FROLS's highest degree and steps */
+    int terms_crit;             /* poly: PC_FROLS_* */
+    int degree_given, terms_given, max_terms_given;
     int init;
     double init_v[4];
     uint64_t seed;
@@ -109,20 +127,28 @@ static void usage(void)
 "  --validation FILE      a validation record (repeatable, up to %d; default: none)\n"
 "  --first-target N       first target sample of each record, 1-based (default: largest\n"
 "                         delay + 1; elman: 1); the samples before it are the warm-up\n"
-"  --scale S              estimation (default): min-max scaling (eq. 13) fitted on the\n"
+"  --scale S              estimation (default; poly: none): min-max scaling (eq. 13) on the\n"
 "                         estimation data only (RECORD mode: the training block);\n"
-"                         whole-record: on all the data given (the paper's protocol)\n"
+"                         whole-record: on all the data given (the paper's protocol);\n"
+"                         none: the data as they are (arx and poly; FROLS and SysIdentPy\n"
+"                         work so: scaling mixes a term with lower-degree ones); the\n"
+"                         nrmse rows are then in the output's unit, as rmse\n"
 "  --zero-input           replace the input by zeros after scaling (a control: what the\n"
 "                         model does without u); off by default\n"
 "  Only the columns asked for are read and checked: other columns may be empty or\n"
 "  text.  Options take their value as --opt VALUE or --opt=VALUE.\n"
 "Model\n"
-"  --model M              narx (default), arx, bp, elman or elman-exact\n"
+"  --model M              narx (default), arx, poly, bp, elman or elman-exact; poly is a\n"
+"                         polynomial NARX model whose terms FROLS selects (Billings 2013)\n"
 "  --input-delay NK       dead time: the input taps start at u(t-NK) (narx, arx, bp;\n"
 "                         MATLAB's nk; default 0 / %d)\n"
 "  --in-delays R          input taps u(t-NK)..u(t-NK-R) (narx, arx, bp; default %d / %d)\n"
 "  --fb-delays Q          feedback taps y(t-1)..y(t-Q) (narx, arx; default %d / %d)\n"
 "  --hidden H             hidden nodes (default narx %d, bp %d, elman %d / all %d)\n"
+"  --degree L             poly: highest degree of a term, 1..%d (default %d)\n"
+"  --terms C              poly: the number of terms, by bic (default), aic or fpe over\n"
+"                         the FROLS steps, or a count N\n"
+"  --max-terms N          poly: FROLS steps (default %d, at most the candidates)\n"
 "  --init I               initial weights: nw (Nguyen-Widrow, default), uniform:A (on\n"
 "                         [-A, A]), spectral:RADIUS[:IN[:OUT]] or\n"
 "                         oscillator:PERIOD[:GAIN[:BIAS[:OUT]]] (elman only; defaults\n"
@@ -145,7 +171,7 @@ static void usage(void)
 "                         training targets) or off (Levenberg-Marquardt on all of them)\n"
 "  --jacobian J           elman: static (default, MATLAB's elmannet) or exact (RTRL);\n"
 "                         --model elman-exact is --jacobian exact\n"
-"  --freerun-epochs N     narx, arx: after the series-parallel fit, up to N epochs of\n"
+"  --freerun-epochs N     narx, arx, poly: after the series-parallel fit, up to N epochs of\n"
 "                         Levenberg-Marquardt on the free-run (simulation) error of the\n"
 "                         estimation records, exact Jacobian through the fed-back\n"
 "                         outputs; accepts only improvements (default 0: off)\n"
@@ -180,7 +206,7 @@ static void usage(void)
         (int)(100 * PC_PAPER_TRAIN_FRACTION + 0.5), PC_PAPER_NTRAIN, PC_PAPER_NSAMPLES,
         MAX_RECORDS, MAX_RECORDS, MEASURED_NK, PC_PAPER_NARX_R, MEASURED_R, PC_PAPER_NARX_Q,
         MEASURED_Q, PC_PAPER_NARX_HIDDEN, PC_PAPER_BP_HIDDEN, PC_PAPER_ELMAN_HIDDEN,
-        MEASURED_HIDDEN, PC_STREAM_NARX_INIT, PC_STREAM_ELMAN_INIT, PC_STREAM_BP_INIT,
+        MEASURED_HIDDEN, PC_POLY_MAX_DEGREE, POLY_DEGREE, POLY_MAX_TERMS, PC_STREAM_NARX_INIT, PC_STREAM_ELMAN_INIT, PC_STREAM_BP_INIT,
         PC_PAPER_NARX_EPOCHS, PC_PAPER_BP_EPOCHS, PC_PAPER_ELMAN_EPOCHS, PC_PAPER_NARX_EPOCHS,
         MEASURED_LM_EPOCHS, PC_STREAM_NARX_ORDER, PC_PAPER_BP_MAX_FAIL, RESID_LAGS);
 }
@@ -312,9 +338,24 @@ static void set_fr_es(config *c, const char *opt, const char *v)
 
 static void set_scale(config *c, const char *opt, const char *v)
 {
+    c->scale_whole = c->scale_none = 0;
+    c->scale_given = 1;
     if (!strcmp(v, "estimation")) c->scale_whole = 0;
     else if (!strcmp(v, "whole-record")) c->scale_whole = 1;
-    else pc_cli_die("%s: '%s' is not estimation or whole-record", opt, v);
+    else if (!strcmp(v, "none")) c->scale_none = 1;
+    else pc_cli_die("%s: '%s' is not estimation or whole-record, nor none", opt, v);
+}
+
+/* --terms aic|bic|fpe|N: how FROLS chooses the number of terms. */
+static void set_terms(config *c, const char *opt, const char *v)
+{
+    static const char *const C[] = {"aic", "bic", "fpe"};
+    c->terms_given = 1;
+    for (int i = 0; i < 3; i++)
+        if (!strcmp(v, C[i])) { c->terms_crit = i; return; }
+    c->terms_crit = PC_FROLS_FIXED;
+    c->max_terms = count_arg(opt, v, 1, 10000);
+    c->max_terms_given = 1;
 }
 
 static void set_zero_input(config *c, const char *opt, const char *v) { (void)opt, (void)v; c->zero_input = 1; }
@@ -365,6 +406,9 @@ static const option OPTIONS[] = {
     COUNT("--in-delays", IN_TRAINING, R, offsetof(config, R_given), 0, 10000),
     COUNT("--fb-delays", IN_TRAINING, Q, offsetof(config, Q_given), 0, 10000),
     COUNT("--hidden", IN_TRAINING, hidden, 0, 1, 10000),
+    COUNT("--degree", IN_TRAINING, degree, offsetof(config, degree_given), 1, PC_POLY_MAX_DEGREE),
+    SETTER("--terms", 1, IN_TRAINING, set_terms),
+    COUNT("--max-terms", IN_TRAINING, max_terms, offsetof(config, max_terms_given), 1, 10000),
     COUNT("--epochs", IN_TRAINING, epochs, 0, 1, 1000000),
     COUNT("--freerun-epochs", IN_TRAINING, fr_epochs, 0, 0, 1000000),
     COUNT("--horizon", ANYWHERE, horizon, 0, 1, (size_t)-1 / 2),
@@ -422,6 +466,7 @@ static void parse_args(config *c, int argc, char **argv)
     c->fr_early_stopping = 1;
     c->seed = 1;
     c->resid_lags = RESID_LAGS;
+    c->degree = POLY_DEGREE, c->max_terms = POLY_MAX_TERMS, c->terms_crit = PC_FROLS_BIC;
     int i0 = 1;
     if (argc > 1 && !strcmp(argv[1], "predict")) c->predict = 1, i0 = 2;
     for (int i = i0; i < argc; i++) {
@@ -468,7 +513,8 @@ static void resolve_model(config *c)
         else if (!strcmp(m, "elman")) c->kind = PC_MODEL_ELMAN;
         else if (!strcmp(m, "elman-exact")) c->kind = PC_MODEL_ELMAN, c->exact = 1;
         else if (!strcmp(m, "arx")) c->kind = PC_MODEL_ARX;
-        else pc_cli_die("--model: '%s' is not narx, bp, elman, elman-exact or arx", m);
+        else if (!strcmp(m, "poly")) c->kind = PC_MODEL_POLY;
+        else pc_cli_die("--model: '%s' is not narx, bp, elman, elman-exact, arx or poly", m);
     }
     if (c->jacobian_arg) {
         const char *jac = c->jacobian_arg;
@@ -515,14 +561,26 @@ static void check_config(config *c)
         pc_cli_die("--init %s applies to elman only (the model is %s)",
                    c->init == INIT_SPECTRAL ? "spectral" : "oscillator", m);
     if (c->readout_ls && c->kind != PC_MODEL_ELMAN) pc_cli_die("--init-readout: only elman has this option");
-    if (c->init_given && c->kind == PC_MODEL_ARX) pc_cli_die("--init: arx is fitted by least squares, it has no initial weights");
+    if (c->init_given && (c->kind == PC_MODEL_ARX || c->kind == PC_MODEL_POLY))
+        pc_cli_die("--init: %s is fitted by least squares, it has no initial weights", m);
+    if ((c->degree_given || c->terms_given || c->max_terms_given) && c->kind != PC_MODEL_POLY)
+        pc_cli_die("--degree, --terms and --max-terms apply to poly only (the model is %s)", m);
+    /* poly works on the data as they are unless told otherwise: min-max
+     * scaling turns a term such as y(k-2)^2 into y'(k-2)^2, y'(k-2) and 1, so
+     * FROLS needs more terms for the same model (tests/test_pcfit_sysid.sh) */
+    if (c->kind == PC_MODEL_POLY && !c->scale_given) c->scale_none = 1;
+    if (c->scale_none && c->kind != PC_MODEL_ARX && c->kind != PC_MODEL_POLY)
+        pc_cli_die("--scale none applies to arx and poly (the networks' training assumes data scaled "
+                   "to [0, 1]; the model is %s)", m);
+    /* --hidden and --epochs are ignored by arx and poly (least squares), as
+     * they always were by arx */
     if (c->order_given && c->kind != PC_MODEL_NARX) pc_cli_die("--sample-order applies to narx only (the model is %s)", m);
     if (c->es_given && c->kind != PC_MODEL_BP) pc_cli_die("--early-stopping applies to bp only (the model is %s)", m);
-    if (c->fr_epochs && c->kind != PC_MODEL_NARX && c->kind != PC_MODEL_ARX)
-        pc_cli_die("--freerun-epochs applies to narx and arx (the model is %s)", m);
+    if (c->fr_epochs && !has_feedback(c->kind))
+        pc_cli_die("--freerun-epochs applies to narx and arx, and to poly (the model is %s)", m);
     if (c->fr_es_given && !c->fr_epochs) pc_cli_die("--freerun-early-stopping needs --freerun-epochs N");
-    if (c->horizon && c->kind != PC_MODEL_NARX && c->kind != PC_MODEL_ARX)
-        pc_cli_die("--horizon applies to narx and arx (the model is %s: its simulation is scored)", m);
+    if (c->horizon && !has_feedback(c->kind))
+        pc_cli_die("--horizon applies to narx and arx, and to poly (the model is %s: its simulation is scored)", m);
     /* Elman's input is u(t), its memory the context layer: no delay lines
      * (--in-delays and --fb-delays are ignored, as they always were). */
     if (c->kind == PC_MODEL_ELMAN && c->NK_given)
@@ -580,9 +638,11 @@ typedef struct {
     pc_tdl tdl;
     pc_nn net;
     pc_elman elman;
-    pc_narx_predictor pred; /* narx, arx, bp */
+    pc_poly poly;           /* poly: its terms (terms below) */
+    pc_narx_predictor pred; /* narx, arx, bp, poly */
     size_t P, t0;
     double *w;
+    pc_poly_term *terms;    /* poly: the chosen terms */
 } model_t;
 
 /* The state of one training run, from the records to the report.  Static in
@@ -604,6 +664,9 @@ typedef struct {
     pc_model pm;             /* the fitted model: scaling, shape, weights (m.w) */
     pc_progress prog;
     pc_lm_record lrec;
+    /* poly: the FROLS outcome (its arrays: m.terms, poly_err, poly_crit, m.w) */
+    pc_frols_result poly_res;
+    double *poly_err, *poly_crit;
     /* free-run training */
     double fr_initial, fr_final;
     size_t fr_epochs_done, fr_best;
@@ -638,6 +701,8 @@ static void model_shape(model_t *m, int kind, const pc_tdl *tdl, size_t hidden, 
     } else {
         if (kind == PC_MODEL_ARX) {
             rc = pc_narx_predictor_arx(&m->pred, &m->tdl);
+        } else if (kind == PC_MODEL_POLY) {
+            m->pred.n_param = 0; /* the terms, and so P, come from the fit */
         } else {
             rc = pc_nn_shape(&m->net, pc_tdl_ncols(&m->tdl), hidden, lambda);
             if (!rc) rc = pc_narx_predictor_nn(&m->pred, &m->net);
@@ -744,6 +809,36 @@ static void fit_elman(const config *c, fit_run *r)
     if (rc) pc_cli_die("fitting failed: %s", pc_strerror(rc));
 }
 
+/* Polynomial NARX: FROLS term selection, coefficients by the orthogonal
+ * least squares it computes (pc_poly.h). */
+static void fit_poly(const config *c, fit_run *r)
+{
+    model_t *m = &r->m;
+    const size_t nc = pc_tdl_ncols(&m->tdl), M = pc_poly_ncandidates(nc, c->degree);
+    pc_frols_param p = {c->degree, c->max_terms, c->terms_crit};
+    if (M && p.max_terms > M) p.max_terms = M;
+    m->terms = xmalloc(p.max_terms, sizeof *m->terms);
+    double *err = xmalloc(p.max_terms, sizeof *err), *crit = xmalloc(p.max_terms, sizeof *crit);
+    free(m->w);
+    m->w = xmalloc(p.max_terms, sizeof *m->w);
+    pc_frols_result res = {0, 0, 0, 0, m->terms, err, crit, m->w};
+    int rc = pc_frols(&m->tdl, r->es, r->n_es, &p, &res);
+    if (rc == PC_ENOMEM && M && M > ((size_t)1 << 28) / (r->n_targets ? r->n_targets : 1))
+        pc_cli_die("--model poly: %zu regressors at degree %zu give %zu candidate terms, too many for "
+                   "%zu targets in memory; use fewer delays or a lower --degree", nc, c->degree, M,
+                   r->n_targets);
+    if (rc == PC_ESHORT)
+        pc_cli_die("--model poly: %zu targets are too few for %zu FROLS steps (see --max-terms)",
+                   r->n_targets, p.max_terms);
+    if (rc == PC_ENUMERIC) pc_cli_die("--model poly: the targets are all zero, nothing to fit");
+    if (rc) pc_cli_die("fitting failed: %s", pc_strerror(rc));
+    r->poly_res = res;
+    r->poly_err = err, r->poly_crit = crit;
+    m->poly = (pc_poly){nc, res.n_terms, m->terms};
+    if ((rc = pc_narx_predictor_poly(&m->pred, &m->poly)) != 0) pc_cli_die("poly model: %s", pc_strerror(rc));
+    m->P = res.n_terms;
+}
+
 static const model_kind KINDS[] = {
     {PC_MODEL_NARX, 1, PC_PAPER_NARX_HIDDEN, PC_PAPER_NARX_EPOCHS, MEASURED_HIDDEN,
      PC_PAPER_NARX_EPOCHS, "NARX-R training", fit_narx},
@@ -752,6 +847,7 @@ static const model_kind KINDS[] = {
      "bp training", fit_bp},
     {PC_MODEL_ELMAN, 0, PC_PAPER_ELMAN_HIDDEN, PC_PAPER_ELMAN_EPOCHS, MEASURED_HIDDEN,
      MEASURED_LM_EPOCHS, "elman training", fit_elman},
+    {PC_MODEL_POLY, 1, 0, 0, 0, 0, "poly fit", fit_poly},
 };
 
 /* The default hidden size and epochs of the run's kind and mode. */
@@ -860,6 +956,11 @@ static void fit_scaling(const config *c, fit_run *r)
         pc_cli_die("column '%s' (%s) is constant (%.10g) over %s: min-max scaling (eq. 13) would "
                    "divide by zero", which == PC_RECORDS_INPUT ? c->incol : c->outcol,
                    which == PC_RECORDS_INPUT ? "input" : "output", value, where);
+    }
+    if (c->scale_none) {
+        /* the identity (the constant-column checks above still apply) */
+        r->su = (pc_minmax){0.0, 1.0};
+        r->sy = (pc_minmax){0.0, 1.0};
     }
     memset(&r->pm, 0, sizeof r->pm);
     r->pm.su = r->su, r->pm.sy = r->sy, r->pm.zero_input = c->zero_input;
@@ -973,8 +1074,11 @@ static void finish_model(const config *c, fit_run *r)
     const int kind = c->kind;
     pm->kind = kind;
     pm->tdl = r->m.tdl;
-    pm->n_hid = kind == PC_MODEL_ARX ? 0 : r->hidden;
-    pm->lambda = kind == PC_MODEL_ARX ? 0.0 : PC_NN_LAMBDA_TANSIG;
+    const int linear = kind == PC_MODEL_ARX || kind == PC_MODEL_POLY;
+    pm->n_hid = linear ? 0 : r->hidden;
+    pm->lambda = linear ? 0.0 : PC_NN_LAMBDA_TANSIG;
+    pm->n_terms = kind == PC_MODEL_POLY ? r->m.poly.n_terms : 0;
+    pm->terms = kind == PC_MODEL_POLY ? r->m.terms : NULL; /* not owned: freed as m.terms */
     pm->first_target = r->t0;
     snprintf(pm->input_column, sizeof pm->input_column, "%s", c->incol);
     snprintf(pm->output_column, sizeof pm->output_column, "%s", c->outcol);
@@ -1117,9 +1221,10 @@ static void save_model(const config *c, const fit_run *r, int argc, char **argv)
     char *n1 = xmalloc(strlen(cmd) + 32, 1);
     sprintf(n1, "command: %s", cmd);
     char n2[256];
-    snprintf(n2, sizeof n2, "model: %s%s, seed %llu, scaling fitted on %s", c->model_name,
+    snprintf(n2, sizeof n2, "model: %s%s, seed %llu, %s%s", c->model_name,
              c->kind == PC_MODEL_ELMAN ? (c->exact ? " (exact Jacobian)" : " (static Jacobian)") : "",
-             (unsigned long long)c->seed, c->scale_whole ? "all the data given" :
+             (unsigned long long)c->seed, c->scale_none ? "no scaling (the data as they are)" :
+             "scaling fitted on ", c->scale_none ? "" : c->scale_whole ? "all the data given" :
              r->single ? "the training block" : "the estimation records");
     const char *notes[2] = {n1, n2};
     int bad = pc_model_write(r->model_fp, &r->pm, "pcfit", notes, 2);
@@ -1189,6 +1294,8 @@ static void print_metrics(const seg_t *seg, size_t n_seg, double range, int firs
 static void print_outside(const seg_t *seg, size_t n_seg, const pc_minmax *su, const pc_minmax *sy,
                           int zero_input, int single)
 {
+    /* both scalings the identity (--scale none): no range to be outside of */
+    if (su->min == 0.0 && su->max == 1.0 && sy->min == 0.0 && sy->max == 1.0) return;
     size_t nu = 0, ny = 0, n = 0;
     for (size_t s = 0; s < n_seg; s++) {
         const seg_t *g = &seg[s];
@@ -1260,6 +1367,27 @@ static void print_resid(const seg_t *seg, size_t n_seg, size_t lags, int feedbac
     }
 }
 
+/* The FROLS outcome: the terms in the order chosen, their ERR, the criterion
+ * after each step, the model's coefficients. */
+static void print_poly(const config *c, const fit_run *r)
+{
+    static const char *const CRIT[] = {"AIC", "BIC", "FPE", "a fixed count"};
+    const pc_frols_result *p = &r->poly_res;
+    printf("# poly: FROLS (Billings 2013), degree %zu, %zu candidate terms, %zu steps on %zu rows; "
+           "%zu terms by %s (scale: %s)\n", c->degree, p->n_candidates, p->n_steps, p->n_rows,
+           p->n_terms, CRIT[c->terms_crit], c->scale_none ? "the data's own" : "scaled, eq. 13");
+    printf("# step\tterm\tERR\tcriterion\tcoefficient\n");
+    for (size_t k = 0; k < p->n_steps; k++) {
+        char nm[128];
+        pc_poly_term_name(&p->terms[k], &r->m.tdl, nm, sizeof nm);
+        if (k < p->n_terms)
+            printf("# %zu\t%s\t%.6e\t%.6g\t%.10g\n", k + 1, nm, r->poly_err[k], r->poly_crit[k], r->m.w[k]);
+        else
+            printf("# %zu\t%s\t%.6e\t%.6g\t(not in the model)\n", k + 1, nm, r->poly_err[k], r->poly_crit[k]);
+    }
+    printf("poly_terms\t%zu\npoly_candidates\t%zu\n", p->n_terms, p->n_candidates);
+}
+
 /* The one-line description of the run (stdout and -o). */
 static void describe(const config *c, fit_run *r)
 {
@@ -1295,13 +1423,17 @@ static void report(const config *c, const fit_run *r)
             printf("# %s%zu = %s (%zu samples, targets %zu..%zu)\n", SET_NAME[seg[i].set], seg[i].index,
                    r->recs[i].rec->path, r->recs[i].rec->n, r->t0 + 1, r->recs[i].rec->n);
     }
-    printf("# scaling (%s): input [%.10g, %.10g], output [%.10g, %.10g]; rmse in the output's unit, "
-           "nrmse on the scaled output\n", c->scale_whole ? "whole-record" : "estimation",
-           r->su.min, r->su.max, r->sy.min, r->sy.max);
+    if (c->scale_none)
+        printf("# scaling (none): the data as they are; rmse and nrmse both in the output's unit\n");
+    else
+        printf("# scaling (%s): input [%.10g, %.10g], output [%.10g, %.10g]; rmse in the output's unit, "
+               "nrmse on the scaled output\n", c->scale_whole ? "whole-record" : "estimation",
+               r->su.min, r->su.max, r->sy.min, r->sy.max);
     printf("# metric\tvalue\n");
     print_metrics(seg, r->n_seg, r->sy.max - r->sy.min, SET_EST);
     print_outside(seg, r->n_seg, &r->su, &r->sy, c->zero_input, r->single);
     print_resid(seg, r->n_seg, c->resid_lags, kind_of(c->kind)->feedback, r->single);
+    if (c->kind == PC_MODEL_POLY) print_poly(c, r);
     if (c->fr_epochs) {
         printf("# free-run training (Levenberg-Marquardt, exact Jacobian through the fed-back "
                "outputs%s): estimation free-run nrmse %.10g -> %.10g; %zu epochs (%s), weights of "
@@ -1343,7 +1475,8 @@ static int run_fit(const config *c, int argc, char **argv)
     report(c, &r);
     free_preds(r.seg, r.n_seg);
     free_records(r.recs, r.n_rec);
-    free(r.recs), free(r.raw), free(r.seg), free(r.es), free(r.m.w);
+    free(r.recs), free(r.raw), free(r.seg), free(r.es), free(r.m.w), free(r.m.terms);
+    free(r.poly_err), free(r.poly_crit);
     pc_cli_finish();
     return 0;
 }
@@ -1359,8 +1492,8 @@ static int run_predict(const config *c)
     if (pc_model_read(c->model_in, &pm, err, sizeof err)) pc_cli_die("%s", err);
     const char *incol = c->incol_given ? c->incol : pm.input_column;
     const char *outcol = c->outcol_given ? c->outcol : pm.output_column;
-    if (c->horizon && pm.kind != PC_MODEL_NARX && pm.kind != PC_MODEL_ARX)
-        pc_cli_die("--horizon applies to narx and arx (the model in %s is %s)", c->model_in,
+    if (c->horizon && !kind_of(pm.kind)->feedback)
+        pc_cli_die("--horizon applies to narx and arx, and to poly (the model in %s is %s)", c->model_in,
                    pc_model_kind_name(pm.kind));
     const size_t t0 = pm.first_target;
     recs = xmalloc(c->n_val, sizeof *recs);
