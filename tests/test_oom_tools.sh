@@ -54,4 +54,5 @@ sweep pcfit_arx "$OOM_PCFIT" --model arx --in-delays 3 --fb-delays 3 "$T/record.
 sweep pcfit_narx "$OOM_PCFIT" --model narx --in-delays 2 --fb-delays 2 --hidden 2 --epochs 2 "$T/record.tsv"
 sweep pcfit_bp "$OOM_PCFIT" --model bp --in-delays 2 --hidden 2 --epochs 2 "$T/record.tsv"
 sweep pcfit_elman "$OOM_PCFIT" --model elman --hidden 2 --epochs 2 "$T/record.tsv"
+sweep pcfit_poly "$OOM_PCFIT" --model poly --in-delays 2 --fb-delays 2 --max-terms 4 "$T/record.tsv"
 if [ $total -gt 0 ]; then echo "PASS oom_tools_points_total got=$total"; else echo "FAIL oom_tools_points_total got=0"; fi

@@ -1342,6 +1342,7 @@ static void print_resid(const seg_t *seg, size_t n_seg, size_t lags, int feedbac
     int rc = finite ? pc_resid_compute(rs, n_v, lags, &res, NULL) : PC_ENUMERIC;
     for (j = 0; j < n_v; j++) free(e[j]);
     free(e), free(rs);
+    if (rc == PC_ENOMEM) pc_cli_die("out of memory");
     if (rc) {
         printf("# residual tests: not available (%s)\n", rc == PC_ESHORT ?
                "every validation record is shorter than --resid-lags + 2 targets" :
