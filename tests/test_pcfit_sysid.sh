@@ -128,7 +128,7 @@ fi
 $PCFIT --help > "$T/help"
 for o in --input --output --validation-input --validation-output --train --estimation --validation \
     --first-target --scale --zero-input --model --input-delay --in-delays --fb-delays --degree --terms \
-    --max-terms --resid-lags --hidden --init --init-uniform --seed --epochs --gamma --eta --sample-order \
+    --max-terms --resid-lags --starts --hidden --init --init-uniform --seed --epochs --gamma --eta --sample-order \
     --early-stopping --jacobian --freerun-epochs --freerun-early-stopping --horizon -o -m; do
     grep -q -- "^  $o " "$T/help" || echo "$o"
 done > "$T/missing"
@@ -178,6 +178,31 @@ check "pcfit_dead_time_predicted $(cat "$T/a")" awk -F'\t' '{ exit !($2 < 1e-12)
 $PCFIT --model narx --epochs 2 --estimation "$T/est1000.csv" -m "$T/def.model" > /dev/null
 check pcfit_measured_defaults_narxnet [ "$(sed -n 's/^input_delays //p; s/^feedback_delays //p; s/^hidden //p' \
     "$T/def.model" | tr '\n' ' ')" = "1 2 2 10 " ]
+
+# ---- --starts: the start is chosen on estimation data only ----
+# A configuration whose validation-best start (5) is not its estimation-best
+# (2): a pcfit that looked at the validation records would pick another.
+S="--model bp --hidden 5 --in-delays 4 --epochs 20"
+$PCFIT $S --starts 5 $E > "$T/st.txt"
+chosen=$(row starts_chosen "$T/st.txt")
+best_est= best_val= be= bv=
+for k in 1 2 3 4 5; do
+    $PCFIT $S --seed $k $E > "$T/st$k.txt"
+    ek=$(row estimation_freerun_nrmse "$T/st$k.txt"); vk=$(row validation_freerun_rmse "$T/st$k.txt")
+    [ "$(row start${k}_estimation_freerun_nrmse "$T/st.txt")" = "$ek" ] || echo "start $k: $ek" >> "$T/st.diff"
+    { [ -z "$be" ] || lt "$ek" "$be"; } && be=$ek best_est=$k
+    { [ -z "$bv" ] || lt "$vk" "$bv"; } && bv=$vk best_val=$k
+done
+check "pcfit_starts_rows_are_each_seeds_estimation_error $(cat "$T/st.diff" 2>/dev/null)" [ ! -e "$T/st.diff" ]
+check "pcfit_starts_choose_estimation_best chosen=$chosen estimation_best=$best_est" [ "$chosen" = "$best_est" ]
+check "pcfit_starts_test_case_differs_on_validation validation_best=$best_val chosen=$chosen" [ "$best_val" != "$chosen" ]
+grep '^validation' "$T/st.txt" > "$T/a"; grep '^validation' "$T/st$chosen.txt" > "$T/b"
+check pcfit_starts_result_is_the_chosen_seeds_run cmp -s "$T/a" "$T/b"
+check pcfit_starts_say_estimation_only grep -q '^# 5 starts, seeds 1..5 .*never on validation data; start 2 kept' "$T/st.txt"
+if command -v script > /dev/null 2>&1; then
+    script -qec "$PCFIT --model narx $C --epochs 300 --starts 2 --freerun-epochs 200 $E -o /dev/null" /dev/null > "$T/tty2.txt" 2>&1
+    check pcfit_progress_shows_each_start grep -q 'start 2/2: ' "$T/tty2.txt"
+fi
 
 # ---- polynomial NARX: FROLS on a system with known terms ----
 awk -v seed=1 -v n=2000 -f tests/billings-system.awk > "$T/be.csv"
@@ -308,3 +333,5 @@ bad poly_terms_value "--terms: 'abc' is not a non-negative integer" --model poly
 bad scale_none_narx "--scale none applies to arx and poly" --scale none $O $PE
 bad poly_too_few_rows "6 targets are too few for 15 FROLS steps" --model poly $O --estimation "$T/short.csv"
 bad poly_init "--init: poly is fitted by least squares" --model poly --init nw $O $PE
+bad starts_arx "--starts: arx is fitted by least squares" --model arx --starts 3 $O $PE
+bad starts_zero "--starts: must be between 1 and 10000" --starts 0 $O $PE

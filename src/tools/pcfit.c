@@ -91,6 +91,7 @@ typedef struct {
     int scale_none;     /* --scale none: the data as they are (arx, poly) */
     int scale_given;
     size_t degree, max_terms;   /* poly: FROLS's highest degree and steps */
+    size_t starts;              /* --starts N: seeds seed .. seed+N-1 */
     int terms_crit;             /* poly: PC_FROLS_* */
     int degree_given, terms_given, max_terms_given;
     int init;
@@ -160,6 +161,12 @@ static void usage(void)
 "                         on the hidden states (pc_fit_elman_readout)\n"
 "  --seed N               seed of the weight initialisation (default 1; sub-streams as\n"
 "                         the experiments: narx %d, elman %d, bp %d)\n"
+"  --starts N             narx, bp, elman: train N starts, seeds S..S+N-1 of --seed S\n"
+"                         (start k is the run with --seed S+k-1), free-run training\n"
+"                         included, and keep\n"
+"                         the one with the lowest free-run nrmse on the estimation\n"
+"                         records (RECORD mode: the training block), never the\n"
+"                         validation records (default 1)\n"
 "Training\n"
 "  --epochs E             epochs (default narx %d, bp %d, elman %d / narx %d, bp and\n"
 "                         elman %d; not arx)\n"
@@ -409,6 +416,7 @@ static const option OPTIONS[] = {
     COUNT("--degree", IN_TRAINING, degree, offsetof(config, degree_given), 1, PC_POLY_MAX_DEGREE),
     SETTER("--terms", 1, IN_TRAINING, set_terms),
     COUNT("--max-terms", IN_TRAINING, max_terms, offsetof(config, max_terms_given), 1, 10000),
+    COUNT("--starts", IN_TRAINING, starts, 0, 1, 10000),
     COUNT("--epochs", IN_TRAINING, epochs, 0, 1, 1000000),
     COUNT("--freerun-epochs", IN_TRAINING, fr_epochs, 0, 0, 1000000),
     COUNT("--horizon", ANYWHERE, horizon, 0, 1, (size_t)-1 / 2),
@@ -465,6 +473,7 @@ static void parse_args(config *c, int argc, char **argv)
     c->early_stopping = 1;
     c->fr_early_stopping = 1;
     c->seed = 1;
+    c->starts = 1;
     c->resid_lags = RESID_LAGS;
     c->degree = POLY_DEGREE, c->max_terms = POLY_MAX_TERMS, c->terms_crit = PC_FROLS_BIC;
     int i0 = 1;
@@ -579,6 +588,8 @@ static void check_config(config *c)
     if (c->fr_epochs && !has_feedback(c->kind))
         pc_cli_die("--freerun-epochs applies to narx and arx, and to poly (the model is %s)", m);
     if (c->fr_es_given && !c->fr_epochs) pc_cli_die("--freerun-early-stopping needs --freerun-epochs N");
+    if (c->starts > 1 && (c->kind == PC_MODEL_ARX || c->kind == PC_MODEL_POLY))
+        pc_cli_die("--starts: %s is fitted by least squares, every start would be the same", m);
     if (c->horizon && !has_feedback(c->kind))
         pc_cli_die("--horizon applies to narx and arx, and to poly (the model is %s: its simulation is scored)", m);
     /* Elman's input is u(t), its memory the context layer: no delay lines
@@ -671,6 +682,10 @@ typedef struct {
     double fr_initial, fr_final;
     size_t fr_epochs_done, fr_best;
     const char *fr_stop;
+    /* multi-start: the start being fitted (0-based), each start's criterion */
+    size_t start, n_starts, best_start;
+    double *start_crit;
+    char label[128];         /* the progress line's text, "start k/N: ..." */
     /* outputs, created before training so that a bad path fails first */
     FILE *out_fp, *model_fp;
     char what[2048];         /* one line: what was fitted on what */
@@ -743,6 +758,15 @@ static void init_weights(const config *c, model_t *m)
 static const model_kind *kind_of(int kind);
 static size_t default_epochs(const config *c);
 
+/* What the progress line shows: `what`, prefixed with the start when there
+ * are several. */
+static const char *label(fit_run *r, const char *what)
+{
+    if (r->n_starts <= 1) return what;
+    snprintf(r->label, sizeof r->label, "start %zu/%zu: %s", r->start + 1, r->n_starts, what);
+    return r->label;
+}
+
 /* NARX-R: the regularised gradient descent of eqs. (9)-(12). */
 static void fit_narx(const config *c, fit_run *r)
 {
@@ -754,7 +778,7 @@ static void fit_narx(const config *c, fit_run *r)
     sp.epochs = c->epochs ? c->epochs : default_epochs(c);
     pc_rng order;
     pc_rng_seed_stream(&order, c->seed, PC_STREAM_NARX_ORDER);
-    pc_progress_start(&r->prog, kind_of(m->kind)->progress);
+    pc_progress_start(&r->prog, label(r, kind_of(m->kind)->progress));
     if (r->prog.tty) sp.observe = pc_progress_sgd_observe, sp.observe_ctx = &r->prog;
     int rc = pc_fit_narx_sgdreg_segments(&m->net, &m->tdl, r->es, r->n_es, &sp,
                                          c->shuffle ? &order : NULL, m->w, NULL);
@@ -784,7 +808,7 @@ static void fit_bp(const config *c, fit_run *r)
     const size_t N = r->n_targets;
     size_t n_val = c->early_stopping ? N - (size_t)(PC_PROTOCOL_FIT_FRACTION * (double)N) : 0;
     if (n_val == N) pc_cli_die("too few training targets for early stopping");
-    pc_progress_start(&r->prog, kind_of(m->kind)->progress);
+    pc_progress_start(&r->prog, label(r, kind_of(m->kind)->progress));
     int rc = pc_fit_ff_lm_segments(&m->net, &m->tdl, r->es, r->n_es, n_val, &lp, m->w, &r->lrec);
     pc_progress_end(&r->prog);
     if (rc) pc_cli_die("fitting failed: %s", pc_strerror(rc));
@@ -801,7 +825,7 @@ static void fit_elman(const config *c, fit_run *r)
     int rc;
     if (c->readout_ls && (rc = pc_fit_elman_readout_segments(&m->elman, r->es, r->n_es, m->w)) != 0)
         pc_cli_die("--init-readout ls: the least-squares output layer failed: %s", pc_strerror(rc));
-    pc_progress_start(&r->prog, kind_of(m->kind)->progress);
+    pc_progress_start(&r->prog, label(r, kind_of(m->kind)->progress));
     rc = pc_fit_elman_lm_segments(&m->elman, r->es, r->n_es,
                                   c->exact ? PC_ELMAN_JAC_EXACT : PC_ELMAN_JAC_STATIC, &lp, m->w,
                                   &r->lrec);
@@ -879,6 +903,7 @@ static void fit_model(const config *c, fit_run *r)
     int rc = c->kind == PC_MODEL_ELMAN ? pc_tdl_init(&shape, 0, 0, 0)
                                        : pc_tdl_init(&shape, c->NK, c->NK + c->R, k->feedback ? c->Q : 0);
     if (rc) pc_cli_die("invalid delays");
+    free(r->m.w); /* a previous start's */
     model_shape(&r->m, c->kind, &shape, r->hidden, PC_NN_LAMBDA_TANSIG);
     r->m.t0 = r->t0;
     memset(&r->lrec, 0, sizeof r->lrec);
@@ -1047,7 +1072,7 @@ static void freerun_train(const config *c, fit_run *r)
     }
     double *w0 = xmalloc(m->P, sizeof *w0);
     memcpy(w0, m->w, m->P * sizeof *w0);
-    pc_progress_start(&r->prog, "free-run training");
+    pc_progress_start(&r->prog, label(r, "free-run training"));
     int rc = pc_fit_freerun_lm(&m->pred, &m->tdl, fit, n_es, tail, n_tail, &lp, m->w, &r->lrec);
     pc_progress_end(&r->prog);
     if (fit != r->es) free(fit);
@@ -1084,6 +1109,62 @@ static void finish_model(const config *c, fit_run *r)
     snprintf(pm->output_column, sizeof pm->output_column, "%s", c->outcol);
     pm->n_param = r->m.P;
     pm->w = r->m.w; /* not owned: freed as m.w */
+}
+
+/* The multi-start criterion: the free-run (simulation) NRMSE of the fitted
+ * model on the estimation records only (RECORD mode: the training block). */
+static double estimation_freerun(const config *c, fit_run *r)
+{
+    finish_model(c, r);
+    double *t = xmalloc(r->n_targets, sizeof *t), *y = xmalloc(r->n_targets, sizeof *y), v = NAN;
+    size_t off = 0;
+    for (size_t s = 0; s < r->n_es; s++) {
+        const pc_narx_segment *g = &r->es[s];
+        int rc = pc_model_predict(&r->pm, g->u, g->y, g->n_series, g->t0, g->n, PC_NARX_FREERUN, y + off);
+        if (rc) free(t), free(y), pc_cli_die("simulation failed: %s", pc_strerror(rc));
+        memcpy(t + off, g->y + g->t0, g->n * sizeof *t);
+        off += g->n;
+    }
+    int finite = 1;
+    for (size_t i = 0; i < off; i++) finite &= isfinite(y[i]) != 0;
+    if (finite) pc_metrics_rmse(t, y, off, &v);
+    free(t), free(y);
+    return v;
+}
+
+/* Fit c->starts starts, seeds seed .. seed+starts-1, each with its free-run
+ * training, and keep the one whose estimation free-run NRMSE is lowest (a
+ * non-finite one never wins; ties go to the earlier start).  The validation
+ * records are never looked at. */
+static void fit_starts(const config *c, fit_run *r)
+{
+    r->n_starts = c->starts;
+    r->start_crit = xmalloc(c->starts, sizeof *r->start_crit);
+    double *best_w = NULL, best = NAN;
+    struct { double initial, final; size_t epochs, best; const char *stop; } fr = {0};
+    for (size_t k = 0; k < c->starts; k++) {
+        config ck = *c;
+        ck.seed = c->seed + k;
+        r->start = k;
+        fit_model(&ck, r);
+        freerun_train(&ck, r);
+        if (c->starts == 1) {
+            r->start_crit[0] = NAN; /* nothing to choose */
+            return;
+        }
+        const double v = r->start_crit[k] = estimation_freerun(&ck, r);
+        if (k == 0 || (isfinite(v) && !(v >= best))) { /* a NAN best loses to any finite v */
+            if (!best_w) best_w = xmalloc(r->m.P, sizeof *best_w);
+            best = v, r->best_start = k;
+            memcpy(best_w, r->m.w, r->m.P * sizeof *best_w);
+            fr.initial = r->fr_initial, fr.final = r->fr_final, fr.epochs = r->fr_epochs_done;
+            fr.best = r->fr_best, fr.stop = r->fr_stop;
+        }
+    }
+    memcpy(r->m.w, best_w, r->m.P * sizeof *best_w);
+    r->fr_initial = fr.initial, r->fr_final = fr.final, r->fr_epochs_done = fr.epochs;
+    r->fr_best = fr.best, r->fr_stop = fr.stop;
+    free(best_w);
 }
 
 /* ==== evaluation ========================================================== */
@@ -1446,6 +1527,21 @@ static void report(const config *c, const fit_run *r)
         printf("freerun_training_epochs\t%zu\nfreerun_training_best_epoch\t%zu\n", r->fr_epochs_done,
                r->fr_best);
     }
+    if (r->n_starts > 1) {
+        printf("# %zu starts, seeds %llu..%llu (start k is the run with --seed %llu+k-1), each scored by "
+               "its free-run nrmse on the %s only, never on validation data; start %zu kept\n",
+               r->n_starts, (unsigned long long)c->seed, (unsigned long long)(c->seed + r->n_starts - 1),
+               (unsigned long long)c->seed, r->single ? "training block" : "estimation records",
+               r->best_start + 1);
+        printf("starts\t%zu\n", r->n_starts);
+        for (size_t k = 0; k < r->n_starts; k++) {
+            char name[64];
+            snprintf(name, sizeof name, "start%zu_estimation_freerun_nrmse", k + 1);
+            row(name, r->start_crit[k], "its free run diverged");
+        }
+        printf("starts_chosen\t%zu\nstarts_chosen_seed\t%llu\n", r->best_start + 1,
+               (unsigned long long)(c->seed + r->best_start));
+    }
 }
 
 static void free_records(rec_t *recs, size_t n)
@@ -1466,8 +1562,7 @@ static int run_fit(const config *c, int argc, char **argv)
     open_outputs(c, &r);
     fit_scaling(c, &r);
     make_segments(c, &r);
-    fit_model(c, &r);
-    freerun_train(c, &r);
+    fit_starts(c, &r);
     finish_model(c, &r);
     evaluate(&r.pm, r.seg, r.n_seg, c->horizon, r.single && c->kind == PC_MODEL_ELMAN);
     describe(c, &r);
@@ -1477,7 +1572,7 @@ static int run_fit(const config *c, int argc, char **argv)
     free_preds(r.seg, r.n_seg);
     free_records(r.recs, r.n_rec);
     free(r.recs), free(r.raw), free(r.seg), free(r.es), free(r.m.w), free(r.m.terms);
-    free(r.poly_err), free(r.poly_crit);
+    free(r.poly_err), free(r.poly_crit), free(r.start_crit);
     pc_cli_finish();
     return 0;
 }
