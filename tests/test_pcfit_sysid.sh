@@ -128,7 +128,7 @@ fi
 $PCFIT --help > "$T/help"
 for o in --input --output --validation-input --validation-output --train --estimation --validation \
     --first-target --scale --zero-input --model --input-delay --in-delays --fb-delays --degree --terms \
-    --max-terms --resid-lags --starts --hidden --init --init-uniform --seed --epochs --gamma --eta --sample-order \
+    --max-terms --resid-lags --starts --freerun-patience --hidden --init --init-uniform --seed --epochs --gamma --eta --sample-order \
     --early-stopping --jacobian --freerun-epochs --freerun-early-stopping --horizon -o -m; do
     grep -q -- "^  $o " "$T/help" || echo "$o"
 done > "$T/missing"
@@ -203,6 +203,16 @@ if command -v script > /dev/null 2>&1; then
     script -qec "$PCFIT --model narx $C --epochs 300 --starts 2 --freerun-epochs 200 $E -o /dev/null" /dev/null > "$T/tty2.txt" 2>&1
     check pcfit_progress_shows_each_start grep -q 'start 2/2: ' "$T/tty2.txt"
 fi
+
+# ---- free-run early stopping on a slowly varying record ----
+# (bench/freerun_stopping.sh has the measurements behind the default)
+awk -v seed=1 -v n=2000 -v hold=100 -f tests/sysid-system.awk > "$T/slow.csv"
+$PCFIT --model narx --freerun-epochs 1000 --estimation "$T/slow.csv" > "$T/sl.txt"
+$PCFIT --model narx --freerun-epochs 1000 --freerun-patience 6 --estimation "$T/slow.csv" > "$T/sl6.txt"
+e50=$(row freerun_training_epochs "$T/sl.txt"); e6=$(row freerun_training_epochs "$T/sl6.txt")
+check "pcfit_freerun_default_patience_not_in_first_50 epochs=$e50 patience6_epochs=$e6" \
+    awk -v a="$e50" -v b="$e6" 'BEGIN { exit !(a >= 50 && b < 50) }'
+check pcfit_freerun_patience_reported grep -q 'patience 50)' "$T/sl.txt"
 
 # ---- polynomial NARX: FROLS on a system with known terms ----
 awk -v seed=1 -v n=2000 -f tests/billings-system.awk > "$T/be.csv"
@@ -335,3 +345,6 @@ bad poly_too_few_rows "6 targets are too few for 15 FROLS steps" --model poly $O
 bad poly_init "--init: poly is fitted by least squares" --model poly --init nw $O $PE
 bad starts_arx "--starts: arx is fitted by least squares" --model arx --starts 3 $O $PE
 bad starts_zero "--starts: must be between 1 and 10000" --starts 0 $O $PE
+bad patience_without_es "--freerun-patience needs --freerun-epochs N with --freerun-early-stopping on" \
+    --freerun-epochs 5 --freerun-early-stopping off --freerun-patience 3 $O $PE
+bad patience_zero "--freerun-patience: must be between 1" --freerun-epochs 5 --freerun-patience 0 $O $PE

@@ -62,6 +62,16 @@ static int has_feedback(int kind)
     return kind == PC_MODEL_NARX || kind == PC_MODEL_ARX || kind == PC_MODEL_POLY;
 }
 
+/* Free-run early stopping's patience (validation failures allowed): 50, not
+ * MATLAB's max_fail of 6, so that it cannot stop before epoch 50.  Measured
+ * by bench/freerun_stopping.sh (20 paired runs: fast and slowly varying
+ * records, two network sizes, 5 seeds each): against 6 it was better in 8,
+ * worse in 1 (by 0.5 %), equal in 11; 6 had stopped before epoch 50 in 9 of
+ * the 20 runs, 7 of them on the slowly varying record.  Off (all targets
+ * fitted) was better for the small network in all 10 of its runs but worse
+ * for the large one in all 10, and diverged on 4 of its 5 slow records. */
+enum { FREERUN_PATIENCE = 50 };
+
 /* Lags of the residual tests: MATLAB resid's default M. */
 enum { RESID_LAGS = 25 };
 
@@ -92,6 +102,8 @@ typedef struct {
     int scale_given;
     size_t degree, max_terms;   /* poly: FROLS's highest degree and steps */
     size_t starts;              /* --starts N: seeds seed .. seed+N-1 */
+    size_t fr_patience;         /* free-run early stopping: validation failures allowed */
+    int fr_patience_given;
     int terms_crit;             /* poly: PC_FROLS_* */
     int degree_given, terms_given, max_terms_given;
     int init;
@@ -184,10 +196,14 @@ static void usage(void)
 "                         outputs; accepts only improvements (default 0: off)\n"
 "  --freerun-early-stopping S  on (default): fit the first 80 %% of each estimation\n"
 "                         record's targets and stop once the free-run error of the\n"
-"                         last 20 %% has failed to improve 6 times (MATLAB's max_fail),\n"
+"                         last 20 %% has failed to improve P times (--freerun-patience),\n"
 "                         keeping its best epoch; off: fit all targets for N epochs\n"
+"  --freerun-patience P   validation failures allowed (default %d: no stop before epoch\n"
+"                         %d; MATLAB's max_fail is 6, which stopped within the first\n"
+"                         tens of epochs on slowly varying records; see\n"
+"                         bench/freerun_stopping.sh)\n"
 "Evaluation and output\n"
-"  --horizon K            narx, arx: also score K-step-ahead prediction (default: off)\n"
+"  --horizon K            narx, arx, poly: also score K-step-ahead prediction (default: off)\n"
 "  --resid-lags M         lags of the residual tests (default %d, MATLAB resid's)\n"
 "  -o FILE                write every target and prediction, in the output's unit\n"
 "                         (default: none)\n"
@@ -215,7 +231,8 @@ static void usage(void)
         MEASURED_Q, PC_PAPER_NARX_HIDDEN, PC_PAPER_BP_HIDDEN, PC_PAPER_ELMAN_HIDDEN,
         MEASURED_HIDDEN, PC_POLY_MAX_DEGREE, POLY_DEGREE, POLY_MAX_TERMS, PC_STREAM_NARX_INIT, PC_STREAM_ELMAN_INIT, PC_STREAM_BP_INIT,
         PC_PAPER_NARX_EPOCHS, PC_PAPER_BP_EPOCHS, PC_PAPER_ELMAN_EPOCHS, PC_PAPER_NARX_EPOCHS,
-        MEASURED_LM_EPOCHS, PC_STREAM_NARX_ORDER, PC_PAPER_BP_MAX_FAIL, RESID_LAGS);
+        MEASURED_LM_EPOCHS, PC_STREAM_NARX_ORDER, PC_PAPER_BP_MAX_FAIL, FREERUN_PATIENCE,
+        FREERUN_PATIENCE, RESID_LAGS);
 }
 
 /* ==== options ============================================================= */
@@ -417,6 +434,7 @@ static const option OPTIONS[] = {
     SETTER("--terms", 1, IN_TRAINING, set_terms),
     COUNT("--max-terms", IN_TRAINING, max_terms, offsetof(config, max_terms_given), 1, 10000),
     COUNT("--starts", IN_TRAINING, starts, 0, 1, 10000),
+    COUNT("--freerun-patience", IN_TRAINING, fr_patience, offsetof(config, fr_patience_given), 1, 1000000),
     COUNT("--epochs", IN_TRAINING, epochs, 0, 1, 1000000),
     COUNT("--freerun-epochs", IN_TRAINING, fr_epochs, 0, 0, 1000000),
     COUNT("--horizon", ANYWHERE, horizon, 0, 1, (size_t)-1 / 2),
@@ -474,6 +492,7 @@ static void parse_args(config *c, int argc, char **argv)
     c->fr_early_stopping = 1;
     c->seed = 1;
     c->starts = 1;
+    c->fr_patience = FREERUN_PATIENCE;
     c->resid_lags = RESID_LAGS;
     c->degree = POLY_DEGREE, c->max_terms = POLY_MAX_TERMS, c->terms_crit = PC_FROLS_BIC;
     int i0 = 1;
@@ -588,6 +607,8 @@ static void check_config(config *c)
     if (c->fr_epochs && !has_feedback(c->kind))
         pc_cli_die("--freerun-epochs applies to narx and arx, and to poly (the model is %s)", m);
     if (c->fr_es_given && !c->fr_epochs) pc_cli_die("--freerun-early-stopping needs --freerun-epochs N");
+    if (c->fr_patience_given && !(c->fr_epochs && c->fr_early_stopping))
+        pc_cli_die("--freerun-patience needs --freerun-epochs N with --freerun-early-stopping on");
     if (c->starts > 1 && (c->kind == PC_MODEL_ARX || c->kind == PC_MODEL_POLY))
         pc_cli_die("--starts: %s is fitted by least squares, every start would be the same", m);
     if (c->horizon && !has_feedback(c->kind))
@@ -1058,6 +1079,7 @@ static void freerun_train(const config *c, fit_run *r)
     pc_lm_param lp;
     pc_lm_param_default(&lp);
     lp.epochs = c->fr_epochs;
+    lp.max_fail = c->fr_patience;
     pc_narx_segment *fit = r->es, *tail = NULL;
     size_t n_tail = 0;
     if (c->fr_early_stopping) {
@@ -1517,11 +1539,13 @@ static void report(const config *c, const fit_run *r)
     print_resid(seg, r->n_seg, c->resid_lags, kind_of(c->kind)->feedback, r->single);
     if (c->kind == PC_MODEL_POLY) print_poly(c, r);
     if (c->fr_epochs) {
+        char patience[32];
+        snprintf(patience, sizeof patience, "%zu", c->fr_patience);
         printf("# free-run training (Levenberg-Marquardt, exact Jacobian through the fed-back "
-               "outputs%s): estimation free-run nrmse %.10g -> %.10g; %zu epochs (%s), weights of "
+               "outputs%s%s): estimation free-run nrmse %.10g -> %.10g; %zu epochs (%s), weights of "
                "epoch %zu\n", c->fr_early_stopping ? ", early stopping on the last 20 % of each "
-               "estimation record" : "", r->fr_initial, r->fr_final, r->fr_epochs_done, r->fr_stop,
-               r->fr_best);
+               "estimation record, patience " : "", c->fr_early_stopping ? patience : "",
+               r->fr_initial, r->fr_final, r->fr_epochs_done, r->fr_stop, r->fr_best);
         row("freerun_training_initial_nrmse", r->fr_initial, "the series-parallel model's free run diverged");
         row("freerun_training_final_nrmse", r->fr_final, "the series-parallel model's free run diverged");
         printf("freerun_training_epochs\t%zu\nfreerun_training_best_epoch\t%zu\n", r->fr_epochs_done,
