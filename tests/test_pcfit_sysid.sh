@@ -128,7 +128,8 @@ fi
 $PCFIT --help > "$T/help"
 for o in --input --output --validation-input --validation-output --train --estimation --validation \
     --first-target --scale --zero-input --model --input-delay --in-delays --fb-delays --degree --terms \
-    --max-terms --resid-lags --starts --freerun-patience --hidden --init --init-uniform --seed --epochs --gamma --eta --sample-order \
+    --max-terms --resid-lags --starts --freerun-patience --grid-input-delay --grid-in-delays --grid-fb-delays \
+    --grid-hidden --grid-degree --criterion --hidden --init --init-uniform --seed --epochs --gamma --eta --sample-order \
     --early-stopping --jacobian --freerun-epochs --freerun-early-stopping --horizon -o -m; do
     grep -q -- "^  $o " "$T/help" || echo "$o"
 done > "$T/missing"
@@ -254,6 +255,36 @@ check "pcfit_poly_freerun_training final=$f1 initial=$f0" le "$f1" "$f0"
 $PCFIT --model poly --scale estimation --in-delays 1 $PE > "$T/ps.txt"
 check "pcfit_poly_scaled_needs_more_terms n=$(row poly_terms "$T/ps.txt")" lt 4 "$(row poly_terms "$T/ps.txt")"
 
+# ---- pcfit search ----
+# poly on Billings' system: the ranking and the choice come from the
+# estimation records alone (the same with another validation record, or none)
+$PCFIT search --model poly $PE -m "$T/search.model" > "$T/s1.txt" 2> "$T/s1.err"
+$PCFIT search --model poly --estimation "$T/be.csv" --validation "$T/val.csv" --validation-input u \
+    --validation-output y > "$T/s2.txt"
+$PCFIT search --model poly --estimation "$T/be.csv" > "$T/s3.txt"
+grep -E '^(# [0-9]+	[0-9]|search_)' "$T/s1.txt" > "$T/a"
+grep -E '^(# [0-9]+	[0-9]|search_)' "$T/s2.txt" > "$T/b"; grep -E '^(# [0-9]+	[0-9]|search_)' "$T/s3.txt" > "$T/c"
+check "pcfit_search_ignores_validation_records configurations=$(row search_configurations "$T/s1.txt") $(cat "$T/s1.err")" \
+    sh -c "cmp -s '$T/a' '$T/b' && cmp -s '$T/a' '$T/c'"
+check "pcfit_search_poly_degree_2 got=$(row search_chosen_degree "$T/s1.txt")" [ "$(row search_chosen_degree "$T/s1.txt")" = 2 ]
+check "pcfit_search_ranking_sorted" awk -F'\t' '/^# [0-9]+\t[0-9]/ { if (NR > 1 && $7 + 0 < prev) bad = 1; prev = $7 + 0 } END { exit bad }' "$T/s1.txt"
+# the winner is refitted on all the estimation data: the same as pcfit with its settings
+nk=$(row search_chosen_input_delay "$T/s1.txt"); rr=$(row search_chosen_in_delays "$T/s1.txt")
+qq=$(row search_chosen_fb_delays "$T/s1.txt"); ft=$(sed -n 's/.*every one on targets \([0-9]*\)\.\. .*/\1/p' "$T/s1.txt")
+$PCFIT --model poly --degree 2 --input-delay "$nk" --in-delays "$rr" --fb-delays "$qq" --first-target "$ft" $PE \
+    | grep '^validation' > "$T/a"
+grep '^validation' "$T/s1.txt" > "$T/b"
+check "pcfit_search_winner_refitted nk=$nk R=$rr Q=$qq first=$ft" cmp -s "$T/a" "$T/b"
+$PCFIT predict -m "$T/search.model" "$T/bv.csv" | grep '^validation' > "$T/c"
+check pcfit_search_model_saved cmp -s "$T/b" "$T/c"
+# arx finds the dead time of y(t) = 0.5 y(t-1) + u(t-3) + noise
+awk -F, 'NR == 1 { print; next } { s = (16807 * (s ? s : 99)) % 2147483647; printf "%s,%.17g\n", $1, $2 + 0.01 * (s / 2147483647 - 0.5) }' \
+    "$T/dead.csv" > "$T/deadn.csv"
+$PCFIT search --model arx --grid-input-delay 0,1,2,3,4 --grid-in-delays 0 --grid-fb-delays 1 --criterion bic \
+    --estimation "$T/deadn.csv" > "$T/s4.txt"
+check "pcfit_search_finds_dead_time got=$(row search_chosen_input_delay "$T/s4.txt")" [ "$(row search_chosen_input_delay "$T/s4.txt")" = 3 ]
+check pcfit_search_says_criterion grep -q 'scored by BIC of the one-step residuals' "$T/s4.txt"
+
 # ---- bad input: exit status, one line, no output file ----
 bad() {
     name=$1 pat=$2; shift 2
@@ -348,3 +379,10 @@ bad starts_zero "--starts: must be between 1 and 10000" --starts 0 $O $PE
 bad patience_without_es "--freerun-patience needs --freerun-epochs N with --freerun-early-stopping on" \
     --freerun-epochs 5 --freerun-early-stopping off --freerun-patience 3 $O $PE
 bad patience_zero "--freerun-patience: must be between 1" --freerun-epochs 5 --freerun-patience 0 $O $PE
+bad grid_outside_search "the --grid-... options and --criterion are pcfit search's" --grid-hidden 5 $O $PE
+bad search_fixed_delays "pcfit search chooses the delays" search --in-delays 3 $O $PE
+bad grid_malformed "--grid-in-delays: '1,,2' is not a comma-separated list" search --grid-in-delays 1,,2 $O $PE
+bad grid_twice "--grid-fb-delays: 2 is given twice" search --grid-fb-delays 2,3,2 $O $PE
+bad grid_value "--grid-hidden: must be between 1 and 10000, got 0" search --grid-hidden 0,5 $O $PE
+bad criterion_value "--criterion: 'mdl' is not tail, aic, bic or fpe" search --criterion mdl $O $PE
+bad search_first_target "--first-target has no use" search --first-target 9 $O $PE

@@ -83,8 +83,21 @@ enum { POLY_DEGREE = 2, POLY_MAX_TERMS = 20 };
 enum { MEASURED_NK = 1, MEASURED_R = 1, MEASURED_Q = 2, MEASURED_HIDDEN = 10,
        MEASURED_LM_EPOCHS = 1000 };
 
+/* A list of counts given as "0,1,2" (pcfit search's grid). */
+#define GRID_MAX 32
+typedef struct {
+    size_t n;
+    size_t v[GRID_MAX];
+} grid_list;
+
+/* How pcfit search ranks the configurations: the free-run error of the last
+ * 20 % of each estimation record (fitted on the first 80 %), or an
+ * information criterion of the one-step residuals of a fit on all of it. */
+enum { CRIT_TAIL, CRIT_AIC, CRIT_BIC, CRIT_FPE };
+
 typedef struct {
     int predict;                     /* pcfit predict */
+    int search;                      /* pcfit search */
     int kind;                        /* PC_MODEL_* */
     int exact;                       /* elman: exact Jacobian */
     const char *model_name;
@@ -104,6 +117,10 @@ typedef struct {
     size_t starts;              /* --starts N: seeds seed .. seed+N-1 */
     size_t fr_patience;         /* free-run early stopping: validation failures allowed */
     int fr_patience_given;
+    /* pcfit search: the grid (lists) and the criterion */
+    grid_list g_nk, g_r, g_q, g_hidden, g_degree;
+    int criterion;              /* CRIT_TAIL, CRIT_AIC, CRIT_BIC, CRIT_FPE */
+    int grid_given, criterion_given;
     int terms_crit;             /* poly: PC_FROLS_* */
     int degree_given, terms_given, max_terms_given;
     int init;
@@ -121,6 +138,7 @@ static void usage(void)
     printf(
 "usage: pcfit [options] RECORD                        the paper's protocol on one record\n"
 "       pcfit [options] --estimation FILE [--estimation FILE ...] [--validation FILE ...]\n"
+"       pcfit search [options] --estimation FILE ... [--validation FILE ...]   (or RECORD)\n"
 "       pcfit predict -m MODEL [--horizon K] [-o FILE] RECORD ...\n"
 "Fit a model from an input column to an output column of measured records (tables:\n"
 "TSV with '#' lines as pcsim writes, CSV or whitespace columns, with or without a\n"
@@ -202,6 +220,20 @@ static void usage(void)
 "                         %d; MATLAB's max_fail is 6, which stopped within the first\n"
 "                         tens of epochs on slowly varying records; see\n"
 "                         bench/freerun_stopping.sh)\n"
+"Structure search (pcfit search: every combination of the lists below is fitted with\n"
+"the other options as given, scored on the estimation data only, the ranking printed,\n"
+"and the best refitted on all the estimation data and reported as pcfit reports a fit;\n"
+"every configuration is scored on the same targets, from the grid's largest delay + 1)\n"
+"  --grid-input-delay L   dead times NK to try, a list such as 0,1 (default 0,1)\n"
+"  --grid-in-delays L     input delays R (narx, arx, poly, bp; default 0,1,2,4)\n"
+"  --grid-fb-delays L     feedback delays Q (narx, arx, poly; default 1,2,3,4)\n"
+"  --grid-hidden L        hidden nodes (narx, bp, elman; default 5,10,20)\n"
+"  --grid-degree L        poly degrees (default 1,2,3)\n"
+"  --criterion C          tail (default): fit on the first 80 %% of each estimation\n"
+"                         record's targets, score the free-run nrmse of the last 20 %%;\n"
+"                         aic, bic or fpe of the one-step residuals of a fit on all of\n"
+"                         them (N ln(RSS/N) + 2P, + P ln N, + N ln((N+P)/(N-P)); P\n"
+"                         parameters); ties go to fewer parameters, then fewer taps\n"
 "Evaluation and output\n"
 "  --horizon K            narx, arx, poly: also score K-step-ahead prediction (default: off)\n"
 "  --resid-lags M         lags of the residual tests (default %d, MATLAB resid's)\n"
@@ -407,6 +439,38 @@ static void set_validation(config *c, const char *opt, const char *v)
 
 static void set_out(config *c, const char *opt, const char *v) { (void)opt; c->out = v; }
 
+/* --grid-...: a comma-separated list of counts. */
+static void parse_grid(const char *opt, const char *v, grid_list *g, size_t lo, size_t hi)
+{
+    char buf[512];
+    if (strlen(v) >= sizeof buf) pc_cli_die("%s: '%.40s...' is too long", opt, v);
+    strcpy(buf, v);
+    g->n = 0;
+    for (char *save = NULL, *tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+        if (g->n == GRID_MAX) pc_cli_die("%s: more than %d values", opt, GRID_MAX);
+        size_t x = count_arg(opt, tok, lo, hi);
+        for (size_t i = 0; i < g->n; i++)
+            if (g->v[i] == x) pc_cli_die("%s: %zu is given twice in '%s'", opt, x, v);
+        g->v[g->n++] = x;
+    }
+    if (g->n == 0 || v[strlen(v) - 1] == ',' || v[0] == ',' || strstr(v, ",,"))
+        pc_cli_die("%s: '%s' is not a comma-separated list of counts", opt, v);
+}
+
+static void set_grid_nk(config *c, const char *o, const char *v) { parse_grid(o, v, &c->g_nk, 0, 10000), c->grid_given = 1; }
+static void set_grid_r(config *c, const char *o, const char *v) { parse_grid(o, v, &c->g_r, 0, 10000), c->grid_given = 1; }
+static void set_grid_q(config *c, const char *o, const char *v) { parse_grid(o, v, &c->g_q, 0, 10000), c->grid_given = 1; }
+static void set_grid_hidden(config *c, const char *o, const char *v) { parse_grid(o, v, &c->g_hidden, 1, 10000), c->grid_given = 1; }
+static void set_grid_degree(config *c, const char *o, const char *v) { parse_grid(o, v, &c->g_degree, 1, PC_POLY_MAX_DEGREE), c->grid_given = 1; }
+
+static void set_criterion(config *c, const char *opt, const char *v)
+{
+    static const char *const C[] = {"tail", "aic", "bic", "fpe"};
+    for (int i = 0; i < 4; i++)
+        if (!strcmp(v, C[i])) { c->criterion = i, c->criterion_given = 1; return; }
+    pc_cli_die("%s: '%s' is not tail, aic, bic or fpe", opt, v);
+}
+
 static void set_m(config *c, const char *opt, const char *v)
 {
     (void)opt;
@@ -452,6 +516,12 @@ static const option OPTIONS[] = {
     SETTER("--init-readout", 1, IN_TRAINING, set_init_readout),
     SETTER("--estimation", 1, IN_TRAINING, set_estimation),
     SETTER("--validation", 1, ANYWHERE, set_validation),
+    SETTER("--grid-input-delay", 1, IN_TRAINING, set_grid_nk),
+    SETTER("--grid-in-delays", 1, IN_TRAINING, set_grid_r),
+    SETTER("--grid-fb-delays", 1, IN_TRAINING, set_grid_q),
+    SETTER("--grid-hidden", 1, IN_TRAINING, set_grid_hidden),
+    SETTER("--grid-degree", 1, IN_TRAINING, set_grid_degree),
+    SETTER("--criterion", 1, IN_TRAINING, set_criterion),
     SETTER("-o", 1, ANYWHERE, set_out),
     SETTER("-m", 1, ANYWHERE, set_m),
 };
@@ -497,6 +567,13 @@ static void parse_args(config *c, int argc, char **argv)
     c->degree = POLY_DEGREE, c->max_terms = POLY_MAX_TERMS, c->terms_crit = PC_FROLS_BIC;
     int i0 = 1;
     if (argc > 1 && !strcmp(argv[1], "predict")) c->predict = 1, i0 = 2;
+    else if (argc > 1 && !strcmp(argv[1], "search")) c->search = 1, i0 = 2;
+    /* the documented default grid */
+    c->g_nk = (grid_list){2, {0, 1}};
+    c->g_r = (grid_list){4, {0, 1, 2, 4}};
+    c->g_q = (grid_list){4, {1, 2, 3, 4}};
+    c->g_hidden = (grid_list){3, {5, 10, 20}};
+    c->g_degree = (grid_list){3, {1, 2, 3}};
     for (int i = i0; i < argc; i++) {
         const char *a = argv[i];
         if (!strcmp(a, "--help") || !strcmp(a, "-h")) { usage(); exit(0); }
@@ -607,6 +684,14 @@ static void check_config(config *c)
     if (c->fr_epochs && !has_feedback(c->kind))
         pc_cli_die("--freerun-epochs applies to narx and arx, and to poly (the model is %s)", m);
     if (c->fr_es_given && !c->fr_epochs) pc_cli_die("--freerun-early-stopping needs --freerun-epochs N");
+    if (!c->search && (c->grid_given || c->criterion_given))
+        pc_cli_die("the --grid-... options and --criterion are pcfit search's");
+    if (c->search && (c->NK_given || c->R_given || c->Q_given || c->hidden || c->degree_given))
+        pc_cli_die("pcfit search chooses the delays, hidden size and degree: give them as "
+                   "--grid-input-delay, --grid-in-delays, --grid-fb-delays, --grid-hidden, --grid-degree");
+    if (c->search && c->first)
+        pc_cli_die("pcfit search scores every configuration on the same targets (from the grid's "
+                   "largest delay + 1): --first-target has no use");
     if (c->fr_patience_given && !(c->fr_epochs && c->fr_early_stopping))
         pc_cli_die("--freerun-patience needs --freerun-epochs N with --freerun-early-stopping on");
     if (c->starts > 1 && (c->kind == PC_MODEL_ARX || c->kind == PC_MODEL_POLY))
@@ -707,6 +792,7 @@ typedef struct {
     size_t start, n_starts, best_start;
     double *start_crit;
     char label[128];         /* the progress line's text, "start k/N: ..." */
+    size_t search_i, search_n; /* pcfit search: the configuration being fitted */
     /* outputs, created before training so that a bad path fails first */
     FILE *out_fp, *model_fp;
     char what[2048];         /* one line: what was fitted on what */
@@ -783,8 +869,11 @@ static size_t default_epochs(const config *c);
  * are several. */
 static const char *label(fit_run *r, const char *what)
 {
-    if (r->n_starts <= 1) return what;
-    snprintf(r->label, sizeof r->label, "start %zu/%zu: %s", r->start + 1, r->n_starts, what);
+    char cfg[48] = "", st[48] = "";
+    if (r->search_n) snprintf(cfg, sizeof cfg, "configuration %zu/%zu: ", r->search_i + 1, r->search_n);
+    if (r->n_starts > 1) snprintf(st, sizeof st, "start %zu/%zu: ", r->start + 1, r->n_starts);
+    if (!cfg[0] && !st[0]) return what;
+    snprintf(r->label, sizeof r->label, "%s%s%s", cfg, st, what);
     return r->label;
 }
 
@@ -1578,25 +1667,205 @@ static void free_records(rec_t *recs, size_t n)
 
 /* ==== main ================================================================ */
 
+/* The records read, the outputs created, the scaling fitted, the segments
+ * made: everything before the first fit. */
+static void prepare(const config *c, fit_run *r)
+{
+    memset(r, 0, sizeof *r);
+    load_records(c, r);
+    open_outputs(c, r);
+    fit_scaling(c, r);
+    make_segments(c, r);
+}
+
+/* After the fit: evaluate, save and report; release the run. */
+static void complete(const config *c, fit_run *r, int argc, char **argv)
+{
+    finish_model(c, r);
+    evaluate(&r->pm, r->seg, r->n_seg, c->horizon, r->single && c->kind == PC_MODEL_ELMAN);
+    describe(c, r);
+    if (r->out_fp) save_predictions(r->out_fp, r->seg, r->n_seg, &r->sy, r->what);
+    if (r->model_fp) save_model(c, r, argc, argv);
+    report(c, r);
+    free_preds(r->seg, r->n_seg);
+}
+
+static void free_run(fit_run *r)
+{
+    free_records(r->recs, r->n_rec);
+    free(r->recs), free(r->raw), free(r->seg), free(r->es), free(r->m.w), free(r->m.terms);
+    free(r->poly_err), free(r->poly_crit), free(r->start_crit);
+}
+
 static int run_fit(const config *c, int argc, char **argv)
 {
     static fit_run r; /* static: see fit_run */
-    memset(&r, 0, sizeof r);
-    load_records(c, &r);
-    open_outputs(c, &r);
-    fit_scaling(c, &r);
-    make_segments(c, &r);
+    prepare(c, &r);
     fit_starts(c, &r);
-    finish_model(c, &r);
-    evaluate(&r.pm, r.seg, r.n_seg, c->horizon, r.single && c->kind == PC_MODEL_ELMAN);
-    describe(c, &r);
-    if (r.out_fp) save_predictions(r.out_fp, r.seg, r.n_seg, &r.sy, r.what);
-    if (r.model_fp) save_model(c, &r, argc, argv);
-    report(c, &r);
-    free_preds(r.seg, r.n_seg);
-    free_records(r.recs, r.n_rec);
-    free(r.recs), free(r.raw), free(r.seg), free(r.es), free(r.m.w), free(r.m.terms);
-    free(r.poly_err), free(r.poly_crit), free(r.start_crit);
+    complete(c, &r, argc, argv);
+    free_run(&r);
+    pc_cli_finish();
+    return 0;
+}
+
+/* ---- pcfit search ---- */
+
+/* One configuration of the grid and its score. */
+typedef struct {
+    size_t nk, R, Q, size; /* size: hidden nodes, or poly's degree (0: none) */
+    size_t P;              /* parameters of the fit */
+    double score;          /* the criterion (lower is better; INFINITY: failed) */
+    size_t index;          /* place in the grid */
+} search_point;
+
+static const char *const CRIT_NAME[4] = {"tail", "aic", "bic", "fpe"};
+
+/* The grid of the kind: which lists apply. */
+static size_t grid_points(const config *c, search_point *pts, size_t max)
+{
+    const int elman = c->kind == PC_MODEL_ELMAN, poly = c->kind == PC_MODEL_POLY;
+    const int fb = has_feedback(c->kind), hid = !(c->kind == PC_MODEL_ARX || poly);
+    const grid_list one = {1, {0}};
+    const grid_list *nk = elman ? &one : &c->g_nk, *r = elman ? &one : &c->g_r;
+    const grid_list *q = fb ? &c->g_q : &one, *sz = hid ? &c->g_hidden : poly ? &c->g_degree : &one;
+    size_t n = 0;
+    for (size_t a = 0; a < nk->n; a++)
+        for (size_t b = 0; b < r->n; b++)
+            for (size_t d = 0; d < q->n; d++)
+                for (size_t e = 0; e < sz->n; e++) {
+                    if (n == max) pc_cli_die("pcfit search: more than %zu configurations", max);
+                    pts[n] = (search_point){nk->v[a], r->v[b], q->v[d], sz->v[e], 0, INFINITY, n};
+                    n++;
+                }
+    return n;
+}
+
+/* The configuration's settings in a copy of the options. */
+static config point_config(const config *c, const search_point *p, size_t t0)
+{
+    config k = *c;
+    k.NK = p->nk, k.R = p->R, k.Q = p->Q;
+    if (c->kind == PC_MODEL_POLY) k.degree = p->size;
+    else if (c->kind != PC_MODEL_ARX) k.hidden = p->size;
+    k.first = t0 + 1;
+    return k;
+}
+
+/* Score one fitted configuration: the free-run NRMSE of the tails (tail), or
+ * N ln(RSS/N) + a penalty in its P parameters of the one-step residuals on
+ * the estimation targets (the simulation's for bp and elman). */
+static double search_score(const config *k, fit_run *g, const pc_narx_segment *tail, size_t n_tail)
+{
+    finish_model(k, g);
+    const pc_narx_segment *seg = tail ? tail : g->es;
+    const size_t n_seg = tail ? n_tail : g->n_es, h = tail || !has_feedback(k->kind) ? PC_NARX_FREERUN : 1;
+    size_t N = pc_fit_segments_total(seg, n_seg), off = 0;
+    double *y = xmalloc(N, sizeof *y), rss = 0.0;
+    for (size_t s = 0; s < n_seg; s++) {
+        int rc = pc_model_predict(&g->pm, seg[s].u, seg[s].y, seg[s].n_series, seg[s].t0, seg[s].n, h, y + off);
+        if (rc) free(y), pc_cli_die("simulation failed: %s", pc_strerror(rc));
+        for (size_t i = 0; i < seg[s].n; i++) {
+            const double d = y[off + i] - seg[s].y[seg[s].t0 + i];
+            rss += d * d;
+        }
+        off += seg[s].n;
+    }
+    free(y);
+    if (!isfinite(rss)) return INFINITY;
+    const double Nd = (double)N, P = (double)g->m.P;
+    if (k->criterion == CRIT_TAIL) return sqrt(rss / Nd);
+    const double fit = Nd * log((rss > 1e-300 ? rss : 1e-300) / Nd);
+    if (k->criterion == CRIT_AIC) return fit + 2.0 * P;
+    if (k->criterion == CRIT_BIC) return fit + P * log(Nd);
+    return P < Nd ? fit + Nd * log((Nd + P) / (Nd - P)) : INFINITY;
+}
+
+/* Lower score first; on a tie (a larger candidate set from which the same
+ * terms were chosen, say) the fewer parameters, then the fewer regressor
+ * taps, then the grid's order (qsort is not stable: the index decides). */
+static int by_score(const void *a, const void *b)
+{
+    const search_point *x = a, *y = b;
+    if (x->score != y->score) return x->score < y->score ? -1 : 1;
+    if (x->P != y->P) return x->P < y->P ? -1 : 1;
+    const size_t tx = x->R + x->Q, ty = y->R + y->Q;
+    if (tx != ty) return tx < ty ? -1 : 1;
+    return x->index < y->index ? -1 : x->index > y->index;
+}
+
+/* pcfit search: every configuration of the grid fitted and scored on the
+ * estimation data only (the tails of the estimation records, or a criterion
+ * of the fit on all of them), the ranking printed, the best refitted on all
+ * the estimation data and reported, saved and scored as pcfit would. */
+static int run_search(const config *c, int argc, char **argv)
+{
+    enum { MAX_POINTS = 4096 };
+    static search_point pts[MAX_POINTS];
+    const size_t n = grid_points(c, pts, MAX_POINTS);
+    /* the same targets for all: from the grid's largest delay on */
+    size_t t0 = 0;
+    for (size_t i = 0; i < n && c->kind != PC_MODEL_ELMAN; i++) {
+        const size_t d = pts[i].nk + pts[i].R > pts[i].Q ? pts[i].nk + pts[i].R : pts[i].Q;
+        if (d > t0) t0 = d;
+    }
+    config base = *c;
+    base.NK = base.R = base.Q = 0;
+    base.first = t0 + 1;
+    static fit_run r; /* static: see fit_run */
+    prepare(&base, &r);
+    pc_narx_segment *fit = NULL, *tail = NULL;
+    size_t n_fit_targets = r.n_targets;
+    if (c->criterion == CRIT_TAIL) {
+        fit = xmalloc(r.n_es, sizeof *fit);
+        tail = xmalloc(r.n_es, sizeof *tail);
+        if (pc_fit_segments_split(r.es, r.n_es, PC_PROTOCOL_FIT_FRACTION, fit, tail))
+            pc_cli_die("pcfit search --criterion tail: an estimation record has too few targets to "
+                       "keep its last 20 %% for scoring");
+        n_fit_targets = pc_fit_segments_total(fit, r.n_es);
+    }
+    for (size_t i = 0; i < n; i++) {
+        config k = point_config(c, &pts[i], t0);
+        fit_run g = r; /* the records, scaling and segments shared; a model of its own */
+        memset(&g.m, 0, sizeof g.m);
+        g.poly_err = g.poly_crit = g.start_crit = NULL;
+        g.out_fp = g.model_fp = NULL;
+        g.search_i = i, g.search_n = n;
+        if (fit) g.es = fit, g.n_targets = n_fit_targets;
+        fit_starts(&k, &g);
+        pts[i].P = g.m.P;
+        pts[i].score = search_score(&k, &g, tail, tail ? r.n_es : 0);
+        free(g.m.w), free(g.m.terms), free(g.poly_err), free(g.poly_crit), free(g.start_crit);
+    }
+    free(fit), free(tail);
+    qsort(pts, n, sizeof *pts, by_score);
+    if (!isfinite(pts[0].score)) pc_cli_die("pcfit search: no configuration gave a finite score");
+    /* the winner, refitted on all the estimation data */
+    config win = point_config(c, &pts[0], t0);
+    fit_starts(&win, &r);
+    complete(&win, &r, argc, argv);
+    const char *size = c->kind == PC_MODEL_POLY ? "degree" : c->kind == PC_MODEL_ARX ? "-" : "hidden";
+    printf("# pcfit search: %zu configurations of %s, each fitted %s and scored by %s; every one on "
+           "targets %zu.. of each record; lower is better; the first is refitted on all the "
+           "estimation data and reported above\n", n, c->model_name,
+           c->criterion == CRIT_TAIL ? "on the first 80 % of each estimation record's targets"
+                                     : "on all the estimation targets",
+           c->criterion == CRIT_TAIL ? "the free-run nrmse of the last 20 % (never the validation records)"
+           : c->criterion == CRIT_AIC ? "AIC of the one-step residuals (N ln(RSS/N) + 2P)"
+           : c->criterion == CRIT_BIC ? "BIC of the one-step residuals (N ln(RSS/N) + P ln N)"
+                                      : "FPE of the one-step residuals (N ln(RSS/N) + N ln((N+P)/(N-P)))",
+           t0 + 1);
+    printf("# rank\tinput_delay\tin_delays\tfb_delays\t%s\tparameters\t%s\n", size, CRIT_NAME[c->criterion]);
+    for (size_t i = 0; i < n; i++)
+        printf("# %zu\t%zu\t%zu\t%zu\t%s%zu\t%zu\t%.10g\n", i + 1, pts[i].nk, pts[i].R, pts[i].Q,
+               "", pts[i].size, pts[i].P, pts[i].score);
+    printf("search_configurations\t%zu\n", n);
+    if (c->kind != PC_MODEL_ELMAN)
+        printf("search_chosen_input_delay\t%zu\nsearch_chosen_in_delays\t%zu\n", pts[0].nk, pts[0].R);
+    if (has_feedback(c->kind)) printf("search_chosen_fb_delays\t%zu\n", pts[0].Q);
+    if (c->kind != PC_MODEL_ARX)
+        printf("search_chosen_%s\t%zu\n", c->kind == PC_MODEL_POLY ? "degree" : "hidden", pts[0].size);
+    row("search_chosen_score", pts[0].score, "not finite");
+    free_run(&r);
     pc_cli_finish();
     return 0;
 }
@@ -1655,5 +1924,5 @@ int main(int argc, char **argv)
     static config c;
     parse_args(&c, argc, argv);
     check_config(&c);
-    return c.predict ? run_predict(&c) : run_fit(&c, argc, argv);
+    return c.predict ? run_predict(&c) : c.search ? run_search(&c, argc, argv) : run_fit(&c, argc, argv);
 }
