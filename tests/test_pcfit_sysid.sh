@@ -90,6 +90,26 @@ for k in arx bp elman elman-exact; do
 done
 check pcfit_per_record_rows grep -q '^validation2_freerun_fit_pct	' "$T/b"
 
+# ---- predict from the input alone ----
+# the free run needs only the model's Q = 10 outputs before its first target
+cut -d, -f1,2 "$T/val.csv" > "$T/val-u.csv"
+init=$(awk -F, 'NR >= 2 && NR <= 11 { printf "%s%s", (NR > 2 ? "," : ""), $3 }' "$T/val.csv")
+$PCFIT predict -m "$T/model.txt" --initial "$init" -o "$T/pu.tsv" "$T/val-u.csv" > "$T/pu.txt" 2> "$T/pu.err"
+awk '!/^#/ { print $3, $7 }' "$T/pr.tsv" > "$T/a"; awk '!/^#/ { print $3, $4 }' "$T/pu.tsv" > "$T/b"
+check "pcfit_predict_input_alone_with_measured_history_is_free_run rows=$(wc -l < "$T/b") $(cat "$T/pu.err")" cmp -s "$T/a" "$T/b"
+check pcfit_predict_input_alone_says_so grep -q "no column 'y': simulated from the input alone" "$T/pu.txt"
+check pcfit_predict_input_alone_no_metric_rows [ "$(grep -c '^validation_' "$T/pu.txt")" -eq 0 ]
+check pcfit_predict_input_alone_columns grep -q '^# set	record	sample	freerun$' "$T/pu.tsv"
+# zeros by default: the difference from the free run dies out (a stable model)
+$PCFIT predict -m "$T/model.txt" -o "$T/pz.tsv" "$T/val-u.csv" > /dev/null
+d=$(awk 'FNR == 1 { f++ } !/^#/ { if (f == 1) a[$3] = $7; else if ($3 > 200) { x = $4 - a[$3]; if (x < 0) x = -x; if (x > m) m = x } }
+    END { printf "%.3g", m + 0 }' "$T/pr.tsv" "$T/pz.tsv")
+check "pcfit_predict_input_alone_zeros_forgotten max_diff_after_200=$d bound=1e-3" lt "$d" 1e-3
+# a record with the output and one without, in one call
+$PCFIT predict -m "$T/model.txt" "$T/val.csv" "$T/val-u.csv" > "$T/pm.txt"
+grep '^validation_' "$T/pm.txt" | grep -v resid > "$T/a"; grep '^validation_' "$T/pr.txt" | grep -v '_kstep_\|resid' > "$T/b"
+check pcfit_predict_mixed_records_metrics_from_measured_only cmp -s "$T/a" "$T/b"
+
 # ---- the same data in other table shapes reads the same ----
 printf '\357\273\277' > "$T/bom.csv"; sed 's/$/\r/' "$T/val.csv" >> "$T/bom.csv"
 $PCFIT predict -m "$T/model.txt" --horizon 5 "$T/bom.csv" | grep '^validation' > "$T/c"
@@ -129,7 +149,7 @@ $PCFIT --help > "$T/help"
 for o in --input --output --validation-input --validation-output --train --estimation --validation \
     --first-target --scale --zero-input --model --input-delay --in-delays --fb-delays --degree --terms \
     --max-terms --resid-lags --starts --freerun-patience --grid-input-delay --grid-in-delays --grid-fb-delays \
-    --grid-hidden --grid-degree --criterion --hidden --init --init-uniform --seed --epochs --gamma --eta --sample-order \
+    --grid-hidden --grid-degree --criterion --initial --hidden --init --init-uniform --seed --epochs --gamma --eta --sample-order \
     --early-stopping --jacobian --freerun-epochs --freerun-early-stopping --horizon -o -m; do
     grep -q -- "^  $o " "$T/help" || echo "$o"
 done > "$T/missing"
@@ -324,6 +344,7 @@ bad scale_value "--scale: 'all' is not estimation or whole-record" $C --scale al
 bad init_value "--init: 'tanh' is not nw" $C --init tanh $O $E
 bad oscillator_period "PERIOD must exceed 2" --model elman --input u --output y --init oscillator:1.5 $O $E
 # model files
+cut -d, -f1,3 "$T/val.csv" > "$T/val-y.csv"
 head -n -3 "$T/model.txt" > "$T/trunc.model"
 bad model_truncated "trunc.model: truncated or edited" predict -m "$T/trunc.model" -o "$T/o.tsv" "$T/val.csv"
 awk '/^parameters /{p=NR} p && NR == p + 3 { $0 = $0 "1" } { print }' "$T/model.txt" > "$T/edit.model"
@@ -349,6 +370,15 @@ bad predict_column "no column named 'u': the columns are unnamed" predict -m "$T
 bad predict_short "short.csv: 8 samples: the model's first target is sample 11" predict -m "$T/model.txt" -o "$T/o.tsv" "$T/short.csv"
 bad predict_training_option "--freerun-epochs is a training option" predict -m "$T/model.txt" --freerun-epochs 3 "$T/val.csv"
 bad predict_no_model "predict needs -m MODEL" predict "$T/val.csv"
+bad initial_count "--initial: give the model's 10 outputs before its first target" predict -m "$T/model.txt" \
+    --initial 1,2 -o "$T/o.tsv" "$T/val-u.csv"
+bad initial_with_outputs "--initial: every record has the output column 'y'" predict -m "$T/model.txt" \
+    --initial "$init" -o "$T/o.tsv" "$T/val.csv"
+bad initial_not_number "--initial: 'x' is not a number" predict -m "$T/model.txt" --initial x -o "$T/o.tsv" "$T/val-u.csv"
+bad initial_in_training "--initial is an option of pcfit predict" --initial 1 $O $E
+bad horizon_input_alone "--horizon: a record without the output column 'y'" predict -m "$T/model.txt" \
+    --horizon 3 -o "$T/o.tsv" "$T/val-u.csv"
+bad input_alone_no_input "no column named 'u' (columns: t, y)" predict -m "$T/model.txt" -o "$T/o.tsv" "$T/val-y.csv"
 # -o and -m are created before the fit: a bad path is named, not the fit's
 # problem (here the constant output it would meet next)
 bad outputs_before_fit "/nonexistent-dir/o.model: cannot open for writing" -m /nonexistent-dir/o.model \

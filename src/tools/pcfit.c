@@ -127,6 +127,7 @@ typedef struct {
     double init_v[4];
     uint64_t seed;
     const char *out, *model_out, *model_in;
+    const char *initial;        /* predict --initial V[,V...]: a free run's initial outputs */
     const char *record;
     const char *est[MAX_RECORDS], *val[MAX_RECORDS];
     size_t n_est, n_val;
@@ -139,7 +140,7 @@ static void usage(void)
 "usage: pcfit [options] RECORD                        the paper's protocol on one record\n"
 "       pcfit [options] --estimation FILE [--estimation FILE ...] [--validation FILE ...]\n"
 "       pcfit search [options] --estimation FILE ... [--validation FILE ...]   (or RECORD)\n"
-"       pcfit predict -m MODEL [--horizon K] [-o FILE] RECORD ...\n"
+"       pcfit predict -m MODEL [--horizon K] [--initial V,...] [-o FILE] RECORD ...\n"
 "Fit a model from an input column to an output column of measured records (tables:\n"
 "TSV with '#' lines as pcsim writes, CSV or whitespace columns, with or without a\n"
 "header row; CRLF and a UTF-8 byte-order mark are fine; '-' = standard input).\n\n"
@@ -241,6 +242,11 @@ static void usage(void)
 "                         (default: none)\n"
 "  -m FILE                save the model (training) / the model to apply (predict;\n"
 "                         required there); default: none\n"
+"  --initial V,...        predict: a record without the output column is simulated from\n"
+"                         its input alone (the free run) from these Q outputs before the\n"
+"                         first target, oldest first, in the output's unit (default: Q\n"
+"                         zeros); a record that has the column starts from its measured\n"
+"                         outputs, and its metrics are printed as usual\n"
 "  --help                 this text\n\n"
 "stdout: in RECORD mode first the paper's Table 1 rows (train_rmse, test_rmse, train_r,\n"
 "test_r and the regression lines output = a*target + b, normalised scale), then rows\n"
@@ -438,6 +444,7 @@ static void set_validation(config *c, const char *opt, const char *v)
 }
 
 static void set_out(config *c, const char *opt, const char *v) { (void)opt; c->out = v; }
+static void set_initial(config *c, const char *opt, const char *v) { (void)opt; c->initial = v; }
 
 /* --grid-...: a comma-separated list of counts. */
 static void parse_grid(const char *opt, const char *v, grid_list *g, size_t lo, size_t hi)
@@ -522,6 +529,7 @@ static const option OPTIONS[] = {
     SETTER("--grid-hidden", 1, IN_TRAINING, set_grid_hidden),
     SETTER("--grid-degree", 1, IN_TRAINING, set_grid_degree),
     SETTER("--criterion", 1, IN_TRAINING, set_criterion),
+    SETTER("--initial", 1, IN_PREDICT, set_initial),
     SETTER("-o", 1, ANYWHERE, set_out),
     SETTER("-m", 1, ANYWHERE, set_m),
 };
@@ -590,6 +598,8 @@ static void parse_args(config *c, int argc, char **argv)
         }
         const option *o = find_option(a);
         if (!o) pc_cli_die("unknown option '%s' (see pcfit --help)", a);
+        if (!c->predict && !(o->where & IN_TRAINING))
+            pc_cli_die("%s is an option of pcfit predict", a);
         if (c->predict && !(o->where & IN_PREDICT))
             pc_cli_die("%s is a training option; predict takes -m, --validation, --horizon, --input, --output, --initial, --plot and -o", a);
         if (eq && !o->takes_value) pc_cli_die("%s takes no value (got '%s')", a, v);
@@ -721,6 +731,7 @@ typedef struct {
     size_t n_series;   /* samples the segment may read */
     size_t t0, n;      /* targets t0 .. t0+n-1 (0-based) */
     double *pred[N_MODES]; /* predictions (scaled), NULL when the mode is not scored */
+    int input_only;    /* predict: the record has no output column (free run only, no target) */
 } seg_t;
 
 static void *xmalloc(size_t n, size_t size)
@@ -1111,13 +1122,13 @@ static void make_segments(const config *c, fit_run *r)
     r->seg = xmalloc(r->n_seg, sizeof *r->seg);
     if (r->single) {
         const size_t n = r->recs[0].rec->n, ntrain = r->ntrain;
-        r->seg[0] = (seg_t){&r->recs[0], SET_EST, 1, ntrain, t0, ntrain - t0, {0}};
-        r->seg[1] = (seg_t){&r->recs[0], SET_VAL, 1, n, ntrain, n - ntrain, {0}};
+        r->seg[0] = (seg_t){&r->recs[0], SET_EST, 1, ntrain, t0, ntrain - t0, {0}, 0};
+        r->seg[1] = (seg_t){&r->recs[0], SET_VAL, 1, n, ntrain, n - ntrain, {0}, 0};
     } else {
         for (size_t i = 0; i < r->n_rec; i++) {
             const int set = i < c->n_est ? SET_EST : SET_VAL;
             const size_t idx = set == SET_EST ? i + 1 : i - c->n_est + 1, n = r->recs[i].rec->n;
-            r->seg[i] = (seg_t){&r->recs[i], set, idx, n, t0, n - t0, {0}};
+            r->seg[i] = (seg_t){&r->recs[i], set, idx, n, t0, n - t0, {0}, 0};
         }
     }
     r->n_es = r->single ? 1 : c->n_est;
@@ -1306,7 +1317,7 @@ static void evaluate(const pc_model *pm, seg_t *seg, size_t n_seg, size_t horizo
         }
         /* BP and Elman use no measured output: their simulation is all there
          * is, reported as the free run. */
-        const int feedback = kind_of(kind)->feedback;
+        const int feedback = kind_of(kind)->feedback && !g->input_only;
         const int modes[N_MODES] = {feedback, feedback && horizon > 0, 1};
         for (int k = 0; k < N_MODES; k++) {
             if (!modes[k]) continue;
@@ -1332,14 +1343,15 @@ static size_t gather(const seg_t *seg, size_t n_seg, int set, int k, const seg_t
 {
     size_t n = 0;
     for (size_t s = 0; s < n_seg; s++)
-        if ((only ? &seg[s] == only : set < 0 || seg[s].set == set) && seg[s].pred[k]) n += seg[s].n;
+        if ((only ? &seg[s] == only : set < 0 || seg[s].set == set) && seg[s].pred[k] && !seg[s].input_only)
+            n += seg[s].n;
     if (n == 0) return 0;
     *t = xmalloc(n, sizeof **t);
     *y = xmalloc(n, sizeof **y);
     size_t off = 0;
     for (size_t s = 0; s < n_seg; s++) {
         const seg_t *g = &seg[s];
-        if (!(only ? g == only : set < 0 || g->set == set) || !g->pred[k]) continue;
+        if (!(only ? g == only : set < 0 || g->set == set) || !g->pred[k] || g->input_only) continue;
         memcpy(*t + off, g->r->y + g->t0, g->n * sizeof **t);
         memcpy(*y + off, g->pred[k], g->n * sizeof **y);
         off += g->n;
@@ -1364,21 +1376,24 @@ static void open_outputs(const config *c, fit_run *r)
 static void save_predictions(FILE *fp, const seg_t *seg, size_t n_seg, const pc_minmax *sy,
                              const char *what)
 {
-    int have[N_MODES] = {0};
-    for (size_t s = 0; s < n_seg; s++)
+    int have[N_MODES] = {0}, targets = 0;
+    for (size_t s = 0; s < n_seg; s++) {
         for (int k = 0; k < N_MODES; k++) have[k] |= seg[s].pred[k] != NULL;
+        targets |= !seg[s].input_only;
+    }
     pc_io_provenance(fp, "pcfit");
     fprintf(fp, "# %s\n", what);
     fprintf(fp, "# scaling of the output: [%.17g, %.17g]; values below in the output's unit\n", sy->min, sy->max);
     fprintf(fp, "# set: 0 estimation, 1 validation; record: its number in the set; sample: 1-based in the record\n");
-    fprintf(fp, "# set\trecord\tsample\ttarget");
+    fprintf(fp, "# set\trecord\tsample%s", targets ? "\ttarget" : "");
     for (int k = 0; k < N_MODES; k++)
         if (have[k]) fprintf(fp, "\t%s", MODE_NAME[k]);
     fputc('\n', fp);
     for (size_t s = 0; s < n_seg; s++) {
         const seg_t *g = &seg[s];
         for (size_t i = 0; i < g->n; i++) {
-            fprintf(fp, "%d\t%zu\t%zu\t%.10g", g->set, g->index, g->t0 + i + 1, g->r->rec->y[g->t0 + i]);
+            fprintf(fp, "%d\t%zu\t%zu", g->set, g->index, g->t0 + i + 1);
+            if (targets) fprintf(fp, "\t%.10g", g->input_only ? NAN : g->r->rec->y[g->t0 + i]);
             for (int k = 0; k < N_MODES; k++) {
                 if (!have[k]) continue;
                 double v = g->pred[k] ? g->pred[k][i] : NAN;
@@ -1465,10 +1480,10 @@ static void print_metrics(const seg_t *seg, size_t n_seg, double range, int firs
         }
     for (int set = first_set; set < 2; set++) {
         size_t count = 0;
-        for (size_t s = 0; s < n_seg; s++) count += seg[s].set == set;
+        for (size_t s = 0; s < n_seg; s++) count += seg[s].set == set && !seg[s].input_only;
         if (count < 2) continue;
         for (size_t s = 0; s < n_seg; s++) {
-            if (seg[s].set != set) continue;
+            if (seg[s].set != set || seg[s].input_only) continue;
             char prefix[40];
             snprintf(prefix, sizeof prefix, "%s%zu", SET_NAME[set], seg[s].index);
             for (int k = 0; k < N_MODES; k++) {
@@ -1491,7 +1506,7 @@ static void print_outside(const seg_t *seg, size_t n_seg, const pc_minmax *su, c
     size_t nu = 0, ny = 0, n = 0;
     for (size_t s = 0; s < n_seg; s++) {
         const seg_t *g = &seg[s];
-        if (g->set != SET_VAL) continue;
+        if (g->set != SET_VAL || g->input_only) continue;
         /* the whole validation record (RECORD mode: the testing block) */
         size_t a = single ? g->t0 : 0, b = g->t0 + g->n;
         if (!zero_input) nu += pc_records_outside(su, g->r->rec->u + a, b - a);
@@ -1513,7 +1528,7 @@ static void print_resid(const seg_t *seg, size_t n_seg, size_t lags, int feedbac
 {
     const int k = feedback ? MODE_ONESTEP : MODE_FREERUN;
     size_t n_v = 0;
-    for (size_t s = 0; s < n_seg; s++) n_v += seg[s].set == SET_VAL && seg[s].pred[k];
+    for (size_t s = 0; s < n_seg; s++) n_v += seg[s].set == SET_VAL && seg[s].pred[k] && !seg[s].input_only;
     if (!n_v) return;
     pc_resid_series *rs = xmalloc(n_v, sizeof *rs);
     double **e = xmalloc(n_v, sizeof *e);
@@ -1521,7 +1536,7 @@ static void print_resid(const seg_t *seg, size_t n_seg, size_t lags, int feedbac
     int finite = 1;
     for (size_t s = 0; s < n_seg; s++) {
         const seg_t *g = &seg[s];
-        if (g->set != SET_VAL || !g->pred[k]) continue;
+        if (g->set != SET_VAL || !g->pred[k] || g->input_only) continue;
         e[j] = xmalloc(g->n, sizeof **e);
         for (size_t i = 0; i < g->n; i++) {
             e[j][i] = g->r->y[g->t0 + i] - g->pred[k][i];
@@ -1884,18 +1899,59 @@ static int run_predict(const config *c)
     if (c->horizon && !kind_of(pm.kind)->feedback)
         pc_cli_die("--horizon applies to narx and arx, and to poly (the model in %s is %s)", c->model_in,
                    pc_model_kind_name(pm.kind));
-    const size_t t0 = pm.first_target;
+    const size_t t0 = pm.first_target, Q = pm.tdl.fb_last;
+    /* --initial: the Q outputs before the first target, oldest first */
+    double *init = xmalloc(Q ? Q : 1, sizeof *init);
+    for (size_t q = 0; q < Q; q++) init[q] = 0.0;
+    if (c->initial) {
+        if (Q == 0)
+            pc_cli_die("--initial: the %s model in %s feeds back no outputs, so a free run needs none",
+                       pc_model_kind_name(pm.kind), c->model_in);
+        char buf[4096];
+        if (strlen(c->initial) >= sizeof buf) pc_cli_die("--initial: the list is too long");
+        strcpy(buf, c->initial);
+        size_t q = 0;
+        for (char *save = NULL, *tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+            if (q == Q) pc_cli_die("--initial: more than the model's %zu fed-back outputs", Q);
+            init[q++] = pc_cli_double("--initial", tok);
+        }
+        if (q != Q || c->initial[0] == ',' || c->initial[strlen(c->initial) - 1] == ',' || strstr(c->initial, ",,"))
+            pc_cli_die("--initial: give the model's %zu outputs before its first target (oldest first, "
+                       "comma-separated, in the output's unit), got '%s'", Q, c->initial);
+    }
     recs = xmalloc(c->n_val, sizeof *recs);
     raw = xmalloc(c->n_val, sizeof *raw);
     seg = xmalloc(c->n_val, sizeof *seg);
+    size_t n_input_only = 0;
     for (size_t i = 0; i < c->n_val; i++) {
-        load(&recs[i], &raw[i], c->val[i], incol, outcol);
-        if (recs[i].rec->n < t0 + 2)
+        char err2[512];
+        memset(&recs[i], 0, sizeof recs[i]);
+        recs[i].rec = &raw[i];
+        if (pc_record_read_opt(c->val[i], incol, outcol, 1, &raw[i], err2, sizeof err2)) pc_cli_die("%s", err2);
+        const size_t n = raw[i].n;
+        if (n < t0 + 2)
             pc_cli_die("%s: %zu samples: the model's first target is sample %zu, which leaves fewer "
-                       "than 2 targets", c->val[i], recs[i].rec->n, t0 + 1);
+                       "than 2 targets", c->val[i], n, t0 + 1);
+        const int input_only = raw[i].y == NULL;
+        if (input_only) {
+            /* the free run's history: --initial or zeros, in the output's unit;
+             * no other output sample is read */
+            raw[i].y = malloc(n * sizeof *raw[i].y);
+            if (!raw[i].y) pc_cli_die("out of memory");
+            for (size_t k = 0; k < n; k++) raw[i].y[k] = NAN;
+            for (size_t q = 0; q < Q; q++) raw[i].y[t0 - Q + q] = init[q];
+            n_input_only++;
+        }
         scale(&recs[i], &pm);
-        seg[i] = (seg_t){&recs[i], SET_VAL, i + 1, recs[i].rec->n, t0, recs[i].rec->n - t0, {0}};
+        seg[i] = (seg_t){&recs[i], SET_VAL, i + 1, n, t0, n - t0, {0}, input_only};
     }
+    free(init);
+    if (c->initial && !n_input_only)
+        pc_cli_die("--initial: every record has the output column '%s'; its measured outputs are the "
+                   "free run's history (--initial is for records of the input alone)", outcol);
+    if (c->horizon && n_input_only)
+        pc_cli_die("--horizon: a record without the output column '%s' has no measured outputs to "
+                   "predict k steps ahead from", outcol);
     FILE *out_fp = c->out ? pc_cli_create(c->out) : NULL;
     evaluate(&pm, seg, c->n_val, c->horizon, 0);
     char what[2048];
@@ -1904,9 +1960,24 @@ static int run_predict(const config *c)
              c->n_val == 1 ? "" : "s", t0 + 1);
     if (out_fp) save_predictions(out_fp, seg, c->n_val, &pm.sy, what);
     printf("# %s\n", what);
-    for (size_t i = 0; i < c->n_val; i++)
-        printf("# validation%zu = %s (%zu samples, targets %zu..%zu)\n", i + 1, c->val[i],
-               recs[i].rec->n, t0 + 1, recs[i].rec->n);
+    for (size_t i = 0; i < c->n_val; i++) {
+        if (seg[i].input_only) {
+            char hist[96] = "";
+            if (Q) snprintf(hist, sizeof hist, ", initial outputs before sample %zu: %s", t0 + 1,
+                            c->initial ? c->initial : "0");
+            printf("# validation%zu = %s (%zu samples; no column '%s': simulated from the input alone, "
+                   "samples %zu..%zu%s)\n", i + 1, c->val[i], recs[i].rec->n, outcol, t0 + 1,
+                   recs[i].rec->n, hist);
+        } else {
+            printf("# validation%zu = %s (%zu samples, targets %zu..%zu)\n", i + 1, c->val[i],
+                   recs[i].rec->n, t0 + 1, recs[i].rec->n);
+        }
+    }
+    if (n_input_only) {
+        size_t n_sim = 0;
+        for (size_t i = 0; i < c->n_val; i++) n_sim += seg[i].input_only ? seg[i].n : 0;
+        printf("simulated_from_input_records\t%zu\nsimulated_from_input_samples\t%zu\n", n_input_only, n_sim);
+    }
     print_metrics(seg, c->n_val, pm.sy.max - pm.sy.min, SET_VAL);
     print_outside(seg, c->n_val, &pm.su, &pm.sy, pm.zero_input, 0);
     print_resid(seg, c->n_val, c->resid_lags, kind_of(pm.kind)->feedback, 0);
