@@ -149,7 +149,7 @@ $PCFIT --help > "$T/help"
 for o in --input --output --validation-input --validation-output --train --estimation --validation \
     --first-target --scale --zero-input --model --input-delay --in-delays --fb-delays --degree --terms \
     --max-terms --resid-lags --starts --freerun-patience --grid-input-delay --grid-in-delays --grid-fb-delays \
-    --grid-hidden --grid-degree --criterion --initial --hidden --init --init-uniform --seed --epochs --gamma --eta --sample-order \
+    --grid-hidden --grid-degree --criterion --initial --plot --hidden --init --init-uniform --seed --epochs --gamma --eta --sample-order \
     --early-stopping --jacobian --freerun-epochs --freerun-early-stopping --horizon -o -m; do
     grep -q -- "^  $o " "$T/help" || echo "$o"
 done > "$T/missing"
@@ -274,6 +274,16 @@ check "pcfit_poly_freerun_training final=$f1 initial=$f0" le "$f1" "$f0"
 # scaled, FROLS needs more terms for the same model (the reason for --scale none)
 $PCFIT --model poly --scale estimation --in-delays 1 $PE > "$T/ps.txt"
 check "pcfit_poly_scaled_needs_more_terms n=$(row poly_terms "$T/ps.txt")" lt 4 "$(row poly_terms "$T/ps.txt")"
+
+# ---- --plot: MATLAB's compare and the residual tests, a PDF by gnuplot ----
+if command -v gnuplot > /dev/null 2>&1; then
+    mkdir "$T/scratch"
+    TMPDIR="$T/scratch" $PCFIT --model poly --in-delays 1 $PE --plot "$T/fit.pdf" > /dev/null 2> "$T/plot.err"
+    check "pcfit_plot_writes_a_pdf $(cat "$T/plot.err")" sh -c "head -c 5 '$T/fit.pdf' | grep -q '^%PDF-'"
+    $PCFIT predict -m "$T/model.txt" --plot "$T/pred.pdf" "$T/val.csv" "$T/val-u.csv" > /dev/null 2> "$T/plot.err"
+    check "pcfit_predict_plot_writes_a_pdf $(cat "$T/plot.err")" sh -c "head -c 5 '$T/pred.pdf' | grep -q '^%PDF-'"
+    check pcfit_plot_leaves_no_scratch [ -z "$(ls -A "$T/scratch")" ]
+fi
 
 # ---- pcfit search ----
 # poly on Billings' system: the ranking and the choice come from the
@@ -416,3 +426,7 @@ bad grid_twice "--grid-fb-delays: 2 is given twice" search --grid-fb-delays 2,3,
 bad grid_value "--grid-hidden: must be between 1 and 10000, got 0" search --grid-hidden 0,5 $O $PE
 bad criterion_value "--criterion: 'mdl' is not tail, aic, bic or fpe" search --criterion mdl $O $PE
 bad search_first_target "--first-target has no use" search --first-target 9 $O $PE
+# without gnuplot on PATH the run stops before the fit, with no output
+rm -f "$T/no.pdf"
+PATH=/nonexistent-dir "$PCFIT" --model poly $PE -o "$T/o.tsv" --plot "$T/no.pdf" > /dev/null 2> "$T/err"; rc=$?
+check "pcfit_bad_plot_without_gnuplot msg=$(cat "$T/err")" sh -c "[ $rc -eq 2 ] && grep -q -- '--plot needs gnuplot' '$T/err' && [ ! -e '$T/no.pdf' ] && [ ! -e '$T/o.tsv' ]"

@@ -38,11 +38,15 @@
 #include "pc_records.h"
 #include "pc_resid.h"
 #include "pc_rng.h"
+#include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #define MAX_RECORDS 64 /* records per set */
 
@@ -128,6 +132,7 @@ typedef struct {
     uint64_t seed;
     const char *out, *model_out, *model_in;
     const char *initial;        /* predict --initial V[,V...]: a free run's initial outputs */
+    const char *plot;           /* --plot FILE.pdf */
     const char *record;
     const char *est[MAX_RECORDS], *val[MAX_RECORDS];
     size_t n_est, n_val;
@@ -242,6 +247,10 @@ static void usage(void)
 "                         (default: none)\n"
 "  -m FILE                save the model (training) / the model to apply (predict;\n"
 "                         required there); default: none\n"
+"  --plot FILE.pdf        draw, with gnuplot, the measured and simulated (free-run) output\n"
+"                         of the validation records (of the estimation records when there\n"
+"                         are none) as MATLAB's compare does, and the residual tests\n"
+"                         with their 95 %% bands\n"
 "  --initial V,...        predict: a record without the output column is simulated from\n"
 "                         its input alone (the free run) from these Q outputs before the\n"
 "                         first target, oldest first, in the output's unit (default: Q\n"
@@ -445,6 +454,7 @@ static void set_validation(config *c, const char *opt, const char *v)
 
 static void set_out(config *c, const char *opt, const char *v) { (void)opt; c->out = v; }
 static void set_initial(config *c, const char *opt, const char *v) { (void)opt; c->initial = v; }
+static void set_plot(config *c, const char *opt, const char *v) { (void)opt; c->plot = v; }
 
 /* --grid-...: a comma-separated list of counts. */
 static void parse_grid(const char *opt, const char *v, grid_list *g, size_t lo, size_t hi)
@@ -530,6 +540,7 @@ static const option OPTIONS[] = {
     SETTER("--grid-degree", 1, IN_TRAINING, set_grid_degree),
     SETTER("--criterion", 1, IN_TRAINING, set_criterion),
     SETTER("--initial", 1, IN_PREDICT, set_initial),
+    SETTER("--plot", 1, ANYWHERE, set_plot),
     SETTER("-o", 1, ANYWHERE, set_out),
     SETTER("-m", 1, ANYWHERE, set_m),
 };
@@ -805,7 +816,7 @@ typedef struct {
     char label[128];         /* the progress line's text, "start k/N: ..." */
     size_t search_i, search_n; /* pcfit search: the configuration being fitted */
     /* outputs, created before training so that a bad path fails first */
-    FILE *out_fp, *model_fp;
+    FILE *out_fp, *model_fp, *plot_fp;
     char what[2048];         /* one line: what was fitted on what */
 } fit_run;
 
@@ -1361,6 +1372,8 @@ static size_t gather(const seg_t *seg, size_t n_seg, int set, int k, const seg_t
 
 /* ==== save ================================================================ */
 
+static void check_gnuplot(void);
+
 /* Create the outputs (-o, -m) before anything is fitted, so that a path that
  * cannot be written, or a model that could not be saved, stops the run
  * before the training time is spent. */
@@ -1368,8 +1381,10 @@ static void open_outputs(const config *c, fit_run *r)
 {
     if (c->model_out && (strlen(c->incol) > PC_MODEL_NAME_MAX || strlen(c->outcol) > PC_MODEL_NAME_MAX))
         pc_cli_die("-m: a column name longer than %d bytes cannot be saved", PC_MODEL_NAME_MAX);
+    if (c->plot) check_gnuplot();
     r->out_fp = c->out ? pc_cli_create(c->out) : NULL;
     r->model_fp = c->model_out ? pc_cli_create(c->model_out) : NULL;
+    r->plot_fp = c->plot ? pc_cli_create(c->plot) : NULL;
 }
 
 /* Write every target and prediction in the output's unit. */
@@ -1437,6 +1452,194 @@ static void save_model(const config *c, const fit_run *r, int argc, char **argv)
     int bad = pc_model_write(r->model_fp, &r->pm, "pcfit", notes, 2);
     free(cmd), free(n1);
     if (bad) pc_cli_die("-m %s: write failed", c->model_out);
+}
+
+/* ==== plot ================================================================ */
+
+static int resid_run(const seg_t *seg, size_t n_seg, int set, size_t lags, int feedback,
+                     pc_resid_result *res, double *const *curves);
+
+/* Run gnuplot on `script` (no shell), its messages to `errpath`; the exit
+ * status, or -1 if it could not be started. */
+static int run_gnuplot(const char *script, const char *errpath)
+{
+    fflush(NULL);
+    pid_t pid = fork();
+    if (pid < 0) return -1;
+    if (pid == 0) {
+        int fd = open(errpath ? errpath : "/dev/null", O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        int nul = open("/dev/null", O_RDWR);
+        if (fd >= 0) dup2(fd, 2);
+        if (nul >= 0) dup2(nul, 1), dup2(nul, 0);
+        if (script) execlp("gnuplot", "gnuplot", script, (char *)NULL);
+        else execlp("gnuplot", "gnuplot", "-e", "set terminal pdfcairo", (char *)NULL);
+        _exit(127);
+    }
+    int st;
+    while (waitpid(pid, &st, 0) < 0)
+        if (errno != EINTR) return -1;
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+/* --plot needs gnuplot with its pdfcairo terminal: checked before the fit. */
+static void check_gnuplot(void)
+{
+    int rc = run_gnuplot(NULL, NULL);
+    if (rc == 127 || rc < 0) pc_cli_die("--plot needs gnuplot, which is not on PATH (Debian: gnuplot-nox)");
+    if (rc) pc_cli_die("--plot: gnuplot has no pdfcairo terminal (Debian: gnuplot-nox has it)");
+}
+
+/* A scratch folder for the plot's data and script (TMPDIR or /tmp). */
+static char *plot_dir(void)
+{
+    const char *base = getenv("TMPDIR");
+    if (!base || !*base) base = "/tmp";
+    char *d = xmalloc(strlen(base) + 32, 1);
+    sprintf(d, "%s/pcfit-plot-XXXXXX", base);
+    if (!mkdtemp(d)) free(d), pc_cli_die("--plot: cannot make a scratch folder in %s: %s", base, strerror(errno));
+    return d;
+}
+
+static void plot_cleanup(const char *dir)
+{
+    static const char *const F[] = {"compare.dat", "plot.gp", "plot.pdf", "gnuplot.err", "r0.dat",
+                                    "r1.dat", "r2.dat", "r3.dat", "r4.dat", "r5.dat"};
+    char path[4096];
+    for (size_t i = 0; i < sizeof F / sizeof F[0]; i++) {
+        snprintf(path, sizeof path, "%s/%s", dir, F[i]);
+        unlink(path);
+    }
+    rmdir(dir);
+}
+
+static FILE *plot_file(const char *dir, const char *name, const char *mode)
+{
+    char path[4096];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    FILE *fp = fopen(path, mode);
+    if (!fp) pc_cli_die("--plot: cannot write %s: %s", path, strerror(errno));
+    return fp;
+}
+
+/* The plot of MATLAB's compare (measured and simulated output, the free run,
+ * of the validation records, or the estimation records when there are none)
+ * and of the residual tests with their 95 % bands, as a PDF written to out. */
+static void write_plot(FILE *out, const seg_t *seg, size_t n_seg, const pc_minmax *sy, size_t lags,
+                       int feedback, const char *what)
+{
+    int set = SET_EST;
+    for (size_t s = 0; s < n_seg; s++)
+        if (seg[s].set == SET_VAL) set = SET_VAL;
+    char *dir = plot_dir();
+    /* compare: one line per target, the records one after another (a blank
+     * line between them breaks the curve) */
+    FILE *fp = plot_file(dir, "compare.dat", "w");
+    size_t x = 0, n_meas = 0;
+    double *t = NULL, *y = NULL, fit = NAN;
+    for (size_t s = 0; s < n_seg; s++) {
+        const seg_t *g = &seg[s];
+        if (g->set != set || !g->pred[MODE_FREERUN]) continue;
+        for (size_t i = 0; i < g->n; i++) {
+            double v = g->pred[MODE_FREERUN][i];
+            pc_minmax_invert(sy, &v, 1, &v);
+            if (g->input_only) fprintf(fp, "%zu\tNaN\t%.10g\n", ++x, v);
+            else fprintf(fp, "%zu\t%.10g\t%.10g\n", ++x, g->r->rec->y[g->t0 + i], v), n_meas++;
+        }
+        fputs("\n", fp);
+    }
+    if (fclose(fp)) pc_cli_die("--plot: write error in %s", dir);
+    size_t n_fit = gather(seg, n_seg, set, MODE_FREERUN, NULL, &t, &y);
+    if (n_fit) {
+        pc_metrics_fit_pct(t, y, n_fit, &fit);
+        free(t), free(y);
+    }
+    /* the residual tests */
+    double *curves[PC_RESID_NTESTS];
+    for (int k = 0; k < PC_RESID_NTESTS; k++) curves[k] = xmalloc(pc_resid_nlags(k, lags), sizeof **curves);
+    pc_resid_result res;
+    int rc = n_meas ? resid_run(seg, n_seg, set, lags, feedback, &res, curves) : 1;
+    for (int k = 0; k < PC_RESID_NTESTS && rc == 0; k++) {
+        char name[16];
+        snprintf(name, sizeof name, "r%d.dat", k);
+        fp = plot_file(dir, name, "w");
+        for (long q = res.test[k].lag_lo; q <= res.test[k].lag_hi; q++)
+            fprintf(fp, "%ld\t%.10g\n", q, isfinite(curves[k][q - res.test[k].lag_lo]) ? curves[k][q - res.test[k].lag_lo] : 0.0);
+        if (fclose(fp)) pc_cli_die("--plot: write error in %s", dir);
+    }
+    for (int k = 0; k < PC_RESID_NTESTS; k++) free(curves[k]);
+    /* the script */
+    static const char *const TITLE[PC_RESID_NTESTS] = {
+        "phi_ee: residual autocorrelation (also MATLAB resid's)",
+        "phi_ue: input-residual cross-correlation",
+        "phi_u2'e: squared input and residual",
+        "phi_u2'e2: squared input and squared residual",
+        "phi_e(eu): residual and residual times input",
+        "MATLAB resid: cross-correlation, band from both autocorrelations"};
+    fp = plot_file(dir, "plot.gp", "w");
+    char title[600];
+    size_t k0 = 0;
+    for (const char *p = what; *p && k0 + 2 < sizeof title; p++) {
+        if (*p == '"' || *p == '\\') title[k0++] = '\\';
+        title[k0++] = *p == '_' ? ' ' : *p;
+    }
+    title[k0] = '\0';
+    fprintf(fp, "set terminal pdfcairo size 21cm,27cm font 'Sans,8'\nset output '%s/plot.pdf'\n", dir);
+    fprintf(fp, "set multiplot\nset key top right\nset grid\n");
+    fprintf(fp, "set origin 0,0.64\nset size 1,0.36\n");
+    char fits[64] = "";
+    if (isfinite(fit)) snprintf(fits, sizeof fits, " (fit %.2f %%%%)", fit);
+    fprintf(fp, "set title \"%s\\n%s records: measured and simulated (free-run) output, as MATLAB's compare\" noenhanced\n",
+            title, set == SET_VAL ? "validation" : "estimation");
+    fprintf(fp, "set xlabel 'target (the records one after another)'\nset ylabel 'output'\n");
+    fprintf(fp, "plot '%s/compare.dat' using 1:2 with lines lc rgb 'black' title 'measured', "
+                "'' using 1:3 with lines lc rgb '#d62728' title 'simulated%s'\n", dir, fits);
+    if (rc == 0) {
+        fprintf(fp, "set ylabel 'correlation'\nset xlabel 'lag'\nset key off\n");
+        for (int k = 0; k < PC_RESID_NTESTS; k++) {
+            const double ox = (k % 2) * 0.5, oy = 0.43 - (k / 2) * 0.215;
+            fprintf(fp, "set origin %.3f,%.3f\nset size 0.5,0.21\n", ox, oy);
+            fprintf(fp, "set title \"%s (%zu of %zu lags outside the 95 %%%% band)\" noenhanced\n", TITLE[k],
+                    res.test[k].outside, pc_resid_nlags(k, lags));
+            fprintf(fp, "set xrange [%ld:%ld]\n", res.test[k].lag_lo - 1, res.test[k].lag_hi + 1);
+            fprintf(fp, "plot '%s/r%d.dat' using 1:2 with impulses lw 3 lc rgb '#1f77b4', %.10g with lines "
+                        "dt 2 lc rgb '#d62728', %.10g with lines dt 2 lc rgb '#d62728', 0 with lines lc rgb 'black'\n",
+                    dir, k, res.test[k].band, -res.test[k].band);
+        }
+    } else {
+        fprintf(fp, "set origin 0,0.3\nset size 1,0.3\nunset border\nunset tics\nunset xlabel\nunset ylabel\n"
+                    "set title 'residual tests: not available (%s)'\nplot [0:1][0:1] NaN notitle\n",
+                rc == PC_ESHORT ? "records shorter than --resid-lags + 2" :
+                rc == PC_ENUMERIC ? "the predictions are not finite" : "no measured outputs");
+    }
+    fprintf(fp, "unset multiplot\n");
+    if (fclose(fp)) pc_cli_die("--plot: write error in %s", dir);
+    char script[4096], errpath[4096], pdf[4096];
+    snprintf(script, sizeof script, "%s/plot.gp", dir);
+    snprintf(errpath, sizeof errpath, "%s/gnuplot.err", dir);
+    snprintf(pdf, sizeof pdf, "%s/plot.pdf", dir);
+    rc = run_gnuplot(script, errpath);
+    if (rc) {
+        char line[300] = "";
+        FILE *ef = fopen(errpath, "r");
+        if (ef) {
+            while (fgets(line, sizeof line, ef) && strspn(line, " \t\n^") == strlen(line)) {}
+            fclose(ef);
+        }
+        line[strcspn(line, "\n")] = '\0';
+        plot_cleanup(dir);
+        free(dir);
+        pc_cli_die("--plot: gnuplot failed (status %d): %s", rc, line[0] ? line : "no message");
+    }
+    /* copy the PDF into the pending output (renamed into place at the end) */
+    FILE *in = fopen(pdf, "rb");
+    if (!in) plot_cleanup(dir), pc_cli_die("--plot: gnuplot wrote no PDF");
+    char buf[65536];
+    size_t got;
+    while ((got = fread(buf, 1, sizeof buf, in)) > 0)
+        if (fwrite(buf, 1, got, out) != got) break;
+    fclose(in);
+    plot_cleanup(dir);
+    free(dir);
 }
 
 /* ==== report ============================================================== */
@@ -1524,19 +1727,23 @@ static void print_outside(const seg_t *seg, size_t n_seg, const pc_minmax *su, c
  * residuals of a model with feedback (the prediction errors the tests are
  * defined on), the simulation residuals of bp and elman (all they have); the
  * raw input (the tests do not depend on its scaling). */
-static void print_resid(const seg_t *seg, size_t n_seg, size_t lags, int feedback, int single)
+/* The residual tests of the segments of `set` (with their curves when
+ * `curves` is not NULL): 0, PC_ESHORT, PC_ENUMERIC (not finite) or 1 (no
+ * segment of the set). */
+static int resid_run(const seg_t *seg, size_t n_seg, int set, size_t lags, int feedback,
+                     pc_resid_result *res, double *const *curves)
 {
     const int k = feedback ? MODE_ONESTEP : MODE_FREERUN;
     size_t n_v = 0;
-    for (size_t s = 0; s < n_seg; s++) n_v += seg[s].set == SET_VAL && seg[s].pred[k] && !seg[s].input_only;
-    if (!n_v) return;
+    for (size_t s = 0; s < n_seg; s++) n_v += seg[s].set == set && seg[s].pred[k] && !seg[s].input_only;
+    if (!n_v) return 1;
     pc_resid_series *rs = xmalloc(n_v, sizeof *rs);
     double **e = xmalloc(n_v, sizeof *e);
     size_t j = 0;
     int finite = 1;
     for (size_t s = 0; s < n_seg; s++) {
         const seg_t *g = &seg[s];
-        if (g->set != SET_VAL || !g->pred[k] || g->input_only) continue;
+        if (g->set != set || !g->pred[k] || g->input_only) continue;
         e[j] = xmalloc(g->n, sizeof **e);
         for (size_t i = 0; i < g->n; i++) {
             e[j][i] = g->r->y[g->t0 + i] - g->pred[k][i];
@@ -1545,11 +1752,18 @@ static void print_resid(const seg_t *seg, size_t n_seg, size_t lags, int feedbac
         rs[j] = (pc_resid_series){g->r->rec->u + g->t0, e[j], g->n};
         j++;
     }
-    pc_resid_result res;
-    int rc = finite ? pc_resid_compute(rs, n_v, lags, &res, NULL) : PC_ENUMERIC;
+    int rc = finite ? pc_resid_compute(rs, n_v, lags, res, curves) : PC_ENUMERIC;
     for (j = 0; j < n_v; j++) free(e[j]);
     free(e), free(rs);
     if (rc == PC_ENOMEM) pc_cli_die("out of memory");
+    return rc;
+}
+
+static void print_resid(const seg_t *seg, size_t n_seg, size_t lags, int feedback, int single)
+{
+    pc_resid_result res;
+    int rc = resid_run(seg, n_seg, SET_VAL, lags, feedback, &res, NULL);
+    if (rc == 1) return; /* no validation segment */
     if (rc) {
         printf("# residual tests: not available (%s)\n", rc == PC_ESHORT ?
                "every validation record is shorter than --resid-lags + 2 targets" :
@@ -1702,6 +1916,8 @@ static void complete(const config *c, fit_run *r, int argc, char **argv)
     if (r->out_fp) save_predictions(r->out_fp, r->seg, r->n_seg, &r->sy, r->what);
     if (r->model_fp) save_model(c, r, argc, argv);
     report(c, r);
+    if (r->plot_fp)
+        write_plot(r->plot_fp, r->seg, r->n_seg, &r->sy, c->resid_lags, has_feedback(c->kind), r->what);
     free_preds(r->seg, r->n_seg);
 }
 
@@ -1952,7 +2168,9 @@ static int run_predict(const config *c)
     if (c->horizon && n_input_only)
         pc_cli_die("--horizon: a record without the output column '%s' has no measured outputs to "
                    "predict k steps ahead from", outcol);
+    if (c->plot) check_gnuplot();
     FILE *out_fp = c->out ? pc_cli_create(c->out) : NULL;
+    FILE *plot_fp = c->plot ? pc_cli_create(c->plot) : NULL;
     evaluate(&pm, seg, c->n_val, c->horizon, 0);
     char what[2048];
     snprintf(what, sizeof what, "pcfit predict: %s model %s (%s -> %s) on %zu record%s, first target "
@@ -1981,6 +2199,7 @@ static int run_predict(const config *c)
     print_metrics(seg, c->n_val, pm.sy.max - pm.sy.min, SET_VAL);
     print_outside(seg, c->n_val, &pm.su, &pm.sy, pm.zero_input, 0);
     print_resid(seg, c->n_val, c->resid_lags, kind_of(pm.kind)->feedback, 0);
+    if (plot_fp) write_plot(plot_fp, seg, c->n_val, &pm.sy, c->resid_lags, kind_of(pm.kind)->feedback, what);
     free_preds(seg, c->n_val);
     free_records(recs, c->n_val);
     free(recs), free(raw), free(seg);
