@@ -64,6 +64,6 @@ grep -v '^#' "$D/sysidentpy-frols.tsv" > "$tmp/theirs"
 paste "$tmp/ours" "$tmp/theirs" | awk -F'\t' -v n="$(wc -l < "$tmp/theirs")" '
     { if ($1 == $4 && $2 == $5) same++; if (sprintf("%.3E", $3) == $6) err++
       d = ($3 - $6) / $6; if (d < 0) d = -d; if (d > m) m = d }
-    END { printf "bench pcfit_sysidentpy_frols_same_terms %d of%d\n", same, n
+    END { printf "bench pcfit_sysidentpy_frols_same_terms %d of_%d\n", same, n
           printf "bench pcfit_sysidentpy_frols_same_err %d of_%d\n", err, n
           printf "bench pcfit_sysidentpy_frols_err_max_reldiff %.2g 1\n", m }'
