@@ -1,27 +1,41 @@
 /* pcfit -- fit one of the paper's models (section 4.2) to measured records of
  * your own, with the library code the experiments use: NARX-R (eqs. 5-12), BP,
- * Elman-LM (static or exact Jacobian) or a linear ARX baseline.  Two ways in:
+ * Elman-LM (static or exact Jacobian), a linear ARX baseline, or a polynomial
+ * NARX model whose terms FROLS selects (pc_poly.h).  Three ways in:
  *   pcfit [options] RECORD    the paper's protocol on one record: a time-ordered
  *                             split into a training and a testing block, the
- *                             Table 1 metrics (eqs. 14-15) first;
+ *                             Table 1 metrics (eqs. 14-15) first, the paper's
+ *                             defaults (pc_paper.h);
  *   pcfit [options] --estimation FILE... [--validation FILE...]
  *                             system identification on separate records (delay
- *                             lines never cross a record's boundary);
+ *                             lines never cross a record's boundary), a
+ *                             measured-data user's defaults;
+ *   pcfit search [options] ...  the above over a grid of orders, chosen on the
+ *                             estimation data;
  * and pcfit predict -m MODEL RECORD... applies a saved model (pc_model.h).
  * Evaluation one-step, k-step and free run (simulation), optional free-run
- * training (pc_fit_freerun_lm), metrics per record and pooled.
+ * training (pc_fit_freerun_lm), multi-start, metrics per record and pooled,
+ * residual tests (pc_resid.h), a plot by gnuplot.
  *
  * The file reads top to bottom as a run does:
- *   options      the option table, parse_args, check_config;
+ *   options      the option table (OPTIONS: one row per option, count fields
+ *                by offset, the rest by setter), parse_args, resolve_model,
+ *                check_config;
  *   records      load_records, fit_scaling, make_segments;
- *   model kinds  the KINDS table (one entry per model: its defaults and its
- *                fit function), model_shape, init_weights, fit_model;
- *   free run     freerun_train;
- *   evaluation   evaluate (pc_model_predict, the code predict runs);
+ *   model kinds  the KINDS table (one entry per kind: feedback, defaults of
+ *                both modes, its fit function fit_narx, fit_arx, fit_bp,
+ *                fit_elman, fit_poly); a new estimator is a row and a
+ *                function; model_shape, init_weights, fit_model;
+ *   free run     freerun_train; finish_model; fit_starts (--starts, chosen by
+ *                estimation_freerun);
+ *   evaluation   evaluate (pc_model_predict, the code predict runs), gather;
  *   save         open_outputs (before any training), save_predictions,
  *                save_model;
- *   report       the stdout rows;
- *   main         run_fit and run_predict. */
+ *   plot         write_plot (gnuplot, no shell);
+ *   report       print_metrics, print_outside, print_resid, print_poly,
+ *                report;
+ *   main         prepare, complete, run_fit, run_search; run_predict with
+ *                load_predict_records, parse_initial, print_predict_records. */
 #define _POSIX_C_SOURCE 200809L
 #include "pc_cli.h"
 #include "pc_elman.h"
@@ -1521,9 +1535,64 @@ static FILE *plot_file(const char *dir, const char *name, const char *mode)
     return fp;
 }
 
+/* The gnuplot script of write_plot: the compare panel and, when the tests
+ * ran (rc 0), one panel per residual test. */
+static void plot_script(const char *dir, const char *what, int set, double fit, int rc,
+                        const pc_resid_result *res, size_t lags)
+{
+    static const char *const TITLE[PC_RESID_NTESTS] = {
+        "phi_ee: residual autocorrelation (also MATLAB resid's)",
+        "phi_ue: input-residual cross-correlation",
+        "phi_u2'e: squared input and residual",
+        "phi_u2'e2: squared input and squared residual",
+        "phi_e(eu): residual and residual times input",
+        "MATLAB resid: cross-correlation, band from both autocorrelations"};
+    FILE *fp = plot_file(dir, "plot.gp", "w");
+    char title[600];
+    size_t k0 = 0;
+    for (const char *p = what; *p && k0 + 2 < sizeof title; p++) {
+        if (*p == '"' || *p == '\\') title[k0++] = '\\';
+        title[k0++] = *p == '_' ? ' ' : *p;
+    }
+    title[k0] = '\0';
+    fprintf(fp, "set terminal pdfcairo size 21cm,27cm font 'Sans,8'\nset output '%s/plot.pdf'\n", dir);
+    fprintf(fp, "set multiplot\nset key top right\nset grid\n");
+    fprintf(fp, "set origin 0,0.64\nset size 1,0.36\n");
+    char fits[64] = "";
+    if (isfinite(fit)) snprintf(fits, sizeof fits, " (fit %.2f %%%%)", fit);
+    fprintf(fp, "set title \"%s\\n%s records: measured and simulated (free-run) output, as MATLAB's compare\" noenhanced\n",
+            title, set == SET_VAL ? "validation" : "estimation");
+    fprintf(fp, "set xlabel 'target (the records one after another)'\nset ylabel 'output'\n");
+    fprintf(fp, "plot '%s/compare.dat' using 1:2 with lines lc rgb 'black' title 'measured', "
+                "'' using 1:3 with lines lc rgb '#d62728' title 'simulated%s'\n", dir, fits);
+    if (rc == 0) {
+        fprintf(fp, "set ylabel 'correlation'\nset xlabel 'lag'\nset key off\n");
+        for (int k = 0; k < PC_RESID_NTESTS; k++) {
+            const double ox = (k % 2) * 0.5, oy = 0.43 - (k / 2) * 0.215;
+            fprintf(fp, "set origin %.3f,%.3f\nset size 0.5,0.21\n", ox, oy);
+            fprintf(fp, "set title \"%s (%zu of %zu lags outside the 95 %%%% band)\" noenhanced\n", TITLE[k],
+                    res->test[k].outside, pc_resid_nlags(k, lags));
+            fprintf(fp, "set xrange [%ld:%ld]\n", res->test[k].lag_lo - 1, res->test[k].lag_hi + 1);
+            fprintf(fp, "plot '%s/r%d.dat' using 1:2 with impulses lw 3 lc rgb '#1f77b4', %.10g with lines "
+                        "dt 2 lc rgb '#d62728', %.10g with lines dt 2 lc rgb '#d62728', 0 with lines lc rgb 'black'\n",
+                    dir, k, res->test[k].band, -res->test[k].band);
+        }
+    } else {
+        fprintf(fp, "set origin 0,0.3\nset size 1,0.3\nunset border\nunset tics\nunset xlabel\nunset ylabel\n"
+                    "set title 'residual tests: not available (%s)'\nplot [0:1][0:1] NaN notitle\n",
+                rc == PC_ESHORT ? "records shorter than --resid-lags + 2" :
+                rc == PC_ENUMERIC ? "the predictions are not finite" : "no measured outputs");
+    }
+    fprintf(fp, "unset multiplot\n");
+    if (fclose(fp)) pc_cli_die("--plot: write error in %s", dir);
+}
+
 /* The plot of MATLAB's compare (measured and simulated output, the free run,
  * of the validation records, or the estimation records when there are none)
  * and of the residual tests with their 95 % bands, as a PDF written to out. */
+static void plot_script(const char *dir, const char *what, int set, double fit, int rc,
+                        const pc_resid_result *res, size_t lags);
+
 static void write_plot(FILE *out, const seg_t *seg, size_t n_seg, const pc_minmax *sy, size_t lags,
                        int feedback, const char *what)
 {
@@ -1567,52 +1636,7 @@ static void write_plot(FILE *out, const seg_t *seg, size_t n_seg, const pc_minma
         if (fclose(fp)) pc_cli_die("--plot: write error in %s", dir);
     }
     for (int k = 0; k < PC_RESID_NTESTS; k++) free(curves[k]);
-    /* the script */
-    static const char *const TITLE[PC_RESID_NTESTS] = {
-        "phi_ee: residual autocorrelation (also MATLAB resid's)",
-        "phi_ue: input-residual cross-correlation",
-        "phi_u2'e: squared input and residual",
-        "phi_u2'e2: squared input and squared residual",
-        "phi_e(eu): residual and residual times input",
-        "MATLAB resid: cross-correlation, band from both autocorrelations"};
-    fp = plot_file(dir, "plot.gp", "w");
-    char title[600];
-    size_t k0 = 0;
-    for (const char *p = what; *p && k0 + 2 < sizeof title; p++) {
-        if (*p == '"' || *p == '\\') title[k0++] = '\\';
-        title[k0++] = *p == '_' ? ' ' : *p;
-    }
-    title[k0] = '\0';
-    fprintf(fp, "set terminal pdfcairo size 21cm,27cm font 'Sans,8'\nset output '%s/plot.pdf'\n", dir);
-    fprintf(fp, "set multiplot\nset key top right\nset grid\n");
-    fprintf(fp, "set origin 0,0.64\nset size 1,0.36\n");
-    char fits[64] = "";
-    if (isfinite(fit)) snprintf(fits, sizeof fits, " (fit %.2f %%%%)", fit);
-    fprintf(fp, "set title \"%s\\n%s records: measured and simulated (free-run) output, as MATLAB's compare\" noenhanced\n",
-            title, set == SET_VAL ? "validation" : "estimation");
-    fprintf(fp, "set xlabel 'target (the records one after another)'\nset ylabel 'output'\n");
-    fprintf(fp, "plot '%s/compare.dat' using 1:2 with lines lc rgb 'black' title 'measured', "
-                "'' using 1:3 with lines lc rgb '#d62728' title 'simulated%s'\n", dir, fits);
-    if (rc == 0) {
-        fprintf(fp, "set ylabel 'correlation'\nset xlabel 'lag'\nset key off\n");
-        for (int k = 0; k < PC_RESID_NTESTS; k++) {
-            const double ox = (k % 2) * 0.5, oy = 0.43 - (k / 2) * 0.215;
-            fprintf(fp, "set origin %.3f,%.3f\nset size 0.5,0.21\n", ox, oy);
-            fprintf(fp, "set title \"%s (%zu of %zu lags outside the 95 %%%% band)\" noenhanced\n", TITLE[k],
-                    res.test[k].outside, pc_resid_nlags(k, lags));
-            fprintf(fp, "set xrange [%ld:%ld]\n", res.test[k].lag_lo - 1, res.test[k].lag_hi + 1);
-            fprintf(fp, "plot '%s/r%d.dat' using 1:2 with impulses lw 3 lc rgb '#1f77b4', %.10g with lines "
-                        "dt 2 lc rgb '#d62728', %.10g with lines dt 2 lc rgb '#d62728', 0 with lines lc rgb 'black'\n",
-                    dir, k, res.test[k].band, -res.test[k].band);
-        }
-    } else {
-        fprintf(fp, "set origin 0,0.3\nset size 1,0.3\nunset border\nunset tics\nunset xlabel\nunset ylabel\n"
-                    "set title 'residual tests: not available (%s)'\nplot [0:1][0:1] NaN notitle\n",
-                rc == PC_ESHORT ? "records shorter than --resid-lags + 2" :
-                rc == PC_ENUMERIC ? "the predictions are not finite" : "no measured outputs");
-    }
-    fprintf(fp, "unset multiplot\n");
-    if (fclose(fp)) pc_cli_die("--plot: write error in %s", dir);
+    plot_script(dir, what, set, fit, rc, &res, lags);
     char script[4096], errpath[4096], pdf[4096];
     snprintf(script, sizeof script, "%s/plot.gp", dir);
     snprintf(errpath, sizeof errpath, "%s/gnuplot.err", dir);
@@ -2101,6 +2125,97 @@ static int run_search(const config *c, int argc, char **argv)
     return 0;
 }
 
+/* predict --initial: the model's Q outputs before its first target, oldest
+ * first, in the output's unit (zeros without the option). */
+static double *parse_initial(const config *c, const pc_model *pm)
+{
+    const size_t Q = pm->tdl.fb_last;
+    double *init = xmalloc(Q ? Q : 1, sizeof *init);
+    for (size_t q = 0; q < Q; q++) init[q] = 0.0;
+    if (!c->initial) return init;
+    if (Q == 0)
+        pc_cli_die("--initial: the %s model in %s feeds back no outputs, so a free run needs none",
+                   pc_model_kind_name(pm->kind), c->model_in);
+    char buf[4096];
+    if (strlen(c->initial) >= sizeof buf) pc_cli_die("--initial: the list is too long");
+    strcpy(buf, c->initial);
+    size_t q = 0;
+    for (char *save = NULL, *tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+        if (q == Q) pc_cli_die("--initial: more than the model's %zu fed-back outputs", Q);
+        init[q++] = pc_cli_double("--initial", tok);
+    }
+    if (q != Q || c->initial[0] == ',' || c->initial[strlen(c->initial) - 1] == ',' || strstr(c->initial, ",,"))
+        pc_cli_die("--initial: give the model's %zu outputs before its first target (oldest first, "
+                   "comma-separated, in the output's unit), got '%s'", Q, c->initial);
+    return init;
+}
+
+/* predict's records: each read with its output column when it has one, else
+ * as a record of the input alone whose output holds only the free run's
+ * history (init); scaled by the model, one segment each.  Returns the number
+ * of records of the input alone. */
+static size_t load_predict_records(const config *c, const pc_model *pm, const char *incol,
+                                   const char *outcol, rec_t *recs, pc_record *raw, seg_t *seg)
+{
+    const size_t t0 = pm->first_target, Q = pm->tdl.fb_last;
+    double *init = parse_initial(c, pm);
+    size_t n_input_only = 0;
+    for (size_t i = 0; i < c->n_val; i++) {
+        char err[512];
+        memset(&recs[i], 0, sizeof recs[i]);
+        recs[i].rec = &raw[i];
+        if (pc_record_read_opt(c->val[i], incol, outcol, 1, &raw[i], err, sizeof err)) pc_cli_die("%s", err);
+        const size_t n = raw[i].n;
+        if (n < t0 + 2)
+            pc_cli_die("%s: %zu samples: the model's first target is sample %zu, which leaves fewer "
+                       "than 2 targets", c->val[i], n, t0 + 1);
+        const int input_only = raw[i].y == NULL;
+        if (input_only) {
+            /* no other output sample is read */
+            raw[i].y = malloc(n * sizeof *raw[i].y);
+            if (!raw[i].y) free(init), pc_cli_die("out of memory");
+            for (size_t k = 0; k < n; k++) raw[i].y[k] = NAN;
+            for (size_t q = 0; q < Q; q++) raw[i].y[t0 - Q + q] = init[q];
+            n_input_only++;
+        }
+        scale(&recs[i], pm);
+        seg[i] = (seg_t){&recs[i], SET_VAL, i + 1, n, t0, n - t0, {0}, input_only};
+    }
+    free(init);
+    if (c->initial && !n_input_only)
+        pc_cli_die("--initial: every record has the output column '%s'; its measured outputs are the "
+                   "free run's history (--initial is for records of the input alone)", outcol);
+    if (c->horizon && n_input_only)
+        pc_cli_die("--horizon: a record without the output column '%s' has no measured outputs to "
+                   "predict k steps ahead from", outcol);
+    return n_input_only;
+}
+
+/* The '#' lines naming predict's records, and the count of simulated ones. */
+static void print_predict_records(const config *c, const pc_model *pm, const char *outcol,
+                                  const seg_t *seg, size_t n_input_only)
+{
+    const size_t t0 = pm->first_target;
+    for (size_t i = 0; i < c->n_val; i++) {
+        const size_t n = seg[i].r->rec->n;
+        if (seg[i].input_only) {
+            char hist[96] = "";
+            if (pm->tdl.fb_last)
+                snprintf(hist, sizeof hist, ", initial outputs before sample %zu: %s", t0 + 1,
+                         c->initial ? c->initial : "0");
+            printf("# validation%zu = %s (%zu samples; no column '%s': simulated from the input alone, "
+                   "samples %zu..%zu%s)\n", i + 1, c->val[i], n, outcol, t0 + 1, n, hist);
+        } else {
+            printf("# validation%zu = %s (%zu samples, targets %zu..%zu)\n", i + 1, c->val[i], n, t0 + 1, n);
+        }
+    }
+    if (n_input_only) {
+        size_t n_sim = 0;
+        for (size_t i = 0; i < c->n_val; i++) n_sim += seg[i].input_only ? seg[i].n : 0;
+        printf("simulated_from_input_records\t%zu\nsimulated_from_input_samples\t%zu\n", n_input_only, n_sim);
+    }
+}
+
 /* pcfit predict: a saved model on new records. */
 static int run_predict(const config *c)
 {
@@ -2115,59 +2230,10 @@ static int run_predict(const config *c)
     if (c->horizon && !kind_of(pm.kind)->feedback)
         pc_cli_die("--horizon applies to narx and arx, and to poly (the model in %s is %s)", c->model_in,
                    pc_model_kind_name(pm.kind));
-    const size_t t0 = pm.first_target, Q = pm.tdl.fb_last;
-    /* --initial: the Q outputs before the first target, oldest first */
-    double *init = xmalloc(Q ? Q : 1, sizeof *init);
-    for (size_t q = 0; q < Q; q++) init[q] = 0.0;
-    if (c->initial) {
-        if (Q == 0)
-            pc_cli_die("--initial: the %s model in %s feeds back no outputs, so a free run needs none",
-                       pc_model_kind_name(pm.kind), c->model_in);
-        char buf[4096];
-        if (strlen(c->initial) >= sizeof buf) pc_cli_die("--initial: the list is too long");
-        strcpy(buf, c->initial);
-        size_t q = 0;
-        for (char *save = NULL, *tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
-            if (q == Q) pc_cli_die("--initial: more than the model's %zu fed-back outputs", Q);
-            init[q++] = pc_cli_double("--initial", tok);
-        }
-        if (q != Q || c->initial[0] == ',' || c->initial[strlen(c->initial) - 1] == ',' || strstr(c->initial, ",,"))
-            pc_cli_die("--initial: give the model's %zu outputs before its first target (oldest first, "
-                       "comma-separated, in the output's unit), got '%s'", Q, c->initial);
-    }
     recs = xmalloc(c->n_val, sizeof *recs);
     raw = xmalloc(c->n_val, sizeof *raw);
     seg = xmalloc(c->n_val, sizeof *seg);
-    size_t n_input_only = 0;
-    for (size_t i = 0; i < c->n_val; i++) {
-        char err2[512];
-        memset(&recs[i], 0, sizeof recs[i]);
-        recs[i].rec = &raw[i];
-        if (pc_record_read_opt(c->val[i], incol, outcol, 1, &raw[i], err2, sizeof err2)) pc_cli_die("%s", err2);
-        const size_t n = raw[i].n;
-        if (n < t0 + 2)
-            pc_cli_die("%s: %zu samples: the model's first target is sample %zu, which leaves fewer "
-                       "than 2 targets", c->val[i], n, t0 + 1);
-        const int input_only = raw[i].y == NULL;
-        if (input_only) {
-            /* the free run's history: --initial or zeros, in the output's unit;
-             * no other output sample is read */
-            raw[i].y = malloc(n * sizeof *raw[i].y);
-            if (!raw[i].y) pc_cli_die("out of memory");
-            for (size_t k = 0; k < n; k++) raw[i].y[k] = NAN;
-            for (size_t q = 0; q < Q; q++) raw[i].y[t0 - Q + q] = init[q];
-            n_input_only++;
-        }
-        scale(&recs[i], &pm);
-        seg[i] = (seg_t){&recs[i], SET_VAL, i + 1, n, t0, n - t0, {0}, input_only};
-    }
-    free(init);
-    if (c->initial && !n_input_only)
-        pc_cli_die("--initial: every record has the output column '%s'; its measured outputs are the "
-                   "free run's history (--initial is for records of the input alone)", outcol);
-    if (c->horizon && n_input_only)
-        pc_cli_die("--horizon: a record without the output column '%s' has no measured outputs to "
-                   "predict k steps ahead from", outcol);
+    const size_t n_input_only = load_predict_records(c, &pm, incol, outcol, recs, raw, seg);
     if (c->plot) check_gnuplot();
     FILE *out_fp = c->out ? pc_cli_create(c->out) : NULL;
     FILE *plot_fp = c->plot ? pc_cli_create(c->plot) : NULL;
@@ -2175,27 +2241,10 @@ static int run_predict(const config *c)
     char what[2048];
     snprintf(what, sizeof what, "pcfit predict: %s model %s (%s -> %s) on %zu record%s, first target "
              "sample %zu", pc_model_kind_name(pm.kind), c->model_in, incol, outcol, c->n_val,
-             c->n_val == 1 ? "" : "s", t0 + 1);
+             c->n_val == 1 ? "" : "s", pm.first_target + 1);
     if (out_fp) save_predictions(out_fp, seg, c->n_val, &pm.sy, what);
     printf("# %s\n", what);
-    for (size_t i = 0; i < c->n_val; i++) {
-        if (seg[i].input_only) {
-            char hist[96] = "";
-            if (Q) snprintf(hist, sizeof hist, ", initial outputs before sample %zu: %s", t0 + 1,
-                            c->initial ? c->initial : "0");
-            printf("# validation%zu = %s (%zu samples; no column '%s': simulated from the input alone, "
-                   "samples %zu..%zu%s)\n", i + 1, c->val[i], recs[i].rec->n, outcol, t0 + 1,
-                   recs[i].rec->n, hist);
-        } else {
-            printf("# validation%zu = %s (%zu samples, targets %zu..%zu)\n", i + 1, c->val[i],
-                   recs[i].rec->n, t0 + 1, recs[i].rec->n);
-        }
-    }
-    if (n_input_only) {
-        size_t n_sim = 0;
-        for (size_t i = 0; i < c->n_val; i++) n_sim += seg[i].input_only ? seg[i].n : 0;
-        printf("simulated_from_input_records\t%zu\nsimulated_from_input_samples\t%zu\n", n_input_only, n_sim);
-    }
+    print_predict_records(c, &pm, outcol, seg, n_input_only);
     print_metrics(seg, c->n_val, pm.sy.max - pm.sy.min, SET_VAL);
     print_outside(seg, c->n_val, &pm.su, &pm.sy, pm.zero_input, 0);
     print_resid(seg, c->n_val, c->resid_lags, kind_of(pm.kind)->feedback, 0);
