@@ -171,6 +171,13 @@ check "pcfit_trailing_comma_sparse_column_csv_reads $(cat "$T/b1.err")" grep -q 
 grep '^[ev]' "$T/b1.txt" > "$T/a"; grep '^[ev]' "$T/b2.txt" > "$T/b"
 check "pcfit_per_set_column_names_same_rows rows=$(wc -l < "$T/a")" cmp -s "$T/a" "$T/b"
 check pcfit_per_set_columns_reported grep -q '^# pcfit: arx (uEst -> yEst; validation uVal -> yVal)' "$T/b1.txt"
+# predict takes the validation columns' names too
+$PCFIT --model arx --input-delay 0 --in-delays 3 --fb-delays 3 --input uEst --output yEst \
+    --estimation "$T/bench.csv" -m "$T/bench.model" > /dev/null
+$PCFIT predict -m "$T/bench.model" --validation-input uVal --validation-output yVal "$T/bench.csv" \
+    | grep '^validation' > "$T/a"
+$PCFIT predict -m "$T/bench.model" --input u --output y "$T/val.csv" | grep '^validation' > "$T/b"
+check pcfit_predict_validation_column_names cmp -s "$T/a" "$T/b"
 # --opt=value is --opt value
 $PCFIT --model=arx --input-delay=0 --in-delays=3 --fb-delays=3 --estimation="$T/est1000.csv" \
     --validation="$T/val.csv" > "$T/b3.txt"
