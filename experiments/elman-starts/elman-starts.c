@@ -27,6 +27,7 @@
 #include "pc_fit.h"
 #include "pc_io.h"
 #include "pc_lm.h"
+#include "pc_paper.h"
 #include "pc_protocol.h"
 #include "pc_rng.h"
 #include "pc_sim.h"
@@ -40,7 +41,7 @@
 /* The zero-input control "fits about as well" when its mean training R is at
  * least this fraction of the runs' with u (the report's wording only). */
 #define GO_ON_ALIKE 0.8
-enum { N_HID = 20, EPOCHS = 300 };
+enum { N_HID = PC_PAPER_ELMAN_HIDDEN, EPOCHS = PC_PAPER_ELMAN_EPOCHS };
 
 typedef struct {
     const char *name; /* file-name stem and row label */
