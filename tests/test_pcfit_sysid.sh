@@ -142,7 +142,7 @@ check "pcfit_zero_input_constant_input_allowed $(cat "$T/z.err")" grep -q '^esti
 
 # ---- progress on a terminal (script gives the fit a pseudo-terminal) ----
 if command -v script > /dev/null 2>&1; then
-    script -qec "$PCFIT --model narx $C --freerun-epochs 1000 $E -o /dev/null" /dev/null > "$T/tty.txt" 2>&1
+    PC_PROGRESS_DELAY=0 script -qec "$PCFIT --model narx $C --freerun-epochs 1000 $E -o /dev/null" /dev/null > "$T/tty.txt" 2>&1
     check pcfit_progress_on_a_terminal grep -q 'free-run training: epoch [0-9]*, rmse' "$T/tty.txt"
 fi
 
@@ -230,7 +230,7 @@ grep '^validation' "$T/st.txt" > "$T/a"; grep '^validation' "$T/st$chosen.txt" >
 check pcfit_starts_result_is_the_chosen_seeds_run cmp -s "$T/a" "$T/b"
 check pcfit_starts_say_estimation_only grep -q '^# 5 starts, seeds 1..5 .*never on validation data; start 2 kept' "$T/st.txt"
 if command -v script > /dev/null 2>&1; then
-    script -qec "$PCFIT --model narx $C --epochs 300 --starts 2 --freerun-epochs 200 $E -o /dev/null" /dev/null > "$T/tty2.txt" 2>&1
+    PC_PROGRESS_DELAY=0 script -qec "$PCFIT --model narx $C --epochs 300 --starts 2 --freerun-epochs 200 $E -o /dev/null" /dev/null > "$T/tty2.txt" 2>&1
     check pcfit_progress_shows_each_start grep -q 'start 2/2: ' "$T/tty2.txt"
 fi
 

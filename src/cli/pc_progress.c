@@ -2,15 +2,26 @@
 #define _POSIX_C_SOURCE 200809L
 #include "pc_progress.h"
 #include "pc_cli.h"
+#include "pc_io.h"
 #include <math.h>
+#include <stdlib.h>
 #include <stdio.h>
 #include <time.h>
 #include <unistd.h>
 
-/* A fit shorter than this shows nothing; a shown line is refreshed at most
- * this often (seconds). */
+/* A fit shorter than this shows nothing (seconds; the environment variable
+ * PC_PROGRESS_DELAY overrides it, so that a test can see the line of a fit
+ * however fast the machine); a shown line is refreshed at most this often. */
 #define PC_PROGRESS_DELAY 1.0
 #define PC_PROGRESS_PERIOD 0.2
+
+static double delay(void)
+{
+    const char *s = getenv("PC_PROGRESS_DELAY");
+    double d;
+    if (s && pc_parse_double(s, &d) == 0 && d >= 0) return d;
+    return PC_PROGRESS_DELAY;
+}
 
 static double now(void)
 {
@@ -25,13 +36,14 @@ void pc_progress_start(pc_progress *p, const char *what)
     p->tty = isatty(STDERR_FILENO);
     p->shown = 0;
     p->t_start = p->t_last = now();
+    p->delay = delay();
 }
 
 void pc_progress_update(pc_progress *p, size_t epoch, double mse)
 {
     if (!p->tty) return;
     double t = now();
-    if (t - p->t_start < PC_PROGRESS_DELAY || (p->shown && t - p->t_last < PC_PROGRESS_PERIOD))
+    if (t - p->t_start < p->delay || (p->shown && t - p->t_last < PC_PROGRESS_PERIOD))
         return;
     if (isnan(mse))
         fprintf(stderr, "\r%s: %s: epoch %zu (%.0f s)\033[K", pc_cli_prog(), p->what, epoch,

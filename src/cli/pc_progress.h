@@ -1,6 +1,7 @@
 /* pc_progress.h -- training progress on stderr for the command-line tools:
  * shown only when stderr is a terminal (quiet in Make, CI and pipes), and only
- * once a fit has run for a second, as one line rewritten in place
+ * once a fit has run for a second (PC_PROGRESS_DELAY=S in the environment:
+ * after S seconds; the tests use 0), as one line rewritten in place
  * ("PROG: WHAT: epoch E, rmse R") at most a few times a second.  The observers
  * fit pc_lm_record's and pc_sgdreg_param's `observe` slots, so every
  * Levenberg-Marquardt fit and NARX-R's gradient descent can report (the
@@ -17,6 +18,7 @@ typedef struct {
     int shown;         /* 1 once a line has been printed */
     double t_start;    /* monotonic seconds at pc_progress_start */
     double t_last;     /* when the line was last printed */
+    double delay;      /* seconds before the first line (PC_PROGRESS_DELAY) */
 } pc_progress;
 
 /* Start a progress line for `what` (a string that must outlive p). */
