@@ -275,7 +275,7 @@ int main(int argc, char **argv)
             pc_io_macrof(m, name, "%.0f", 100 * share_long[a][iv]);
         }
     pc_io_macrof(m, "IRSPredErrWorstPct", "%.2f", 100 * worst_pred);
-    pc_io_macrof(m, "IRSRateChangeWorstPct", "%.2f", 100 * worst_rate);
+    pc_io_macrof(m, "IRSRateChangeWorstPct", "%.1g", 100 * worst_rate);
     pc_io_macrof(m, "IRSComponentsNTwo", "%zu", ncomp[0]);
     pc_io_macrof(m, "IRSRmsMm", "%g", 1e3 * RMS_M);
     pc_io_macrof(m, "IRSPeriodM", "%g", PERIOD_M);
