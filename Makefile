@@ -50,7 +50,19 @@ endif
 # One BLAS thread: results bit-identical for a given seed whatever the
 # machine, and make -j runs experiments side by side instead.
 export OPENBLAS_NUM_THREADS := 1
-export PC_COMMIT := $(shell git describe --dirty --always 2>/dev/null || echo unknown)
+
+# The version (one source: the file VERSION; CITATION.cff, the README's BibTeX
+# entry, the report and every program's --version and provenance lines carry
+# it, tests/test_version.sh checks that they agree) and the commit of this
+# tree (tools/commit.sh: git's, or an archive's COMMIT file).
+PC_VERSION := $(shell cat VERSION 2>/dev/null || echo unknown)
+export PC_COMMIT := $(shell sh tools/commit.sh | tr -cd 'A-Za-z0-9._+-')
+# The build stamp (src/pc_build.h): every link compiles src/pc_build.c with
+# the version and the commit and links it ahead of libpc.a.  It is made inside
+# the link recipe, never a prerequisite: a program is relinked only when its
+# code changes, so a commit alone recomputes no result, and each program says
+# the commit of the tree it was linked from.
+stamp = $(CC) -Isrc $(CFLAGS) -DPC_BUILD_VERSION='"$(PC_VERSION)"' -DPC_BUILD_COMMIT='"$(PC_COMMIT)"' -c src/pc_build.c -o $@.build.o
 
 ifeq ($(V),1)
 Q :=
@@ -110,9 +122,21 @@ $(CLI_OBJ): $(B)/obj/cli/%.o: src/cli/%.c | $(B)/deps-build.ok
 # (IEEE semantics unchanged: no fast-math, no FMA contraction), see pc_sgdreg.c.
 $(B)/obj/pc_sgdreg.o: override CFLAGS += -O3
 
-$(LIB): $(LIB_OBJ)
+# The OpenBLAS version and core type this environment runs with (OpenBLAS's
+# choice for the CPU, or the one OPENBLAS_CORETYPE names), rewritten only when
+# it changes.  libpc.a depends on it, so that a change of kernels relinks every
+# program and recomputes every result: results are bit-identical only for the
+# same OpenBLAS version and core type, and make never mixes two in results/.
+# VERSION too: a new version relinks every program (a release's results say
+# its version), where a new commit alone relinks none (the stamp above).
+$(B)/blascore: tools/blascore.c | $(B)/deps-build.ok
+	$(Q)mkdir -p $(@D) && $(CC) -O2 $< -lopenblas -o $@.tmp && mv $@.tmp $@
+$(B)/openblas-core.txt: $(B)/blascore FORCE
+	$(Q)$(B)/blascore > $@.tmp && { cmp -s $@.tmp $@ && rm -f $@.tmp || { $(if $(wildcard $@),printf '  %-5s %s\n' BLAS "kernels changed to $$(sed 's/.*; //' $@.tmp): every result is remade" &&) mv $@.tmp $@; }; }
+
+$(LIB): $(LIB_OBJ) $(B)/openblas-core.txt VERSION
 	$(call msg,AR,$@)
-	$(Q)rm -f $@.tmp && ar rcs $@.tmp $^ && mv $@.tmp $@
+	$(Q)rm -f $@.tmp && ar rcs $@.tmp $(LIB_OBJ) && mv $@.tmp $@
 
 $(CLILIB): $(CLI_OBJ)
 	$(call msg,AR,$@)
@@ -121,7 +145,7 @@ $(CLILIB): $(CLI_OBJ)
 $(TOOLS): $(B)/bin/%: src/tools/%.c $(CLILIB) $(LIB)
 	$(call msg,LINK,$@)
 	$(Q)mkdir -p $(@D) $(B)/obj/tools
-	$(Q)$(CC) $(CPPFLAGS) -MF $(B)/obj/tools/$*.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $(CLILIB) $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
+	$(Q)$(stamp) && $(CC) $(CPPFLAGS) -MF $(B)/obj/tools/$*.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $@.build.o $(CLILIB) $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
 
 # ---- tests ---------------------------------------------------------------------
 TEST_SRC  := $(wildcard tests/test_*.c)
@@ -138,10 +162,10 @@ $(B)/oom/shim.o: tests/oom/shim.c tests/oom/shim.h | $(B)/deps-build.ok
 	$(Q)$(CC) $(CPPFLAGS) $(CFLAGS) -c $< -o $@
 $(B)/oom/test_oom: tests/oom/test_oom.c tests/oom/shim.h tests/pc_test.h $(B)/oom/shim.o $(LIB)
 	$(call msg,LINK,$@)
-	$(Q)$(CC) $(CPPFLAGS) -Itests -Itests/oom -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $(B)/oom/shim.o $(LIB) $(LDLIBS) $(OOM_WRAP) -o $@.tmp && mv $@.tmp $@
+	$(Q)$(stamp) && $(CC) $(CPPFLAGS) -Itests -Itests/oom -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $@.build.o $(B)/oom/shim.o $(LIB) $(LDLIBS) $(OOM_WRAP) -o $@.tmp && mv $@.tmp $@
 $(OOM_TOOLS): $(B)/oom/%: src/tools/%.c $(B)/oom/shim.o $(CLILIB) $(LIB)
 	$(call msg,LINK,$@)
-	$(Q)$(CC) $(CPPFLAGS) -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $(B)/oom/shim.o $(CLILIB) $(LIB) $(LDLIBS) $(OOM_WRAP) -o $@.tmp && mv $@.tmp $@
+	$(Q)$(stamp) && $(CC) $(CPPFLAGS) -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $@.build.o $(B)/oom/shim.o $(CLILIB) $(LIB) $(LDLIBS) $(OOM_WRAP) -o $@.tmp && mv $@.tmp $@
 TEST_BINS += $(B)/oom/test_oom
 
 # Fuzz harnesses (tests/fuzz/fuzz_NAME.c, corpus tests/fuzz/NAME/): in the
@@ -156,12 +180,12 @@ REPLAY_BINS := $(FUZZ_NAMES:%=$(B)/fuzz/replay-%)
 $(REPLAY_BINS): $(B)/fuzz/replay-%: tests/fuzz/fuzz_%.c tests/fuzz/replay.c tests/fuzz/fuzz.h $(LIB)
 	$(call msg,LINK,$@)
 	$(Q)mkdir -p $(@D)
-	$(Q)$(CC) $(CPPFLAGS) -Itests/fuzz -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< tests/fuzz/replay.c $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
+	$(Q)$(stamp) && $(CC) $(CPPFLAGS) -Itests/fuzz -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< tests/fuzz/replay.c $@.build.o $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
 
 $(TEST_SRC:tests/%.c=$(B)/tests/%): $(B)/tests/%: tests/%.c tests/pc_test.h $(LIB)
 	$(call msg,LINK,$@)
 	$(Q)mkdir -p $(@D)
-	$(Q)$(CC) $(CPPFLAGS) -Itests -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
+	$(Q)$(stamp) && $(CC) $(CPPFLAGS) -Itests -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $@.build.o $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
 
 # Tests of the results (Table 1 tolerances, report macros) need the results;
 # CHECK_DEPS collects what rules.mk files add.
@@ -180,12 +204,12 @@ endif
 $(B)/bench/bench_fann: bench/bench_fann.c $(LIB)
 	$(call msg,LINK,$@)
 	$(Q)mkdir -p $(@D)
-	$(Q)$(CC) $(CPPFLAGS) -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $(LIB) -ldoublefann $(LDLIBS) -o $@.tmp && mv $@.tmp $@
+	$(Q)$(stamp) && $(CC) $(CPPFLAGS) -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $@.build.o $(LIB) -ldoublefann $(LDLIBS) -o $@.tmp && mv $@.tmp $@
 
 $(BENCH_SRC:bench/%.c=$(B)/bench/%): $(B)/bench/%: bench/%.c $(LIB)
 	$(call msg,LINK,$@)
 	$(Q)mkdir -p $(@D)
-	$(Q)$(CC) $(CPPFLAGS) -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
+	$(Q)$(stamp) && $(CC) $(CPPFLAGS) -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $@.build.o $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
 
 # BENCH_SCRIPTS: shell benchmarks that rules.mk files add (wall-clock of whole
 # pipelines); each prints its own "bench" lines.
@@ -203,7 +227,7 @@ define exp_prog
 $(B)/exp/$(1): experiments/$(1)/$(1).c $(CLILIB) $(LIB)
 	$$(call msg,LINK,$$@)
 	$$(Q)mkdir -p $$(@D)
-	$$(Q)$$(CC) $$(CPPFLAGS) -MF $$@.d -MT $$@ $$(CFLAGS) $$(LDFLAGS) $$< $$(CLILIB) $$(LIB) $$(LDLIBS) -o $$@.tmp && mv $$@.tmp $$@
+	$$(Q)$$(stamp) && $$(CC) $$(CPPFLAGS) -MF $$@.d -MT $$@ $$(CFLAGS) $$(LDFLAGS) $$< $$@.build.o $$(CLILIB) $$(LIB) $$(LDLIBS) -o $$@.tmp && mv $$@.tmp $$@
 endef
 $(foreach e,$(EXPS),$(if $(wildcard experiments/$(e)/$(e).c),$(eval $(call exp_prog,$(e)))))
 
@@ -329,15 +353,16 @@ $(B)/deps-paper.ok: tools/deps.sh
 
 PAPER_SRC := $(wildcard paper/*.tex paper/*.bib paper/diagrams/*.tex)
 
-# Provenance of the build: commit, compiler, libraries, CPU (regenerated when
-# the commit changes, so the report never shows a stale one).
+# Provenance of the build: version, commit, compiler, libraries, OpenBLAS's
+# core type, CPU (regenerated when the commit changes, so the report never
+# shows a stale one, and with pcsim, which is relinked when the kernels change).
 $(B)/provenance.commit: FORCE
 	$(Q)mkdir -p $(@D)
 	$(Q)echo '$(PC_COMMIT)' | cmp -s - $@ || echo '$(PC_COMMIT)' > $@
-results/macros/provenance.tex: tools/provenance.sh $(B)/provenance.commit | $(B)/deps-paper.ok
+results/macros/provenance.tex: tools/provenance.sh $(B)/provenance.commit VERSION $(PCSIM) | $(B)/deps-paper.ok
 	$(call msg,GEN,$@)
 	$(Q)mkdir -p $(@D)
-	$(Q)sh tools/provenance.sh > $@.tmp && mv $@.tmp $@
+	$(Q)sh tools/provenance.sh $(PCSIM) > $@.tmp && mv $@.tmp $@
 MACROS += results/macros/provenance.tex
 
 # all.tex inputs every experiment's macro file, so the report needs one line.

@@ -2,6 +2,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "pc_io.h"
 #include "pc_blas.h"
+#include "pc_build.h"
 #include "pc_err.h"
 #include <ctype.h>
 #include <errno.h>
@@ -112,10 +113,28 @@ void pc_out_abort(pc_out *o)
 
 void pc_io_provenance(FILE *fp, const char *program)
 {
-    const char *c = getenv("PC_COMMIT");
+    char v[64];
+    pc_blas_version(v, sizeof v);
     fprintf(fp, "# program: %s\n", program);
-    fprintf(fp, "# commit: %s\n", c && *c ? c : "unknown");
+    fprintf(fp, "# version: %s\n", pc_build_version());
+    fprintf(fp, "# commit: %s\n", pc_build_commit());
+    fprintf(fp, "# openblas_version: %s\n", v);
+    fprintf(fp, "# openblas_core: %s\n", pc_blas_core());
     fprintf(fp, "# openblas_threads: %d\n", pc_blas_threads());
+}
+
+void pc_io_version(FILE *fp, const char *program)
+{
+    char v[64];
+    pc_blas_version(v, sizeof v);
+    const char *pin = getenv("OPENBLAS_CORETYPE");
+    fprintf(fp, "%s %s\n", program, pc_build_version());
+    fprintf(fp, "commit: %s\n", pc_build_commit());
+    fprintf(fp, "openblas_version: %s\n", v);
+    fprintf(fp, "openblas_core: %s\n", pc_blas_core());
+    fprintf(fp, "openblas_coretype_variable: %s\n", pin && *pin ? pin : "unset");
+    fprintf(fp, "openblas_threads: %d\n", pc_blas_threads());
+    fprintf(fp, "openblas_config: %s\n", pc_blas_config());
 }
 
 int pc_io_macro(FILE *fp, const char *name, const char *value)

@@ -40,12 +40,23 @@ int pc_out_commit(pc_out *o);
  * call on a zeroed or already committed pc_out. */
 void pc_out_abort(pc_out *o);
 
-/* Write the common provenance lines: "# program: NAME", "# commit: C" (from the
- * environment variable PC_COMMIT, which the Makefile sets from
- * `git describe --dirty --always`; "unknown" otherwise), and
- * "# openblas_threads: T", the number of OpenBLAS threads in force (results
- * are bit-identical for a given T; the package's programs use 1). */
+/* Write the common provenance lines every generated file starts with:
+ *   # program: NAME
+ *   # version: V            the package version the program was built from
+ *   # commit: C             and its commit (pc_build.h: fixed at link time)
+ *   # openblas_version: X   OpenBLAS's version (pc_blas_version)
+ *   # openblas_core: K      the core type whose kernels ran (pc_blas_core)
+ *   # openblas_threads: T   the number of OpenBLAS threads (the programs use 1)
+ * Results are bit-identical for the same OpenBLAS version, core type and T;
+ * openblas_threads is always the last line, so a script can copy the block
+ * up to it. */
 void pc_io_provenance(FILE *fp, const char *program);
+
+/* Write what `NAME --version` prints: "NAME VERSION" on the first line, then
+ * "key: value" lines for the commit, the OpenBLAS version, the core type in
+ * use, whether OPENBLAS_CORETYPE is set (and to what), the number of OpenBLAS
+ * threads and OpenBLAS's configuration string. */
+void pc_io_version(FILE *fp, const char *program);
 
 /* Write one LaTeX macro "\newcommand{\NAME}{VALUE}" for the report.  NAME
  * must be letters only (TeX control-word rule); returns PC_EINVAL otherwise

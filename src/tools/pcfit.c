@@ -121,7 +121,9 @@ static void usage(void)
 "                         (default: none)\n"
 "  -m FILE                save the model (training) / the model to apply (predict;\n"
 "                         required there); default: none\n"
-"  --help                 this text\n\n"
+"  --help                 this text\n"
+"  --version              the version, the commit it was built from and the OpenBLAS\n"
+"                         version and core type in use\n\n"
 "stdout: in RECORD mode first the paper's Table 1 rows (train_rmse, test_rmse, train_r,\n"
 "test_r and the regression lines output = a*target + b, normalised scale), then rows\n"
 "SET_MODE_METRIC: SET estimation or validation (RECORD mode: the training and testing\n"
@@ -131,8 +133,9 @@ static void usage(void)
 "validation_input_outside_range and validation_output_outside_range count validation\n"
 "samples beyond the estimation range.  Progress of every fit (its epoch, and the\n"
 "error of the Levenberg-Marquardt fits) goes to stderr only when it is a terminal.\n"
-"Results are bit-reproducible for a given OPENBLAS_NUM_THREADS\n"
-"(default 1).  pcfit predict prints the validation rows the training run printed for\n"
+"Results are bit-reproducible for a given OpenBLAS version, core type (the kernels\n"
+"OpenBLAS picks for the CPU, or OPENBLAS_CORETYPE) and OPENBLAS_NUM_THREADS (default\n"
+"1); every output file records the three.  pcfit predict prints the validation rows the training run printed for\n"
 "the same records (a RECORD-mode testing block continues the training block, which\n"
 "a new record cannot).\n",
         MAX_RECORDS, MAX_RECORDS, PC_STREAM_NARX_INIT, PC_STREAM_ELMAN_INIT, PC_STREAM_BP_INIT,
@@ -210,6 +213,7 @@ static void parse(config *c, int argc, char **argv)
 #define NEEDV() do { if (!v) pc_cli_die("%s needs a value", a); i++; } while (0)
 #define TRAINING_ONLY() do { if (c->predict) pc_cli_die("%s is a training option; predict takes -m, --validation, --horizon, --input, --output and -o", a); } while (0)
         if (!strcmp(a, "--help") || !strcmp(a, "-h")) { usage(); exit(0); }
+        else if (!strcmp(a, "--version")) { pc_io_version(stdout, "pcfit"); exit(0); }
         else if (!strcmp(a, "--model")) { TRAINING_ONLY(); NEEDV(); model_arg = v; }
         else if (!strcmp(a, "--jacobian")) { TRAINING_ONLY(); NEEDV(); jac = v; }
         else if (!strcmp(a, "--input")) { NEEDV(); c->incol = v; c->incol_given = 1; }

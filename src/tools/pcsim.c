@@ -15,8 +15,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define PCSIM_VERSION "1.0"
-
 
 /* The largest record pcsim accepts: a guard against a typo such as
  * --rate 1e9 exhausting memory (10^8 samples = 4.8 GB of output text). */
@@ -49,7 +47,9 @@ static void usage(FILE *fp)
             "                             'mean' (sigma = LEVEL*mean|Fc|)\n"
             "  -o FILE                    write FILE atomically (default: standard output)\n"
             "  --params FILE              read 'name = value' lines (names as below)\n"
-            "  --help                     print this help\n\n"
+            "  --help                     print this help\n"
+            "  --version                  print the version, the commit it was built from and\n"
+            "                             the OpenBLAS version and core type in use\n\n"
             "Model parameters (defaults: the paper's section 4.1):\n"
             "  --speed-kmh V              train speed, km/h (same as --v)\n");
     pc_sim_params d;
@@ -91,6 +91,9 @@ static void parse(config *c, int argc, char **argv)
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             usage(stdout);
+            exit(0);
+        } else if (strcmp(a, "--version") == 0) {
+            pc_io_version(stdout, "pcsim");
             exit(0);
         } else if (strcmp(a, "--params") == 0) {
             i++;
@@ -187,7 +190,7 @@ int main(int argc, char **argv)
     FILE *fp = pc_cli_create(c.out ? c.out : "-");
     double kmin, kmax;
     pc_sim_stiffness_range(&c.p, &kmin, &kmax);
-    pc_io_provenance(fp, "pcsim " PCSIM_VERSION);
+    pc_io_provenance(fp, "pcsim");
     fprintf(fp, "# model: Zhang et al. TRB 2013 eqs. (1)-(4), Fc = k(t)*(z1+u), RK4, u zero-order held\n");
     for (size_t i = 0; i < pc_sim_param_count; i++)
         fprintf(fp, "# param %s = %.10g %s (%s)\n", pc_sim_param_table[i].name,
