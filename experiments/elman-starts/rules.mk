@@ -16,7 +16,7 @@ endef
 ES_RUN_FILES :=
 $(foreach s,$(ES_STARTS),$(foreach i,u zero,$(eval $(call es_run,$(s),$(i)))$(eval ES_RUN_FILES += $(ES_W)/run-$(s)-$(i).tsv)))
 $(ES_W)/runs.tsv: $(ES_RUN_FILES)
-	$(Q){ head -n 3 $<; echo "# Elman-LM from several starts (experiments/elman-starts), all runs"; grep -h "^# start" $<; grep -hv "^#" $^; } > $@.tmp && mv $@.tmp $@
+	$(Q){ sed -n '1,/^# openblas_threads:/p' $<; echo "# Elman-LM from several starts (experiments/elman-starts), all runs"; grep -h "^# start" $<; grep -hv "^#" $^; } > $@.tmp && mv $@.tmp $@
 
 # make paper: per-seed metrics files and macros from the committed runs.
 ES_DIR := results/models/elman-starts
