@@ -659,6 +659,7 @@ static int predict_main(const config *c)
              "sample %zu", pc_model_kind_name(pm.kind), c->model_in, incol, outcol, c->n_val,
              c->n_val == 1 ? "" : "s", t0 + 1);
     if (c->out) write_outputs(c->out, seg, c->n_val, &pm.sy, what);
+    pc_io_provenance(stdout, "pcfit predict");
     printf("# %s\n", what);
     for (size_t i = 0; i < c->n_val; i++)
         printf("# validation%zu = %s (%zu samples, targets %zu..%zu)\n", i + 1, c->val[i],
@@ -950,7 +951,9 @@ int main(int argc, char **argv)
         if (bad) pc_cli_die("-m %s: write failed", c.model_out);
     }
 
-    /* stdout: the paper's rows first in RECORD mode, then the new ones. */
+    /* stdout: the provenance lines, the paper's rows first in RECORD mode,
+     * then the new ones. */
+    pc_io_provenance(stdout, "pcfit");
     printf("# %s\n", what);
     if (single) {
         const int k = kind == PC_MODEL_NARX || kind == PC_MODEL_ARX ? MODE_ONESTEP : MODE_FREERUN;
