@@ -5,7 +5,9 @@
 # every other line must have the same text around its numbers, and each
 # number of B must lie within ATOL + RTOL * max(|a|, |b|) of A's.
 # Usage: awk -v atol=ATOL -v rtol=RTOL -f tools/compare.awk A B
-# Prints one line, tab-separated:
+#    or: awk -v batch=1 -f tools/compare.awk < PAIRS, PAIRS holding lines
+#        "A<TAB>B<TAB>ATOL<TAB>RTOL<TAB>LABEL" (one process for many files)
+# Prints one line per pair, tab-separated (batch mode: LABEL first):
 #   STATUS  MAX_ABS  MAX_REL  N_NUMBERS  N_BEYOND  WHERE
 # STATUS: "same" (every line equal), "within" (numbers differ, none beyond the
 # tolerance), "beyond" (some number beyond it) or "text" (the files differ in
@@ -25,15 +27,14 @@ function tokens(l, num, txt,    n, rest) {
     return n
 }
 function next_data(file,    l, r) {
-    while ((r = (getline l < file)) > 0)
-        if (!prov(l)) { lineno[file]++; return l }
-        else lineno[file]++
+    while ((r = (getline l < file)) > 0) {
+        lineno[file]++
+        if (!prov(l)) return l
+    }
     return r < 0 ? "\001error" : "\001eof"
 }
-BEGIN {
-    if (ARGC != 3) { print "usage: awk -v atol=A -v rtol=R -f compare.awk A B" > "/dev/stderr"; exit 2 }
-    fa = ARGV[1]; fb = ARGV[2]
-    atol += 0; rtol += 0
+function compare(fa, fb, atol, rtol,    status, maxabs, maxrel, nnum, nbeyond, where, la, lb, n, m, i, bad, a, b, d, s, t, na, nb, ta, tb) {
+    lineno[fa] = lineno[fb] = 0
     status = "same"; maxabs = 0; maxrel = 0; nnum = 0; nbeyond = 0; where = "-"
     while (1) {
         la = next_data(fa); lb = next_data(fb)
@@ -63,7 +64,20 @@ BEGIN {
             }
         }
     }
+    close(fa); close(fb)
     if (status == "within" && nbeyond) status = "beyond"
-    printf "%s\t%.3g\t%.3g\t%d\t%d\t%s\n", status, maxabs, maxrel, nnum, nbeyond, where
+    return sprintf("%s\t%.3g\t%.3g\t%d\t%d\t%s", status, maxabs, maxrel, nnum, nbeyond, where)
+}
+BEGIN {
+    if (batch) {
+        FS = "\t"
+        while ((getline line) > 0) {
+            split(line, f, "\t")
+            print f[5] "\t" compare(f[1], f[2], f[3] + 0, f[4] + 0)
+        }
+        exit 0
+    }
+    if (ARGC != 3) { print "usage: awk -v atol=A -v rtol=R -f compare.awk A B" > "/dev/stderr"; exit 2 }
+    print compare(ARGV[1], ARGV[2], atol + 0, rtol + 0)
     exit 0
 }

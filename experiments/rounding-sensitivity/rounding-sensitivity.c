@@ -12,7 +12,7 @@
  * or the judgement of the run against the paper's tolerance) changes.  It
  * checks the reproducibility contract (tolerance.tsv) against what it measures.
  * usage:
- *   rounding-sensitivity collect OUT.tsv CORE SEEDS select=CHOSEN
+ *   rounding-sensitivity collect OUT.tsv CORE SEEDS [select=CHOSEN]
  *       COLUMN:MODEL=TEMPLATE...   (TEMPLATE: a metrics file, '@' = the seed)
  *   rounding-sensitivity report PAPER.tsv RUNS.tsv TOLERANCE.tsv OUT.tsv
  *       CHANGES.tsv MACROS.tex ROWS.tex */
@@ -70,7 +70,7 @@ static void header_info(const char *path, char *core, size_t nc, char *epochs, s
 
 static int cmd_collect(int argc, char **argv)
 {
-    if (argc < 7) pc_cli_die("usage: rounding-sensitivity collect OUT.tsv CORE SEEDS select=CHOSEN COLUMN:MODEL=TEMPLATE...");
+    if (argc < 6) pc_cli_die("usage: rounding-sensitivity collect OUT.tsv CORE SEEDS [select=CHOSEN] COLUMN:MODEL=TEMPLATE...");
     const char *core = argv[3];
     static uint64_t seeds[MAX_SEEDS];
     size_t ns = pc_cli_seed_list("SEEDS", argv[4], seeds, MAX_SEEDS);
@@ -311,6 +311,23 @@ static void read_tolerance(const char *path)
             pc_cli_die("%s: no class stated for %s:%s", path, G[i].column, G[i].model);
 }
 
+/* A group as the report names it: "the principled BP", "the exact-Jacobian
+ * Elman-LM" (the extra row). */
+static void glabel(const group_t *g, char *out, size_t n)
+{
+    if (!strcmp(g->column, "extra") && !strcmp(g->model, "Elman-LM-exact"))
+        snprintf(out, n, "the exact-Jacobian Elman-LM");
+    else
+        snprintf(out, n, "the %.15s %.31s", g->column, g->model);
+}
+
+/* "A", "A and B", "A, B and C": append item k of n to the list in buf. */
+static void list_add(char *buf, size_t size, const char *item, size_t k, size_t n)
+{
+    size_t q = strlen(buf);
+    snprintf(buf + q, size - q, "%s%s", k == 0 ? "" : k + 1 == n ? " and " : ", ", item);
+}
+
 /* Letters-only stem of a group for macro names: principled BP -> PrinBp. */
 static void gstem(const group_t *g, char *out, size_t n)
 {
@@ -392,7 +409,7 @@ static int cmd_report(int argc, char **argv)
     size_t n_entries = 0, n_same = 0, n_changed = 0, n_changed_stop = 0, n_changed_judge = 0;
     double worst_ratio = -1, worst_diff = 0, robust_max = 0, drift_max = 0;
     char worst_where[256] = "none", robust_where[256] = "none", drift_where[256] = "none";
-    char dep_list[1024] = "", stable_list[1024] = "";
+    char dep_list[1024] = "", stable_list[1024] = "", dep_items[MAX_GROUPS][64], stable_items[MAX_GROUPS][64];
     size_t n_dep = 0, n_stable = 0;
     for (size_t gi = 0; gi < nG; gi++) {
         group_t *g = &G[gi];
@@ -441,7 +458,9 @@ static int cmd_report(int argc, char **argv)
             if (d > allowed) contract = 0;
             if (ratio > worst_ratio) {
                 worst_ratio = ratio, worst_diff = d;
-                snprintf(worst_where, sizeof worst_where, "the %.15s %.31s %s", g->column, g->model, METRIC_TEX[k]);
+                char lab[64];
+                glabel(g, lab, sizeof lab);
+                snprintf(worst_where, sizeof worst_where, "%s %s", lab, METRIC_TEX[k]);
             }
             if (pp) {
                 n_entries++;
@@ -513,23 +532,19 @@ static int cmd_report(int argc, char **argv)
             if (gchanged || gmax > tol_run) contract = 0;
             if (gmax > robust_max) {
                 robust_max = gmax;
-                snprintf(robust_where, sizeof robust_where, "the %.15s %.31s", g->column, g->model);
+                glabel(g, robust_where, sizeof robust_where);
             }
         } else if (g->kind == DRIFTING) {
             if (gstop || gmax > tol_drift) contract = 0;
             if (gmax > drift_max) {
                 drift_max = gmax;
-                snprintf(drift_where, sizeof drift_where, "the %.15s %.31s", g->column, g->model);
+                glabel(g, drift_where, sizeof drift_where);
             }
         } else {
-            size_t k = strlen(dep_list);
-            snprintf(dep_list + k, sizeof dep_list - k, "%s%.15s %.31s", n_dep ? "; " : "", g->column, g->model);
-            n_dep++;
+            glabel(g, dep_items[n_dep++], sizeof dep_items[0]);
         }
         if (gmax == 0) {
-            size_t k = strlen(stable_list);
-            snprintf(stable_list + k, sizeof stable_list - k, "%s%.15s %.31s", n_stable ? ", " : "", g->column, g->model);
-            n_stable++;
+            glabel(g, stable_items[n_stable++], sizeof stable_items[0]);
         }
         char name[128];
         snprintf(name, sizeof name, "Rs%sNChanged", st);
@@ -604,6 +619,8 @@ static int cmd_report(int argc, char **argv)
     pc_io_macrof(mac, "RsNChanged", "%zu", n_changed);
     pc_io_macrof(mac, "RsNChangedStop", "%zu", n_changed_stop);
     pc_io_macrof(mac, "RsNChangedJudgement", "%zu", n_changed_judge);
+    for (size_t i = 0; i < n_dep; i++) list_add(dep_list, sizeof dep_list, dep_items[i], i, n_dep);
+    for (size_t i = 0; i < n_stable; i++) list_add(stable_list, sizeof stable_list, stable_items[i], i, n_stable);
     pc_io_macro(mac, "RsDependentList", n_dep ? dep_list : "none");
     pc_io_macro(mac, "RsBitStableList", n_stable ? stable_list : "none");
     pc_io_macro(mac, "RsContractHolds", contract ? "yes" : "no");

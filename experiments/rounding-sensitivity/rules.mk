@@ -1,17 +1,19 @@
 # Beyond the paper: what the BLAS kernels change.  `make rounding` rebuilds
 # Table 1's principled column (the hyper-parameter selection, BP, Elman-LM,
 # NARX-R) and calibrated column (BP, Elman-LM, NARX-R), and the exact-Jacobian
-# Elman-LM extra row, for every seed under each OpenBLAS core type of RS_CORES
-# (results/rounding/CORE/), with the programs and options make paper uses, and
-# copies every run's numbers into experiments/rounding-sensitivity/runs.tsv,
-# which is committed (too slow for make paper: about 20 min with -j2); make
-# paper only reads it and writes the comparison, and make check compares make
-# paper's own runs with the committed runs of the same core type.
+# Elman-LM extra row, for every seed under each OpenBLAS core type of RS_CORES,
+# with the programs and options make paper uses, in $(B)/rounding/CORE/
+# (outside results/, which holds the results of one core type), and copies
+# every run's numbers into experiments/rounding-sensitivity/runs.tsv, which is
+# committed (too slow for make paper: about 50 min with -j2 on the shared
+# reference machine; the committed run's time is its last line); make paper only
+# reads it and writes the comparison, and make check compares make paper's
+# own runs with the committed runs of the same core type.
 RS := rounding-sensitivity
 RS_EXP := experiments/$(RS)
 RS_RUNS := $(RS_EXP)/runs.tsv
 RS_TOL := $(RS_EXP)/tolerance.tsv
-RS_W := results/rounding
+RS_W := $(B)/rounding
 # Prescott: the generic x86-64 kernels (every x86-64 CPU has them); Haswell:
 # AVX2 and FMA; SkylakeX: AVX-512 (what OpenBLAS picks on the reference CPU).
 RS_CORES ?= Prescott Haswell SkylakeX
