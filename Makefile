@@ -7,6 +7,10 @@
 #   make fuzz       build the libFuzzer harnesses (clang) and run each for
 #                   FUZZ_TIME seconds
 #   make fig04 ...  one experiment (short names: fig04 .. fig11, table1, ...)
+#   make calibrate  rerun the calibration search and the Elman start runs
+#   make rounding   rerun Table 1 under several OpenBLAS core types
+#   make dist       the archive to cite: source, report, results, checksums
+#   make verify     rebuild and compare every result with an archive's list
 #   make deps       install the Debian packages (as root) or name them
 #   make clean      remove everything generated
 # Quiet by default; V=1 shows the commands.
@@ -216,6 +220,8 @@ $(BENCH_SRC:bench/%.c=$(B)/bench/%): $(B)/bench/%: bench/%.c $(LIB)
 BENCH_SCRIPTS := bench/bench_pipeline.sh
 # pcfit on the measured-data test system (issue 9).
 BENCH_SCRIPTS += bench/bench_pcfit.sh
+# The cost of pinning OpenBLAS's generic kernels (the Prescott reference mode).
+BENCH_SCRIPTS += bench/bench_kernels.sh
 
 # ---- experiments ---------------------------------------------------------------
 # Every experiments/NAME/ holds NAME.c (writes results/), NAME.gp (draws
@@ -380,6 +386,23 @@ paper/report.pdf: $(PAPER_SRC) $(FIGURES) $(MACROS) $(TABLES) results/macros/all
 	$(Q)cp $(B)/paper/report.pdf $@.tmp && mv $@.tmp $@
 
 paper: paper/report.pdf $(STANDALONE)
+
+# ---- dist and verify -----------------------------------------------------------
+# make dist: build/dist/pantograph-narx-VERSION-COMMIT.tar.gz, the committed
+# source with the built report, every result file and their checksum list
+# (tools/dist.sh; a tree with uncommitted changes is refused).  make verify:
+# rebuild (make paper) and compare every result with an archive's list under
+# the reproducibility contract (tools/verify.sh): in an unpacked archive with
+# its own dist/, in a clone with DIST=ARCHIVE.tar.gz (default: the newest in
+# build/dist/).  For a rebuild from nothing in a clone: make clean && make verify.
+dist: paper
+	$(Q)sh tools/dist.sh --out build/dist
+verify: paper
+	$(Q)if [ -f dist/results.sha256 ]; then sh tools/verify.sh dist; else \
+	  a='$(DIST)'; [ -n "$$a" ] || a=$$(ls -t build/dist/*.tar.gz 2>/dev/null | head -n 1); \
+	  if [ -z "$$a" ]; then echo "make verify: no archive: make dist first, or give DIST=ARCHIVE.tar.gz"; exit 1; fi; \
+	  sh tools/verify.sh "$$a"; fi
+.PHONY: dist verify
 
 # ---- check, bench, clean --------------------------------------------------------
 CHECK_DEPS += paper/report.pdf
