@@ -352,7 +352,7 @@ int main(int argc, char **argv)
                     holds[0] ? "reproduced"
                              : (!strcmp(exp_p, "yes") ? "not reproduced: expected deviation" : "not reproduced: ordering reversed"));
             if (all_cal)
-                fprintf(o, "\tNA\tNA\t%zu\t%s\n", ns,
+                fprintf(o, "\tNA\tNA\t%zu\t%s", ns,
                         holds[1] ? "reproduced"
                                  : (!strcmp(exp_c, "yes") ? "not reproduced: expected deviation" : "not reproduced: ordering reversed"));
             else fprintf(o, "\tNA\tNA\tNA\tNA");
