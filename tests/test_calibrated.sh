@@ -20,6 +20,7 @@ PCFIT=${PCFIT:-$B/bin/pcfit}
 CH=experiments/calibrate-to-paper/chosen.tsv
 SE=experiments/calibrate-to-paper/search.tsv
 RUNS=experiments/elman-starts/runs.tsv
+RSRUNS=experiments/rounding-sensitivity/runs.tsv
 . tools/contract.sh
 T=$(mktemp -d) || exit 1
 trap 'rm -rf "$T"' EXIT
@@ -47,6 +48,20 @@ compare() {
         echo "FAIL $1 got=[$6] want=[$5] maxdiff=$d tol=$tol ($2; committed $3, rebuilt $4)"
     fi
 }
+# within_pool NAME "M1 M2 M3 M4" POOL WHERE: a rounding-dependent run on other
+# kernels is one more draw of the distribution its committed runs show (POOL:
+# their four metrics, one run a line): each metric within 4 sample sd of the
+# pool's mean (20 or more runs; beyond 4 sd lies well under 0.1 % of any
+# distribution with a finite fourth moment that looks like these).
+within_pool() {
+    out=$(awk -v g="$2" '{ for (k = 1; k <= 4; k++) { s[k] += $k; q[k] += $k * $k } n++ }
+        END { split(g, x, " "); bad = n < 20
+            for (k = 1; k <= 4; k++) { m = s[k] / n; sd = sqrt((q[k] - n * m * m) / (n - 1))
+                printf "%.4g+-4*%.3g ", m, sd; d = x[k] - m; if (d < 0) d = -d; if (d > 4 * sd) bad = 1 }
+            printf "(n=%d)", n; exit bad }' "$3")
+    if [ $? -eq 0 ]; then echo "PASS $1 got=[$2] want=[$out] (rounding-dependent; $4)"
+    else echo "FAIL $1 got=[$2] want=[$out] (rounding-dependent; $4)"; fi
+}
 n=$(awk -F'\t' '!/^#/ && $1 != "model" { print $2 }' "$CH" | sort -u | wc -l)
 m=$(awk -F'\t' '!/^#/ && $1 != "model"' "$CH" | wc -l)
 if [ "$m" -eq 3 ] && [ "$n" -eq 1 ]; then echo "PASS calibrated_three_models_one_data_reading"
@@ -69,7 +84,8 @@ done < "$T/seeds"
 # so the identity is shown on this machine's kernels instead (the committed
 # row's pcfit options re-run here give Figure 6's run bit for bit), and the
 # run is held to what is stable about it: its stop reason is one the committed
-# nw-exact runs reach, and each metric lies within their range over the seeds.
+# nw-exact runs reach, and its metrics lie within the distribution of the
+# committed exact-Jacobian runs (elman-starts' and rounding-sensitivity's).
 kruns=$(prov_kernels "$RUNS")
 f=results/models/elman/exact-seed-1-metrics.tsv
 kf=$(prov_kernels "$f")
@@ -82,11 +98,12 @@ elif [ "$kruns" = "$kf" ]; then
     compare elman_starts_nw_exact_equals_fig06_exact_seed_1 rounding-dependent "$kruns" "$kf" "$want" "$got"
 else
     opts=$(printf '%s\n' "$row" | cut -f4)
+    # The re-run uses the kernels Figure 6's run recorded, whatever the environment says.
     # shellcheck disable=SC2086
-    "$PCFIT" $opts --seed 1 results/records/seed-1.tsv > "$T/exact" 2> "$T/err"
+    OPENBLAS_CORETYPE=${kf#*/} "$PCFIT" $opts --seed 1 results/records/seed-1.tsv > "$T/exact" 2> "$T/err"
     kn=$(prov_kernels "$T/exact")
     if [ "$kn" != "$kf" ]; then
-        echo "FAIL elman_starts_nw_exact_equals_fig06_exact_seed_1 results/ was built with $kf, this environment runs $kn (run make check, which rebuilds)"
+        echo "FAIL elman_starts_nw_exact_equals_fig06_exact_seed_1 Figure 6's run recorded $kf, OPENBLAS_CORETYPE=${kf#*/} ran $kn"
     else
         compare elman_starts_nw_exact_equals_fig06_exact_seed_1_rerun_here rounding-dependent "$kn" "$kf" "$(metrics "$T/exact")" "$got"
     fi
@@ -96,19 +113,17 @@ else
     else
         echo "FAIL elman_starts_nw_exact_seed_1_stop_reason_among_committed stop='$stop' (none of the committed nw-exact runs stops so)"
     fi
-    rng=$(awk -F'\t' -v g="$got" '$1 == "nw-exact" && $2 == "u" {
-            for (k = 1; k <= 4; k++) { v = $(6 + k); if (!(k in lo) || v < lo[k]) lo[k] = v; if (!(k in hi) || v > hi[k]) hi[k] = v } }
-          END { split(g, x, " "); bad = 0
-            for (k = 1; k <= 4; k++) { printf "[%g,%g] ", lo[k], hi[k]; if (x[k] < lo[k] || x[k] > hi[k]) bad = 1 }
-            exit bad }' "$RUNS")
-    if [ $? -eq 0 ]; then echo "PASS elman_starts_nw_exact_seed_1_within_committed_seed_range got=[$got] range=$rng"
-    else echo "FAIL elman_starts_nw_exact_seed_1_within_committed_seed_range got=[$got] range=$rng"; fi
+    { awk -F'\t' '$1 == "nw-exact" && $2 == "u" { print $7, $8, $9, $10 }' "$RUNS"
+      awk -F'\t' '!/^#/ && $3 == "Elman-LM-exact" { print $7, $8, $9, $10 }' "$RSRUNS" 2> /dev/null; } > "$T/pool"
+    within_pool elman_starts_nw_exact_seed_1_within_the_committed_distribution "$got" "$T/pool" "committed $kruns, rebuilt $kf"
 fi
 
 # A sample of the committed Elman start runs, re-run through pcfit.  The class
 # of each start: tolerance.tsv (elman-starts:START); a rounding-dependent run
-# re-run on other kernels is held to the committed runs' range over the seeds
-# of its start and input.
+# re-run on other kernels is held to the distribution of the committed runs of
+# its start and input over the seeds.
+pin=${kruns#*/}
+[ "$kruns" = unknown ] && pin=${kf#*/}
 for sample in "oscillator-ls-exact u 1" "nw-static zero 2"; do
     set -- $sample
     name=elman_starts_rerun_$1_$2_seed_$3
@@ -116,8 +131,11 @@ for sample in "oscillator-ls-exact u 1" "nw-static zero 2"; do
     if [ -z "$line" ]; then echo "FAIL $name (no such run)"; continue; fi
     opts=$(printf '%s\n' "$line" | cut -f4)
     want=$(printf '%s\n' "$line" | cut -f7-10 | tr '\t' ' ')
+    # The re-run uses the committed run's kernels when it records them (and this
+    # CPU has them: OpenBLAS falls back to its own choice otherwise, which the
+    # output's provenance then says), the kernels of results/ when it does not.
     # shellcheck disable=SC2086
-    "$PCFIT" $opts --seed "$3" "results/records/seed-$3.tsv" > "$T/out" 2> "$T/err"
+    OPENBLAS_CORETYPE=$pin "$PCFIT" $opts --seed "$3" "results/records/seed-$3.tsv" > "$T/out" 2> "$T/err"
     got=$(metrics "$T/out")
     kn=$(prov_kernels "$T/out")
     cls=$(contract_class "elman-starts:$1")
@@ -125,11 +143,6 @@ for sample in "oscillator-ls-exact u 1" "nw-static zero 2"; do
         compare "$name" "$cls" "$kruns" "$kn" "$want" "$got"
         continue
     fi
-    rng=$(awk -F'\t' -v s="$1" -v i="$2" -v g="$got" '$1 == s && $2 == i {
-            for (k = 1; k <= 4; k++) { v = $(6 + k); if (!(k in lo) || v < lo[k]) lo[k] = v; if (!(k in hi) || v > hi[k]) hi[k] = v } }
-          END { n = split(g, x, " "); bad = n != 4
-            for (k = 1; k <= 4; k++) { printf "[%g,%g] ", lo[k], hi[k]; if (x[k] < lo[k] || x[k] > hi[k]) bad = 1 }
-            exit bad }' "$RUNS")
-    if [ $? -eq 0 ]; then echo "PASS ${name}_within_committed_seed_range got=[$got] range=$rng (rounding-dependent; committed $kruns, rebuilt $kn)"
-    else echo "FAIL ${name}_within_committed_seed_range got=[$got] range=$rng $(head -c 200 "$T/err")"; fi
+    awk -F'\t' -v s="$1" -v i="$2" '$1 == s && $2 == i { print $7, $8, $9, $10 }' "$RUNS" > "$T/pool"
+    within_pool "${name}_within_the_committed_distribution" "$got" "$T/pool" "committed $kruns, rebuilt $kn"
 done

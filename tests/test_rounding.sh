@@ -62,10 +62,10 @@ if [ "$have" = yes ]; then
         END { printf "%s rounding_make_paper_runs_bit_identical_to_committed n=%d differ=%d kernels=%s\n", bad ? "FAIL" : "PASS", n, bad, c }' \
         "$RUNS" "$T/paper.tsv"
 else
-    echo "PASS rounding_kernels_not_committed kernels=$kern committed=[$(awk -F'\t' '!/^#/ { print $1 }' "$RUNS" | sort -u | tr '\n' ' ')]: the contract applies"
+    committed=$(awk -F'\t' '!/^#/ { print $1 }' "$RUNS" | sort -u | tr '\n' ',' | sed 's/,$//')
     run_tol=$(contract_tol run); drift_tol=$(contract_tol drift); mse=$(contract_tol mean_se)
     awk -F'\t' '$1 == "class" { print $2 "\t" $3 }' "$CONTRACT_TOL" > "$T/classes"
-    awk -F'\t' -v rt="$run_tol" -v dt="$drift_tol" -v mse="$mse" '
+    awk -F'\t' -v rt="$run_tol" -v dt="$drift_tol" -v mse="$mse" -v kern="$kern" -v committed="$committed" '
         FILENAME == ARGV[1] { cls[$1] = $2; next }
         FILENAME == ARGV[2] { if (/^#/) next
             g = $2 ":" $3; cores[$1] = 1; stops[g FS $6] = 1
@@ -91,8 +91,8 @@ else
                     d = m1[g FS k] / mine[g] - mu; if (d < 0) d = -d
                     r = se > 0 ? d / se : 0; if (r > rmax) rmax = r
                     if (d > mse * se) { printf "FAIL rounding_dependent_seed_mean_within_%g_se %s metric %d diff=%g se=%g (%s)\n", mse, g, k, d, se, c; bad++ } ; nmean++ } }
-            printf "%s rounding_make_paper_runs_under_the_contract robust_runs=%d stop_reasons=%d seed_means=%d selection=%d beyond=%d max_robust=%.2g max_drifting=%.2g max_mean_se=%.2f\n",
-                bad ? "FAIL" : "PASS", nrun, nstop, nmean, nsel, bad, dmax["rounding-robust"], dmax["drifting"], rmax }' \
+            printf "%s rounding_make_paper_runs_under_the_contract kernels=%s committed=%s robust_runs=%d stop_reasons=%d seed_means=%d selection=%d beyond=%d max_robust=%.2g max_drifting=%.2g max_mean_se=%.2f\n",
+                bad ? "FAIL" : "PASS", kern, committed, nrun, nstop, nmean, nsel, bad, dmax["rounding-robust"], dmax["drifting"], rmax }' \
         "$T/classes" "$RUNS" "$T/paper.tsv"
 fi
 
@@ -105,3 +105,14 @@ awk -F'\t' 'FNR == NR { if ($1 == "entry" && $7 != "NA") { split($17, s, ","); f
         if (mine != st[k] || (k in mixed)) { printf "FAIL rounding_table1_status_as_committed %s got=%s committed=%s\n", k, mine, st[k]; bad++ } } }
     END { printf "%s rounding_table1_statuses_as_under_every_committed_core_type n=%d differ=%d\n", (bad || n != 24) ? "FAIL" : "PASS", n, bad }' \
     results/rounding-sensitivity.tsv results/table1-model-comparison.tsv
+
+# The README states the contract's tolerances as tolerance.tsv does.
+for k in run drift mean_se; do
+    want=$(contract_tol "$k")
+    got=$(sed -n "s/.*\`$k\` = \([0-9][0-9.e+-]*\).*/\1/p" README.md | head -n 1)
+    if [ -n "$got" ] && awk -v a="$got" -v b="$want" 'BEGIN { exit !(a + 0 == b + 0) }'; then
+        echo "PASS rounding_readme_states_tolerance_$k got=$got want=$want"
+    else
+        echo "FAIL rounding_readme_states_tolerance_$k got='$got' want=$want (README, \"Checking a rebuild\")"
+    fi
+done
