@@ -56,7 +56,7 @@ $(foreach c,$(RS_CORES),$(eval $(call rs_core,$(c))))
 
 # make rounding: every core's runs, then the committed copy (with the wall time).
 $(RS_W)/runs.tsv: $(RS_CORES:%=$(RS_W)/%/runs.tsv)
-	$(Q){ sed -n '1,/^# openblas_threads:/p' $<; \
+	$(Q){ sed -n '1,/^# openblas_threads:/p' $< | sed 's/^# openblas_core: .*/# openblas_core: per row (its first column, checked against the run'"'"'s own provenance)/'; \
 	  echo "# rounding-sensitivity: Table 1's runs under the OpenBLAS core types $(RS_CORES) (one row per run)"; \
 	  grep -h '^# core' $<; grep -hv '^#' $^; } > $@.tmp && mv $@.tmp $@
 rounding:
