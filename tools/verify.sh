@@ -94,12 +94,15 @@ grep '^C' "$T/jobs" | cut -f2- | awk -v batch=1 -f tools/compare.awk > "$T/cmp"
             printf "  dependent  %s (a rounding-dependent run, or derived from one: compared by the seed statistics; largest difference %s, %s)\n", p, $3, st
         else if (k == "table1")
             printf "  %s %s (%s)\n", st == "text" ? "BEYOND    " : "table1    ", p, st == "text" ? "its words differ: " $7 : "numbers differ, words the same: Table 1 is checked below"
-        else if (st == "same" || st == "within")
+        else if (st == "same")
+            printf "  samedata   %s\n", p
+        else if (st == "within")
             printf "  within     %s (%s, tolerance %s; largest difference %s)\n", p, k, t, $3
         else
             printf "  BEYOND     %s (%s, tolerance %s: %s, %s)\n", p, k, t, st, $7 }' "$T/cmp"
 } > "$T/report"
-cat "$T/report"
+grep -v '^  samedata ' "$T/report"
+nsame=$(grep -c '^  samedata ' "$T/report" || :)
 nbad=$(grep -c '^  \(BEYOND\|differs\) ' "$T/report" || :)
 nwithin=$(grep -c '^  \(within\|table1\) ' "$T/report" || :)
 ndep=$(grep -c '^  dependent ' "$T/report" || :)
@@ -134,7 +137,7 @@ tab=$(awk -F'\t' -v rt="$run_tol" -v dt="$drift_tol" -v mse="$mse" '
 t1ok=$?
 if [ "$nbad" -eq 0 ] && [ "$nmiss" -eq 0 ] && [ "$t1ok" -eq 0 ]; then
     echo "verify: the kernels differ (archive $rkern, rebuild $nkern): bits match only for the same OpenBLAS version and core type"
-    echo "verify: within the stated tolerance, conclusions unchanged: of $n result files $nid identical, $nwithin within tolerance, $ndep of rounding-dependent runs$note; Table 1's statuses and claims the same, its means within tolerance"
+    echo "verify: within the stated tolerance, conclusions unchanged: of $n result files $nid identical, $nsame with the same numbers (only their provenance names other kernels), $nwithin within tolerance, $ndep of rounding-dependent runs$note; Table 1's statuses and claims the same, its means within tolerance"
     exit 0
 fi
 echo "verify: the kernels differ (archive $rkern, rebuild $nkern): NOT within the stated tolerance: $nbad beyond, $nmiss missing${tab:+; Table 1: $tab}"
