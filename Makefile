@@ -7,6 +7,10 @@
 #   make fuzz       build the libFuzzer harnesses (clang) and run each for
 #                   FUZZ_TIME seconds
 #   make fig04 ...  one experiment (short names: fig04 .. fig11, table1, ...)
+#   make calibrate  rerun the calibration search and the Elman start runs
+#   make rounding   rerun Table 1 under several OpenBLAS core types
+#   make dist       the archive to cite: source, report, results, checksums
+#   make verify     rebuild and compare every result with an archive's list
 #   make deps       install the Debian packages (as root) or name them
 #   make clean      remove everything generated
 # Quiet by default; V=1 shows the commands.
@@ -52,7 +56,19 @@ endif
 # sums differ in the last bits), and make -j runs experiments side by side
 # instead.
 export OPENBLAS_NUM_THREADS := 1
-export PC_COMMIT := $(shell git describe --dirty --always 2>/dev/null || echo unknown)
+
+# The version (one source: the file VERSION; CITATION.cff, the README's BibTeX
+# entry, the report and every program's --version and provenance lines carry
+# it, tests/test_version.sh checks that they agree) and the commit of this
+# tree (tools/commit.sh: git's, or an archive's COMMIT file).
+PC_VERSION := $(shell cat VERSION 2>/dev/null || echo unknown)
+export PC_COMMIT := $(shell sh tools/commit.sh | tr -cd 'A-Za-z0-9._+-')
+# The build stamp (src/pc_build.h): every link compiles src/pc_build.c with
+# the version and the commit and links it ahead of libpc.a.  It is made inside
+# the link recipe, never a prerequisite: a program is relinked only when its
+# code changes, so a commit alone recomputes no result, and each program says
+# the commit of the tree it was linked from.
+stamp = $(CC) -Isrc $(CFLAGS) -DPC_BUILD_VERSION='"$(PC_VERSION)"' -DPC_BUILD_COMMIT='"$(PC_COMMIT)"' -c src/pc_build.c -o $@.build.o
 
 ifeq ($(V),1)
 Q :=
@@ -115,9 +131,21 @@ $(B)/obj/pc_sgdreg.o: override CFLAGS += -O3
 # faster vectorised across the lags.
 $(B)/obj/pc_fir.o: override CFLAGS += -O3
 
-$(LIB): $(LIB_OBJ)
+# The OpenBLAS version and core type this environment runs with (OpenBLAS's
+# choice for the CPU, or the one OPENBLAS_CORETYPE names), rewritten only when
+# it changes.  libpc.a depends on it, so that a change of kernels relinks every
+# program and recomputes every result: results are bit-identical only for the
+# same OpenBLAS version and core type, and make never mixes two in results/.
+# VERSION too: a new version relinks every program (a release's results say
+# its version), where a new commit alone relinks none (the stamp above).
+$(B)/blascore: tools/blascore.c | $(B)/deps-build.ok
+	$(Q)mkdir -p $(@D) && $(CC) -O2 $< -lopenblas -o $@.tmp && mv $@.tmp $@
+$(B)/openblas-core.txt: $(B)/blascore FORCE
+	$(Q)$(B)/blascore > $@.tmp && { cmp -s $@.tmp $@ && rm -f $@.tmp || { $(if $(wildcard $@),printf '  %-5s %s\n' BLAS "kernels changed to $$(sed 's/.*; //' $@.tmp): every result is remade" &&) mv $@.tmp $@; }; }
+
+$(LIB): $(LIB_OBJ) $(B)/openblas-core.txt VERSION
 	$(call msg,AR,$@)
-	$(Q)rm -f $@.tmp && ar rcs $@.tmp $^ && mv $@.tmp $@
+	$(Q)rm -f $@.tmp && ar rcs $@.tmp $(LIB_OBJ) && mv $@.tmp $@
 
 $(CLILIB): $(CLI_OBJ)
 	$(call msg,AR,$@)
@@ -126,7 +154,7 @@ $(CLILIB): $(CLI_OBJ)
 $(TOOLS): $(B)/bin/%: src/tools/%.c $(CLILIB) $(LIB)
 	$(call msg,LINK,$@)
 	$(Q)mkdir -p $(@D) $(B)/obj/tools
-	$(Q)$(CC) $(CPPFLAGS) -MF $(B)/obj/tools/$*.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $(CLILIB) $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
+	$(Q)$(stamp) && $(CC) $(CPPFLAGS) -MF $(B)/obj/tools/$*.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $@.build.o $(CLILIB) $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
 
 # ---- tests ---------------------------------------------------------------------
 TEST_SRC  := $(wildcard tests/test_*.c)
@@ -143,10 +171,10 @@ $(B)/oom/shim.o: tests/oom/shim.c tests/oom/shim.h | $(B)/deps-build.ok
 	$(Q)$(CC) $(CPPFLAGS) $(CFLAGS) -c $< -o $@
 $(B)/oom/test_oom: tests/oom/test_oom.c tests/oom/shim.h tests/pc_test.h $(B)/oom/shim.o $(LIB)
 	$(call msg,LINK,$@)
-	$(Q)$(CC) $(CPPFLAGS) -Itests -Itests/oom -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $(B)/oom/shim.o $(LIB) $(LDLIBS) $(OOM_WRAP) -o $@.tmp && mv $@.tmp $@
+	$(Q)$(stamp) && $(CC) $(CPPFLAGS) -Itests -Itests/oom -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $@.build.o $(B)/oom/shim.o $(LIB) $(LDLIBS) $(OOM_WRAP) -o $@.tmp && mv $@.tmp $@
 $(OOM_TOOLS): $(B)/oom/%: src/tools/%.c $(B)/oom/shim.o $(CLILIB) $(LIB)
 	$(call msg,LINK,$@)
-	$(Q)$(CC) $(CPPFLAGS) -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $(B)/oom/shim.o $(CLILIB) $(LIB) $(LDLIBS) $(OOM_WRAP) -o $@.tmp && mv $@.tmp $@
+	$(Q)$(stamp) && $(CC) $(CPPFLAGS) -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $@.build.o $(B)/oom/shim.o $(CLILIB) $(LIB) $(LDLIBS) $(OOM_WRAP) -o $@.tmp && mv $@.tmp $@
 TEST_BINS += $(B)/oom/test_oom
 
 # Fuzz harnesses (tests/fuzz/fuzz_NAME.c, corpus tests/fuzz/NAME/): in the
@@ -161,12 +189,12 @@ REPLAY_BINS := $(FUZZ_NAMES:%=$(B)/fuzz/replay-%)
 $(REPLAY_BINS): $(B)/fuzz/replay-%: tests/fuzz/fuzz_%.c tests/fuzz/replay.c tests/fuzz/fuzz.h $(LIB)
 	$(call msg,LINK,$@)
 	$(Q)mkdir -p $(@D)
-	$(Q)$(CC) $(CPPFLAGS) -Itests/fuzz -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< tests/fuzz/replay.c $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
+	$(Q)$(stamp) && $(CC) $(CPPFLAGS) -Itests/fuzz -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< tests/fuzz/replay.c $@.build.o $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
 
 $(TEST_SRC:tests/%.c=$(B)/tests/%): $(B)/tests/%: tests/%.c tests/pc_test.h $(LIB)
 	$(call msg,LINK,$@)
 	$(Q)mkdir -p $(@D)
-	$(Q)$(CC) $(CPPFLAGS) -Itests -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
+	$(Q)$(stamp) && $(CC) $(CPPFLAGS) -Itests -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $@.build.o $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
 
 # Tests of the results (Table 1 tolerances, report macros) need the results;
 # CHECK_DEPS collects what rules.mk files add.
@@ -182,18 +210,20 @@ BENCH_BINS := $(BENCH_SRC:bench/%.c=$(B)/bench/%)
 $(B)/bench/bench_fann: bench/bench_fann.c $(LIB)
 	$(call msg,LINK,$@)
 	$(Q)mkdir -p $(@D)
-	$(Q)$(CC) $(CPPFLAGS) -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $(LIB) -ldoublefann $(LDLIBS) -o $@.tmp && mv $@.tmp $@
+	$(Q)$(stamp) && $(CC) $(CPPFLAGS) -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $@.build.o $(LIB) -ldoublefann $(LDLIBS) -o $@.tmp && mv $@.tmp $@
 
 $(BENCH_SRC:bench/%.c=$(B)/bench/%): $(B)/bench/%: bench/%.c $(LIB)
 	$(call msg,LINK,$@)
 	$(Q)mkdir -p $(@D)
-	$(Q)$(CC) $(CPPFLAGS) -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
+	$(Q)$(stamp) && $(CC) $(CPPFLAGS) -MF $@.d -MT $@ $(CFLAGS) $(LDFLAGS) $< $@.build.o $(LIB) $(LDLIBS) -o $@.tmp && mv $@.tmp $@
 
 # BENCH_SCRIPTS: shell benchmarks that rules.mk files add (wall-clock of whole
 # pipelines); each prints its own "bench" lines.
 BENCH_SCRIPTS := bench/bench_pipeline.sh
 # pcfit on the measured-data test system (tests/sysid-system.awk).
 BENCH_SCRIPTS += bench/bench_pcfit.sh
+# The cost of pinning OpenBLAS's generic kernels (the Prescott reference mode).
+BENCH_SCRIPTS += bench/bench_kernels.sh
 
 # ---- experiments ---------------------------------------------------------------
 # Every experiments/NAME/ holds NAME.c (writes results/), NAME.gp (draws
@@ -205,7 +235,7 @@ define exp_prog
 $(B)/exp/$(1): experiments/$(1)/$(1).c $(CLILIB) $(LIB)
 	$$(call msg,LINK,$$@)
 	$$(Q)mkdir -p $$(@D)
-	$$(Q)$$(CC) $$(CPPFLAGS) -MF $$@.d -MT $$@ $$(CFLAGS) $$(LDFLAGS) $$< $$(CLILIB) $$(LIB) $$(LDLIBS) -o $$@.tmp && mv $$@.tmp $$@
+	$$(Q)$$(stamp) && $$(CC) $$(CPPFLAGS) -MF $$@.d -MT $$@ $$(CFLAGS) $$(LDFLAGS) $$< $$@.build.o $$(CLILIB) $$(LIB) $$(LDLIBS) -o $$@.tmp && mv $$@.tmp $$@
 endef
 $(foreach e,$(EXPS),$(if $(wildcard experiments/$(e)/$(e).c),$(eval $(call exp_prog,$(e)))))
 
@@ -334,15 +364,16 @@ $(B)/deps-paper.ok: tools/deps.sh
 
 PAPER_SRC := $(wildcard paper/*.tex paper/*.bib paper/diagrams/*.tex)
 
-# Provenance of the build: commit, compiler, libraries, CPU (regenerated when
-# the commit changes, so the report never shows a stale one).
+# Provenance of the build: version, commit, compiler, libraries, OpenBLAS's
+# core type, CPU (regenerated when the commit changes, so the report never
+# shows a stale one, and with pcsim, which is relinked when the kernels change).
 $(B)/provenance.commit: FORCE
 	$(Q)mkdir -p $(@D)
 	$(Q)echo '$(PC_COMMIT)' | cmp -s - $@ || echo '$(PC_COMMIT)' > $@
-results/macros/provenance.tex: tools/provenance.sh $(B)/provenance.commit | $(B)/deps-paper.ok
+results/macros/provenance.tex: tools/provenance.sh $(B)/provenance.commit VERSION $(PCSIM) | $(B)/deps-paper.ok
 	$(call msg,GEN,$@)
 	$(Q)mkdir -p $(@D)
-	$(Q)sh tools/provenance.sh > $@.tmp && mv $@.tmp $@
+	$(Q)sh tools/provenance.sh $(PCSIM) > $@.tmp && mv $@.tmp $@
 MACROS += results/macros/provenance.tex
 
 # all.tex inputs every experiment's macro file, so the report needs one line.
@@ -360,6 +391,23 @@ paper/report.pdf: $(PAPER_SRC) $(FIGURES) $(MACROS) $(TABLES) results/macros/all
 	$(Q)cp $(B)/paper/report.pdf $@.tmp && mv $@.tmp $@
 
 paper: paper/report.pdf $(STANDALONE)
+
+# ---- dist and verify -----------------------------------------------------------
+# make dist: build/dist/pantograph-narx-VERSION-COMMIT.tar.gz, the committed
+# source with the built report, every result file and their checksum list
+# (tools/dist.sh; a tree with uncommitted changes is refused).  make verify:
+# rebuild (make paper) and compare every result with an archive's list under
+# the reproducibility contract (tools/verify.sh): in an unpacked archive with
+# its own dist/, in a clone with DIST=ARCHIVE.tar.gz (default: the newest in
+# build/dist/).  For a rebuild from nothing in a clone: make clean && make verify.
+dist: paper
+	$(Q)sh tools/dist.sh --out build/dist
+verify: paper
+	$(Q)if [ -f dist/results.sha256 ]; then sh tools/verify.sh dist; else \
+	  a='$(DIST)'; [ -n "$$a" ] || a=$$(ls -t build/dist/*.tar.gz 2>/dev/null | head -n 1); \
+	  if [ -z "$$a" ]; then echo "make verify: no archive: make dist first, or give DIST=ARCHIVE.tar.gz"; exit 1; fi; \
+	  sh tools/verify.sh "$$a"; fi
+.PHONY: dist verify
 
 # ---- check, bench, clean --------------------------------------------------------
 # make check builds everything its tests look at: the report and every

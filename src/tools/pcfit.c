@@ -273,7 +273,9 @@ static void usage(void)
 "                         first target, oldest first, in the output's unit (default: Q\n"
 "                         zeros); a record that has the column starts from its measured\n"
 "                         outputs, and its metrics are printed as usual\n"
-"  --help                 this text\n\n"
+"  --help                 this text\n"
+"  --version              the version, the commit it was built from and the OpenBLAS\n"
+"                         version and core type in use\n\n"
 "stdout: in RECORD mode first the paper's Table 1 rows (train_rmse, test_rmse, train_r,\n"
 "test_r and the regression lines output = a*target + b, normalised scale), then rows\n"
 "SET_MODE_METRIC: SET estimation or validation (RECORD mode: the training and testing\n"
@@ -286,8 +288,9 @@ static void usage(void)
 "simulation residuals): Billings and Voon's ee, ue, u2e, u2e2, eeu and MATLAB resid's\n"
 "ccf (see pc_resid.h).  Progress of every fit (its epoch, and the\n"
 "error of the Levenberg-Marquardt fits) goes to stderr only when it is a terminal.\n"
-"Results are bit-reproducible for a given OPENBLAS_NUM_THREADS and OpenBLAS core type\n"
-"(default 1).  pcfit predict prints the validation rows the training run printed for\n"
+"Results are bit-reproducible for a given OpenBLAS version, core type (the kernels\n"
+"OpenBLAS picks for the CPU, or OPENBLAS_CORETYPE) and OPENBLAS_NUM_THREADS (default\n"
+"1); every output file records the three.  pcfit predict prints the validation rows the training run printed for\n"
 "the same records (a RECORD-mode testing block continues the training block, which\n"
 "a new record cannot).\n",
         (int)(100 * PC_PAPER_TRAIN_FRACTION + 0.5), PC_PAPER_NTRAIN, PC_PAPER_NSAMPLES,
@@ -613,6 +616,7 @@ static void parse_args(config *c, int argc, char **argv)
     for (int i = i0; i < argc; i++) {
         const char *a = argv[i];
         if (!strcmp(a, "--help") || !strcmp(a, "-h")) { usage(); exit(0); }
+        if (!strcmp(a, "--version")) { pc_io_version(stdout, "pcfit"); exit(0); }
         if (a[0] != '-' || !a[1]) { positional(c, a); continue; }
         /* --name=value, the GNU form, as well as --name value */
         char name[64];
@@ -1859,6 +1863,7 @@ static void describe(const config *c, fit_run *r)
 static void report(const config *c, const fit_run *r)
 {
     const seg_t *seg = r->seg;
+    pc_io_provenance(stdout, "pcfit");
     printf("# %s\n", r->what);
     if (r->single) {
         const int k = kind_of(c->kind)->feedback ? MODE_ONESTEP : MODE_FREERUN;
@@ -2248,6 +2253,7 @@ static int run_predict(const config *c)
              "sample %zu", pc_model_kind_name(pm.kind), c->model_in, incol, outcol, c->n_val,
              c->n_val == 1 ? "" : "s", pm.first_target + 1);
     if (out_fp) save_predictions(out_fp, seg, c->n_val, &pm.sy, what);
+    pc_io_provenance(stdout, "pcfit predict");
     printf("# %s\n", what);
     print_predict_records(c, &pm, outcol, seg, n_input_only);
     print_metrics(seg, c->n_val, pm.sy.max - pm.sy.min, SET_VAL);

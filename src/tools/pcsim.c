@@ -21,8 +21,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define PCSIM_VERSION "1.0"
-
 
 /* The largest record pcsim accepts: a guard against a typo such as
  * --rate 1e9 exhausting memory (10^8 samples = 4.8 GB of output text). */
@@ -76,7 +74,9 @@ static void usage(FILE *fp)
             "                             'mean' (sigma = LEVEL*mean|Fc|)\n"
             "  -o FILE                    write FILE atomically (default: standard output)\n"
             "  --params FILE              read 'name = value' lines (names as below)\n"
-            "  --help                     print this help\n\n"
+            "  --help                     print this help\n"
+            "  --version                  print the version, the commit it was built from and\n"
+            "                             the OpenBLAS version and core type in use\n\n"
             "Beyond the paper (the defaults are the paper's model and record):\n"
             "  --start-time S             time of the first sample, s (default 0): sets\n"
             "                             the span phase; k(t) and x = x0 + v t use it\n"
@@ -175,6 +175,9 @@ static void parse(config *c, int argc, char **argv)
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
             usage(stdout);
+            exit(0);
+        } else if (strcmp(a, "--version") == 0) {
+            pc_io_version(stdout, "pcsim");
             exit(0);
         } else if (strcmp(a, "--params") == 0) {
             i++;
@@ -490,7 +493,7 @@ static void ground_truth(const config *c, size_t n)
     int have_share = pc_kernel_explained(kern.mean, L, u_mm, dF, n, 0, sc, &share) == PC_OK;
 
     FILE *fp = pc_cli_create(c->out ? c->out : "-");
-    pc_io_provenance(fp, "pcsim " PCSIM_VERSION);
+    pc_io_provenance(fp, "pcsim");
     model_line(fp, c);
     fprintf(fp, "# ground truth: the response of the contact force to a 1 mm one-sample "
                 "(zero-order-held) pulse of u, by superposition on the noise-free model "
@@ -618,7 +621,7 @@ int main(int argc, char **argv)
     FILE *fp = pc_cli_create(c.out ? c.out : "-");
     double kmin, kmax;
     pc_sim_stiffness_range(&c.p, &kmin, &kmax);
-    pc_io_provenance(fp, "pcsim " PCSIM_VERSION);
+    pc_io_provenance(fp, "pcsim");
     model_line(fp, &c);
     common_lines(fp, &c, n);
     irregularity_lines(fp, &c, n);
