@@ -16,6 +16,12 @@ void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *inf
 void dpotrs_(const char *uplo, const int *n, const int *nrhs, const double *a,
              const int *lda, double *b, const int *ldb, int *info, size_t uplo_len);
 
+/* Solve A X = B for a symmetric positive definite A by its Cholesky
+ * factorisation (A overwritten by the factor, B by X; info > 0: not positive
+ * definite). */
+void dposv_(const char *uplo, const int *n, const int *nrhs, double *a, const int *lda, double *b,
+            const int *ldb, int *info, size_t uplo_len);
+
 /* Inverse of a triangular matrix in place (info > 0: singular). */
 void dtrtri_(const char *uplo, const char *diag, const int *n, double *a, const int *lda,
              int *info, size_t uplo_len, size_t diag_len);

@@ -33,6 +33,7 @@ void pc_sysid_options_default(pc_sysid_options *o)
     o->zero_gain = 0;
     o->oe_max_nf = 6;
     o->n_draw = 2000;
+    o->n_hyper = 40;
     o->level = 0.95;
     o->seed = 1;
 }
@@ -199,9 +200,73 @@ static int share_tc(const pc_fir_stats *st, size_t q, int zero_gain, const pc_tc
     return rc;
 }
 
+/* The regularised FIR's share with the hyper-parameters integrated out
+ * (pc_tc_laplace, pc_tc_sample): per block of draws, the shares h'Sh / y'y
+ * from one symmetric product with S, and the sums of the per-lag moments. */
+typedef struct {
+    const pc_fir_stats *st;
+    size_t q, n;       /* lags; draws so far */
+    double *s;         /* the shares */
+    double *T;         /* block x q scratch */
+    double *m1, *m2;   /* q: sums of h and of h^2 over the draws */
+    size_t block;
+} share_sink;
+
+static void share_block(void *arg, const double *H, size_t nb)
+{
+    share_sink *k = arg;
+    const size_t q = k->q;
+    cblas_dsymm(CblasRowMajor, CblasRight, CblasUpper, (int)nb, (int)q, 1.0, k->st->S, (int)k->st->p, H,
+                (int)q, 0.0, k->T, (int)q);
+    for (size_t j = 0; j < nb; j++) {
+        double v = 0;
+        const double *h = H + j * q, *t = k->T + j * q;
+        for (size_t l = 0; l < q; l++) v += h[l] * t[l], k->m1[l] += h[l], k->m2[l] += h[l] * h[l];
+        k->s[k->n++] = v / k->st->syy;
+    }
+}
+
+/* The interval from n_draw draws over n_hyper hyper-parameter draws; sd[q]
+ * (may be NULL) receives the draws' sd per lag. */
+static int share_tc_hyper(const pc_fir_stats *st, size_t q, int zero_gain, const pc_tc_result *res,
+                          pc_tc_laplace_t *lp, size_t n_hyper, size_t n_draw, double level, pc_rng *rng,
+                          pc_sysid_share *out, double *sd)
+{
+    if (!(st->syy > 0)) return PC_ENUMERIC;
+    int rc = pc_tc_laplace(st, q, zero_gain, res, lp);
+    if (rc) return rc;
+    const size_t nh = n_hyper < n_draw ? n_hyper : n_draw, block = n_draw / nh + (n_draw % nh != 0);
+    if (block > SIZE_MAX / sizeof(double) / q) return PC_ENOMEM;
+    share_sink k = {st, q, 0, NULL, NULL, NULL, NULL, block};
+    k.s = malloc(n_draw * sizeof *k.s), k.T = malloc(block * q * sizeof *k.T);
+    k.m1 = calloc(q, sizeof *k.m1), k.m2 = calloc(q, sizeof *k.m2);
+    rc = (!k.s || !k.T || !k.m1 || !k.m2) ? PC_ENOMEM : PC_OK;
+    if (rc == PC_OK) rc = pc_tc_sample(st, q, zero_gain, res, lp, n_hyper, n_draw, rng, share_block, &k);
+    if (rc == PC_OK && k.n == n_draw) {
+        qsort(k.s, n_draw, sizeof *k.s, cmp_double);
+        out->lower = quantile(k.s, n_draw, 0.5 * (1 - level));
+        out->upper = quantile(k.s, n_draw, 0.5 * (1 + level));
+        if (sd)
+            for (size_t l = 0; l < q; l++) {
+                const double m = k.m1[l] / (double)n_draw, v = k.m2[l] / (double)n_draw - m * m;
+                sd[l] = n_draw > 1 && v > 0 ? sqrt(v * (double)n_draw / (double)(n_draw - 1)) : 0.0;
+            }
+    } else if (rc == PC_OK)
+        rc = PC_ENUMERIC;
+    free(k.s), free(k.T), free(k.m1), free(k.m2);
+    return rc;
+}
+
 static double bic(double rss, double n_eff, double k)
 {
     return n_eff * log(rss / n_eff) + k * log(n_eff);
+}
+
+/* Generalised cross-validation on the log scale, n_eff log(n_eff rss /
+ * (n_eff - k)^2); +inf when k >= n_eff. */
+static double gcv(double rss, double n_eff, double k)
+{
+    return k < n_eff ? n_eff * log(n_eff * rss / ((n_eff - k) * (n_eff - k))) : INFINITY;
 }
 
 static int estimate(const pc_fir_stats *st, const pc_sysid_options *o, pc_sysid_result *r);
@@ -222,7 +287,7 @@ static int estimate(const pc_fir_stats *st, const pc_sysid_options *o, pc_sysid_
     if (q > SIZE_MAX / sizeof(double) / q) return PC_ENOMEM;
     for (int k = 0; k < PC_SYSID_N; k++) {
         r->have[k] = 0, r->err[k] = 0;
-        r->rss[k] = r->k[k] = r->bic[k] = NAN;
+        r->rss[k] = r->k[k] = r->bic[k] = r->gcv[k] = NAN;
         r->share[k].point = r->share[k].lower = r->share[k].upper = NAN;
         memset(r->h[k], 0, q * sizeof(double));
         memset(r->sd[k], 0, q * sizeof(double));
@@ -245,6 +310,7 @@ static int estimate(const pc_fir_stats *st, const pc_sysid_options *o, pc_sysid_
             r->rss[PC_SYSID_FIR_LS] = pc_fir_rss(st, l, r->h[PC_SYSID_FIR_LS]);
             r->k[PC_SYSID_FIR_LS] = (double)l;
             r->bic[PC_SYSID_FIR_LS] = bic(r->rss[PC_SYSID_FIR_LS], ne, (double)l);
+            r->gcv[PC_SYSID_FIR_LS] = gcv(r->rss[PC_SYSID_FIR_LS], ne, (double)l);
         } else {
             r->err[PC_SYSID_FIR_LS] = rc;
             memset(r->h[PC_SYSID_FIR_LS], 0, q * sizeof(double));
@@ -257,10 +323,14 @@ static int estimate(const pc_fir_stats *st, const pc_sysid_options *o, pc_sysid_
     /* The regularised FIR: required. */
     pc_tc_options to = {o->kernel, o->zero_gain};
     int rc = pc_tc_fit(st, q, &to, &r->tc, r->h[PC_SYSID_TC], r->sd[PC_SYSID_TC], NULL);
+    memset(&r->tc_laplace, 0, sizeof r->tc_laplace);
     if (rc == PC_OK) {
         pc_rng_seed_stream(&rng, o->seed, PC_STREAM_SHARE + PC_SYSID_TC);
-        rc = share_tc(st, q, o->zero_gain, &r->tc, r->h[PC_SYSID_TC], o->n_draw, o->level, &rng,
-                      &r->share[PC_SYSID_TC]);
+        rc = share_tc(st, q, o->zero_gain, &r->tc, r->h[PC_SYSID_TC], o->n_hyper ? 0 : o->n_draw, o->level,
+                      &rng, &r->share[PC_SYSID_TC]);
+        if (rc == PC_OK && o->n_draw && o->n_hyper)
+            rc = share_tc_hyper(st, q, o->zero_gain, &r->tc, &r->tc_laplace, o->n_hyper, o->n_draw, o->level,
+                                &rng, &r->share[PC_SYSID_TC], r->sd[PC_SYSID_TC]);
     }
     if (rc) {
         r->err[PC_SYSID_TC] = rc;
@@ -271,6 +341,7 @@ static int estimate(const pc_fir_stats *st, const pc_sysid_options *o, pc_sysid_
     r->rss[PC_SYSID_TC] = r->tc.rss;
     r->k[PC_SYSID_TC] = r->tc.df;
     r->bic[PC_SYSID_TC] = bic(r->tc.rss, ne, r->tc.df);
+    r->gcv[PC_SYSID_TC] = gcv(r->tc.rss, ne, r->tc.df);
     r->choice = PC_SYSID_TC;
     /* Output error from the regularised FIR. */
     if (o->oe_max_nf) {
@@ -293,7 +364,8 @@ static int estimate(const pc_fir_stats *st, const pc_sysid_options *o, pc_sysid_
             r->rss[PC_SYSID_OE] = r->oe.V;
             r->k[PC_SYSID_OE] = (double)r->oe.n_par;
             r->bic[PC_SYSID_OE] = r->oe.bic;
-            if (r->oe.bic < r->bic[PC_SYSID_TC]) r->choice = PC_SYSID_OE;
+            r->gcv[PC_SYSID_OE] = gcv(r->oe.V, ne, (double)r->oe.n_par);
+            if (r->gcv[PC_SYSID_OE] < r->gcv[PC_SYSID_TC]) r->choice = PC_SYSID_OE;
         } else {
             r->err[PC_SYSID_OE] = e;
             memset(r->h[PC_SYSID_OE], 0, q * sizeof(double));
@@ -305,5 +377,27 @@ static int estimate(const pc_fir_stats *st, const pc_sysid_options *o, pc_sysid_
         }
     }
     free(W);
+    return PC_OK;
+}
+
+int pc_sysid_warmup(const pc_sysid_result *r, int which, double decay, size_t horizon, size_t *n)
+{
+    if (!r || !n || (which != PC_SYSID_TC && which != PC_SYSID_OE) || !r->have[which] ||
+        !(decay > 0 && decay < 1))
+        return PC_EINVAL;
+    const size_t q = r->q;
+    const int oe = which == PC_SYSID_OE;
+    if (oe && horizon < q) return PC_EINVAL;
+    const size_t len = oe ? horizon : q;
+    double *g = oe ? malloc(len * sizeof *g) : r->h[which];
+    if (!g) return PC_ENOMEM;
+    if (oe) pc_oe_impulse(&r->oe, len, g);
+    double peak = 0;
+    for (size_t k = 1; k < len; k++) peak = fmax(peak, fabs(g[k]));
+    size_t last = 0;
+    for (size_t k = 1; k < len; k++)
+        if (peak > 0 && fabs(g[k]) >= decay * peak) last = k;
+    if (oe) free(g);
+    *n = last + 1;
     return PC_OK;
 }

@@ -693,3 +693,214 @@ int pc_tc_share_form(const pc_fir_stats *st, size_t q, int zero_gain, const pc_t
     ctx_free(&c);
     return rc;
 }
+
+/* ---- the hyper-parameters' uncertainty: a Laplace approximation and draws ---- */
+
+/* Below this curvature of -log p(x | y) (posterior sd above 10 in the log
+ * coordinates, a factor e^10 = 22000 in the hyper-parameter), or where it is
+ * negative (an optimum on the search box, where the gradient does not vanish),
+ * the data do not pin a direction near the optimum, and a Gaussian there
+ * would be no approximation of anything: such a direction is held at the
+ * optimum. */
+#define LAPLACE_MIN_CURV 0.01
+
+/* Central-difference step of the analytic gradient in the log coordinates. */
+#define LAPLACE_STEP 1e-3
+
+/* Symmetric eigendecomposition of the small matrix H (n <= 3, row-major) by
+ * cyclic Jacobi rotations: H = V diag(mu) V', V's columns the eigenvectors. */
+static void jacobi3(const double *Hin, size_t n, double *mu, double *V)
+{
+    double H[9];
+    memcpy(H, Hin, n * n * sizeof *H);
+    for (size_t i = 0; i < n; i++)
+        for (size_t j = 0; j < n; j++) V[i * n + j] = i == j;
+    for (int sweep = 0; sweep < 50; sweep++) {
+        double off = 0;
+        for (size_t i = 0; i < n; i++)
+            for (size_t j = i + 1; j < n; j++) off += H[i * n + j] * H[i * n + j];
+        if (off < 1e-30) break;
+        for (size_t p = 0; p < n; p++)
+            for (size_t r = p + 1; r < n; r++) {
+                const double hpr = H[p * n + r];
+                if (fabs(hpr) < 1e-300) continue;
+                const double th = 0.5 * (H[r * n + r] - H[p * n + p]) / hpr;
+                const double t = (th >= 0 ? 1.0 : -1.0) / (fabs(th) + sqrt(th * th + 1));
+                const double cs = 1 / sqrt(t * t + 1), sn = t * cs;
+                for (size_t k = 0; k < n; k++) { /* H <- H G (columns p, r) */
+                    const double a = H[k * n + p], b = H[k * n + r];
+                    H[k * n + p] = cs * a - sn * b, H[k * n + r] = sn * a + cs * b;
+                }
+                for (size_t k = 0; k < n; k++) { /* H <- G' H (rows p, r) */
+                    const double a = H[p * n + k], b = H[r * n + k];
+                    H[p * n + k] = cs * a - sn * b, H[r * n + k] = sn * a + cs * b;
+                }
+                for (size_t k = 0; k < n; k++) {
+                    const double a = V[k * n + p], b = V[k * n + r];
+                    V[k * n + p] = cs * a - sn * b, V[k * n + r] = sn * a + cs * b;
+                }
+            }
+    }
+    for (size_t i = 0; i < n; i++) mu[i] = H[i * n + i];
+}
+
+/* The optimiser's coordinates of the hyper-parameters in res (ctx c of the
+ * same kernel). */
+static void coords(const tc_ctx *c, const pc_tc_result *res, double *x)
+{
+    x[0] = log(res->c / res->sigma2) - c->lg_ref;
+    x[1] = log(-log(res->lambda));
+    x[2] = res->kernel == PC_TC_KERNEL_FREE0 ? log(res->eta) : 0.0;
+}
+
+static int check_res(const pc_tc_result *res)
+{
+    if (!res || (res->kernel != PC_TC_KERNEL_TC && res->kernel != PC_TC_KERNEL_FREE0)) return PC_EINVAL;
+    if (!(res->c > 0 && res->sigma2 > 0 && res->lambda > 0 && res->lambda < 1) || !isfinite(res->c) ||
+        !isfinite(res->sigma2) || (res->kernel == PC_TC_KERNEL_FREE0 && !(res->eta > 0 && isfinite(res->eta))))
+        return PC_EINVAL;
+    return PC_OK;
+}
+
+int pc_tc_laplace(const pc_fir_stats *st, size_t q, int zero_gain, const pc_tc_result *res,
+                  pc_tc_laplace_t *lp)
+{
+    if (!lp) return PC_EINVAL;
+    int rc = check_res(res);
+    if (rc) return rc;
+    rc = check(st, q, res->kernel, zero_gain);
+    if (rc) return rc;
+    memset(lp, 0, sizeof *lp);
+    const size_t dim = res->kernel == PC_TC_KERNEL_FREE0 ? 3 : 2;
+    tc_ctx c;
+    rc = ctx_init(&c, st, q, res->kernel, zero_gain);
+    if (rc) return rc;
+    double x[3], H[9] = {0};
+    coords(&c, res, x);
+    for (size_t i = 0; i < 2 && rc == PC_OK; i++) {
+        double xp[3], xm[3], gp[3], gm[3];
+        memcpy(xp, x, sizeof xp), memcpy(xm, x, sizeof xm);
+        xp[i] += LAPLACE_STEP, xm[i] -= LAPLACE_STEP;
+        if (gradient(&c, xp, dim, gp) || gradient(&c, xm, dim, gm)) rc = PC_ENUMERIC;
+        /* f = -2 log p(y | x) + const: the Hessian of -log p is half of f's */
+        for (size_t j = 0; j < 2 && rc == PC_OK; j++) H[i * dim + j] = 0.25 * (gp[j] - gm[j]) / LAPLACE_STEP;
+    }
+    ctx_free(&c);
+    if (rc) return rc;
+    H[dim] = H[1] = 0.5 * (H[1] + H[dim]);
+    /* (log gamma, log tau) given log eta: the leading 2 x 2 block of the
+     * precision (FREE0's log eta is held, see pc_tc.h) */
+    double H2[4] = {H[0], H[1], H[dim], H[dim + 1]}, mu[2], V[4];
+    jacobi3(H2, 2, mu, V);
+    lp->dim = dim;
+    memcpy(lp->x, x, sizeof lp->x);
+    lp->n_held = dim - 2;
+    /* x = x_hat + sum_j v_j z_j / sqrt(mu_j) over the identified directions */
+    for (size_t j = 0; j < 2; j++) {
+        const int keep = mu[j] >= LAPLACE_MIN_CURV && isfinite(mu[j]);
+        lp->n_held += !keep;
+        for (size_t i = 0; i < 2; i++) lp->L[i * dim + j] = keep ? V[i * 2 + j] / sqrt(mu[j]) : 0.0;
+    }
+    for (size_t i = 0; i < dim; i++) {
+        double s = 0;
+        for (size_t j = 0; j < dim; j++) s += lp->L[i * dim + j] * lp->L[i * dim + j];
+        lp->sd[i] = sqrt(s);
+    }
+    return PC_OK;
+}
+
+/* A chi-square deviate with n > 0 degrees of freedom: the Wilson-Hilferty
+ * cube of a normal for n > 100 (relative error of its quantiles below 1e-4
+ * there), the sum of squares below. */
+static double chi2(pc_rng *rng, double n)
+{
+    if (n > 100) {
+        const double a = 2 / (9 * n), z = pc_rng_gauss(rng), t = 1 - a + z * sqrt(a);
+        return n * t * t * t;
+    }
+    double s = 0;
+    for (size_t k = 0; k < (size_t)n; k++) {
+        const double z = pc_rng_gauss(rng);
+        s += z * z;
+    }
+    return s;
+}
+
+/* Draws of the response at the hyper-parameters x: n columns of H (q x n,
+ * column-major, each draw contiguous) from N(mean, sigma2 gamma U S Pi M^{-1}
+ * Pi S U'), with sigma2 = r / chi2(n_eff) (draw_sigma) or r / n_eff. */
+static int draws_at(tc_ctx *c, const double *x, int draw_sigma, size_t n, pc_rng *rng, double *H)
+{
+    const size_t q = c->q;
+    double gamma, lambda, eta;
+    hyper(c, x, &gamma, &lambda, &eta);
+    if (!(lambda > 0 && lambda < 1) || form_factor(c, gamma, lambda, eta)) return PC_ENUMERIC;
+    double ld, r;
+    quad_logdet(c, gamma, &ld, &r);
+    if (!(r > 0) || !isfinite(r)) return PC_ENUMERIC;
+    const double sigma2 = r / (draw_sigma ? chi2(rng, c->n_eff) : c->n_eff);
+    const double sg = sqrt(sigma2 * gamma);
+    for (size_t j = 0; j < n * q; j++) H[j] = pc_rng_gauss(rng);
+    /* L' Y = Z (M = L L', column-major lower in c->M) */
+    cblas_dtrsm(CblasColMajor, CblasLeft, CblasLower, CblasTrans, CblasNonUnit, (int)q, (int)n, 1.0,
+                c->M, (int)q, H, (int)q);
+    const size_t first = c->kernel == PC_TC_KERNEL_FREE0 ? 1 : 0;
+    for (size_t j = 0; j < n; j++) {
+        double *w = H + j * q;
+        for (size_t l = 0; l < q; l++) w[l] = gamma * c->x[l] + sg * w[l];
+        if (c->zero_gain) { /* Pi w */
+            double vw = 0;
+            for (size_t l = 0; l < q; l++) vw += c->v[l] * w[l];
+            for (size_t l = 0; l < q; l++) w[l] -= vw * c->v[l];
+        }
+        for (size_t l = 0; l < q; l++) w[l] *= c->s[l];
+        /* h = U w: suffix sums (lag 0 alone for FREE0) */
+        double acc = 0;
+        for (size_t i = q; i-- > first;) acc += w[i], w[i] = acc;
+    }
+    return PC_OK;
+}
+
+int pc_tc_sample(const pc_fir_stats *st, size_t q, int zero_gain, const pc_tc_result *res,
+                 const pc_tc_laplace_t *lp, size_t n_hyper, size_t n_draw, pc_rng *rng,
+                 pc_tc_sink sink, void *arg)
+{
+    if (!rng || !sink || n_draw == 0) return PC_EINVAL;
+    int rc = check_res(res);
+    if (rc) return rc;
+    rc = check(st, q, res->kernel, zero_gain);
+    if (rc) return rc;
+    const size_t dim = res->kernel == PC_TC_KERNEL_FREE0 ? 3 : 2;
+    if (lp && lp->dim != dim) return PC_EINVAL;
+    const size_t nh = !lp || n_hyper == 0 ? 1 : n_hyper < n_draw ? n_hyper : n_draw;
+    const size_t block = n_draw / nh + (n_draw % nh != 0);
+    if (block > SIZE_MAX / sizeof(double) / q) return PC_ENOMEM;
+    double *H = malloc(block * q * sizeof *H);
+    if (!H) return PC_ENOMEM;
+    tc_ctx c;
+    rc = ctx_init(&c, st, q, res->kernel, zero_gain);
+    if (rc) {
+        free(H);
+        return rc;
+    }
+    double xh[3];
+    coords(&c, res, xh);
+    for (size_t k = 0; k < nh && rc == PC_OK; k++) {
+        const size_t nk = n_draw / nh + (k < n_draw % nh);
+        double x[3] = {xh[0], xh[1], xh[2]};
+        if (lp && n_hyper) {
+            double z[3];
+            for (size_t i = 0; i < dim; i++) z[i] = pc_rng_gauss(rng);
+            for (size_t i = 0; i < dim; i++) {
+                x[i] = lp->x[i];
+                for (size_t j = 0; j < dim; j++) x[i] += lp->L[i * dim + j] * z[j];
+            }
+            clip(x, dim); /* the optimiser's box: beyond it the arithmetic, not the model, fails */
+        }
+        rc = draws_at(&c, x, lp && n_hyper, nk, rng, H);
+        if (rc == PC_OK) sink(arg, H, nk);
+    }
+    ctx_free(&c);
+    free(H);
+    return rc;
+}

@@ -34,6 +34,7 @@
 
 #include <stddef.h>
 #include "pc_fir.h"
+#include "pc_rng.h"
 
 /* Kernels. */
 enum {
@@ -109,5 +110,57 @@ int pc_tc_neg2ll(const pc_fir_stats *st, size_t q, int kernel, int zero_gain, do
  * or PC_ENOMEM. */
 int pc_tc_profile(const pc_fir_stats *st, size_t q, int kernel, int zero_gain, const double *x,
                   double *f, double *g);
+
+/* The Laplace approximation of the hyper-parameters' posterior.  With a flat
+ * prior on the coordinates x = (log(c / sigma^2) - ref, log(-log lambda),
+ * and for FREE0 log eta) of pc_tc_profile and Jeffreys' prior 1 / sigma^2 on
+ * the noise variance, integrating sigma^2 out gives p(x | y) proportional to
+ * exp(-f(x) / 2) with f the profiled criterion pc_tc_fit minimises (n_eff log
+ * r + log det M is -2 log of that integral up to a constant).  Its Gaussian
+ * approximation at the optimum has the precision half f's Hessian
+ * (MacKay, Neural Computation 1992, the evidence framework's error bars on the
+ * hyper-parameters; Rasmussen & Williams, Gaussian Processes for Machine
+ * Learning, 2006, sec. 5.4), formed by central differences of the analytic
+ * gradient.  FREE0's log eta is held at its optimum: its marginal likelihood
+ * is one-sided, steep below the optimum (a lag-0 prior too narrow for h_0)
+ * and flat above it (every wider prior gives h_0 the same posterior, the
+ * zero-gain constraint tying it to the other lags), so no Gaussian describes
+ * it and the flat side changes the posterior of h little (measured on the
+ * response-estimation records: importance sampling over all three
+ * coordinates gave intervals like these).  (log gamma, log tau) are drawn
+ * from their Gaussian given log eta; a direction of curvature below 0.01
+ * (posterior sd above 10) or negative (an optimum on the search box) is held
+ * too.  What the approximation leaves out: the tails of the marginal
+ * likelihood beyond the Gaussian (in log tau it has a shoulder towards lambda
+ * = 1 on short records). */
+typedef struct {
+    size_t dim;     /* coordinates: 2 (TC) or 3 (FREE0) */
+    double x[3];    /* the optimum */
+    double L[9];    /* dim x dim, row-major: draws x = x_hat + L z, z ~ N(0, I) */
+    double sd[3];   /* the approximation's sd of each coordinate */
+    size_t n_held;  /* directions held at the optimum */
+} pc_tc_laplace_t;
+
+/* The Laplace approximation at the hyper-parameters of res (pc_tc_fit's,
+ * with its kernel; zero_gain as in the fit).  Returns 0, PC_EINVAL,
+ * PC_ENUMERIC (the gradient is undefined next to the optimum) or PC_ENOMEM. */
+int pc_tc_laplace(const pc_fir_stats *st, size_t q, int zero_gain, const pc_tc_result *res,
+                  pc_tc_laplace_t *lp);
+
+/* Receives n draws of the impulse response, H n x q row-major (a draw per
+ * row; valid during the call only). */
+typedef void (*pc_tc_sink)(void *arg, const double *H, size_t n);
+
+/* n_draw draws of the impulse response from its posterior, handed to sink in
+ * blocks.  lp NULL or n_hyper 0: at the hyper-parameters of res and sigma^2 =
+ * r / n_eff (empirical Bayes, the posterior pc_tc_fit's bands describe), one
+ * block.  Else the hyper-parameters drawn n_hyper times from lp (clipped to
+ * pc_tc_result's search box), sigma^2 given each from its posterior r /
+ * chi^2(n_eff), and a block of n_draw / n_hyper responses given both.
+ * Returns 0, PC_EINVAL (also lp of another dimension than res's kernel),
+ * PC_ENUMERIC or PC_ENOMEM. */
+int pc_tc_sample(const pc_fir_stats *st, size_t q, int zero_gain, const pc_tc_result *res,
+                 const pc_tc_laplace_t *lp, size_t n_hyper, size_t n_draw, pc_rng *rng,
+                 pc_tc_sink sink, void *arg);
 
 #endif

@@ -513,22 +513,40 @@ static void test_tc_recovery(void)
     pc_fir_stats_free(&st);
 }
 
+/* pc_tc_sample's sink in the tests: keeps the draws and counts the blocks. */
+typedef struct {
+    double *H;
+    size_t n, cap, blocks;
+} sink_t;
+
+static void collect(void *arg, const double *H, size_t n)
+{
+    sink_t *k = arg;
+    const size_t q = 40;
+    for (size_t j = 0; j < n && k->n < k->cap; j++) memcpy(k->H + k->n++ * q, H + j * q, q * sizeof *H);
+    k->blocks++;
+}
+
 /* Bands and shares over repeated seeds, on responses drawn from the TC prior
  * (c = 0.04, lambda = 0.9, noise sd 0.5: gamma = 0.16), where the posterior at
- * the true hyper-parameters is calibrated by construction; and with the
- * hyper-parameters estimated on each record (empirical Bayes), which ignores
- * their uncertainty and covers less. */
+ * the true hyper-parameters is calibrated by construction; with the
+ * hyper-parameters estimated on each record and held there (empirical Bayes),
+ * which leaves out their uncertainty and covers less; and with them integrated
+ * out by their Laplace approximation (pc_sysid's default). */
 static void test_coverage(void)
 {
-    enum { N = 1500, Q = 30, SEEDS = 60 };
+    enum { N = 1500, Q = 30, SEEDS = 600 };
     static double u[N], y[N], W[Q * Q];
     double h[Q], ht[Q], sd[Q];
     const double f0 = 1.1, fp[2] = {1.1, 3.3};
-    size_t band_true = 0, band_ml = 0, total = 0, cover_true = 0, cover_ml = 0;
+    size_t band_true = 0, band_ml = 0, total = 0, cover_true = 0, cover_ml = 0, cover_lp = 0;
+    double width_ml = 0, width_lp = 0;
     pc_sysid_options o;
     pc_sysid_options_default(&o);
     o.lags = Q, o.ls_lags = 0, o.kernel = PC_TC_KERNEL_TC, o.zero_gain = 0, o.oe_max_nf = 0;
     o.n_draw = 1000;
+    pc_sysid_options oe = o;
+    oe.n_hyper = 0;
     pc_sysid_result res;
     pc_sysid_result_init(&res, Q);
     pc_fir_stats st;
@@ -564,29 +582,162 @@ static void test_coverage(void)
             for (size_t k = 0; k < Q; k++) band_true += fabs(ht[k] - h[k]) <= 1.96 * sd[k];
             cover_true += sh.lower <= truth && truth <= sh.upper;
         }
-        o.seed = (uint64_t)s + 1;
-        if (pc_sysid_estimate(&st, &o, &res) == 0) {
+        oe.seed = o.seed = (uint64_t)s + 1;
+        if (pc_sysid_estimate(&st, &oe, &res) == 0) {
             for (size_t k = 0; k < Q; k++) band_ml += fabs(res.h[PC_SYSID_TC][k] - h[k]) <= 1.96 * res.sd[PC_SYSID_TC][k];
             cover_ml += res.share[PC_SYSID_TC].lower <= truth && truth <= res.share[PC_SYSID_TC].upper;
+            width_ml += res.share[PC_SYSID_TC].upper - res.share[PC_SYSID_TC].lower;
+        }
+        if (pc_sysid_estimate(&st, &o, &res) == 0) {
+            cover_lp += res.share[PC_SYSID_TC].lower <= truth && truth <= res.share[PC_SYSID_TC].upper;
+            width_lp += res.share[PC_SYSID_TC].upper - res.share[PC_SYSID_TC].lower;
         }
         total += Q;
     }
-    /* 95 % bands at the true hyper-parameters over 60 x 30 lag values: within
-     * [0.92, 0.98] (the lags of a record are correlated: ~300 independent
-     * values, binomial sd ~1.3 %). */
+    /* 95 % bands at the true hyper-parameters over 600 x 30 lag values: within
+     * [0.93, 0.97] (the lags of a record are correlated: ~3000 independent
+     * values, binomial sd ~0.4 %). */
     const double rt = (double)band_true / (double)total, rm = (double)band_ml / (double)total;
-    pc_test_range(rt, 0.92, 0.98, "tc_band_coverage_true_hyperparameters");
-    /* 95 % share intervals at the true hyper-parameters: at least 52 of 60
-     * (binomial: P(X <= 51) = 0.002 for a calibrated interval). */
-    pc_test_ok(cover_true >= 52, "tc_share_coverage_true_hyperparameters got=%zu/%d want>=52", cover_true, SEEDS);
-    /* With the hyper-parameters estimated on each 1500-sample record, the
-     * bands and intervals cover less (measured 0.87 and 51 of 60 when this
-     * test was written); at least 0.80 and 45 of 60 guards against a
-     * regression without claiming calibration. */
+    pc_test_range(rt, 0.93, 0.97, "tc_band_coverage_true_hyperparameters");
+    /* 95 % share intervals at the true hyper-parameters: at least 0.93 of 600
+     * (binomial sd 0.9 %; measured 0.933 when this test was written) */
+    const double ct = (double)cover_true / SEEDS, cm = (double)cover_ml / SEEDS, cl = (double)cover_lp / SEEDS;
+    pc_test_ok(ct >= 0.92, "tc_share_coverage_true_hyperparameters got=%.3f want>=0.92 (%zu/%d)", ct, cover_true, SEEDS);
+    /* With the hyper-parameters estimated on each 1500-sample record and held
+     * there the bands and intervals cover less (measured 0.87 and 0.890) */
     pc_test_ok(rm >= 0.80, "tc_band_coverage_estimated_hyperparameters got=%.3f want>=0.80", rm);
-    pc_test_ok(cover_ml >= 45, "tc_share_coverage_estimated_hyperparameters got=%zu/%d want>=45", cover_ml, SEEDS);
+    pc_test_ok(cm >= 0.85 && cm < ct, "tc_share_coverage_empirical_bayes got=%.3f want>=0.85 and below %.3f", cm, ct);
+    /* Integrating them out by their Laplace approximation recovers most of
+     * the difference (measured 0.918; at least 0.90, 1.6 binomial sd below,
+     * and above the empirical-Bayes interval), with wider intervals. */
+    pc_test_ok(cl >= 0.90 && cl > cm, "tc_share_coverage_laplace got=%.3f want>=0.90 and above %.3f", cl, cm);
+    pc_test_ok(width_lp > width_ml, "tc_share_laplace_wider got=%.4g want>%.4g (mean widths)", width_lp / SEEDS,
+               width_ml / SEEDS);
     pc_sysid_result_free(&res);
     pc_fir_stats_free(&st);
+}
+
+/* pc_tc_laplace against second differences of the criterion, and
+ * pc_tc_sample's draws against the posterior they come from. */
+static void test_laplace(void)
+{
+    enum { N = 3000, Q = 40, ND = 4000 };
+    static double u[N], y[N], h[Q], H[ND * Q];
+    pantograph_like(h, Q);
+    const double f0 = 0.5787, fp[2] = {0.5787, 3 * 0.5787};
+    synth(h, Q, N, 0.5, 41, f0, 100, u, y);
+    pc_fir_stats st;
+    pc_fir_stats_init(&st, Q);
+    pc_fir_stats_compute(u, y, N, Q, fp, 2, 100, PC_FIR_JOINT, &st);
+    for (int kernel = PC_TC_KERNEL_TC; kernel <= PC_TC_KERNEL_FREE0; kernel++)
+        for (int zg = 0; zg <= 1; zg++) {
+            pc_tc_options to = {kernel, zg};
+            pc_tc_result res;
+            double ht[Q], sd[Q];
+            int rc = pc_tc_fit(&st, Q, &to, &res, ht, sd, NULL);
+            pc_tc_laplace_t lp;
+            if (rc == 0) rc = pc_tc_laplace(&st, Q, zg, &res, &lp);
+            /* The curvature along each of (log gamma, log tau) from three
+             * values of the criterion, f/2's second difference with a step
+             * of 0.05 (its O(h^2) error: ~1e-3 relative here). */
+            double f0c, fp_, fm_, g[3], worst = 0;
+            for (size_t i = 0; i < 2 && rc == 0; i++) {
+                double x[3], xp[3], xm[3];
+                memcpy(x, lp.x, sizeof x), memcpy(xp, lp.x, sizeof x), memcpy(xm, lp.x, sizeof x);
+                xp[i] += 0.05, xm[i] -= 0.05;
+                rc = pc_tc_profile(&st, Q, kernel, zg, x, &f0c, g);
+                if (rc == 0) rc = pc_tc_profile(&st, Q, kernel, zg, xp, &fp_, g);
+                if (rc == 0) rc = pc_tc_profile(&st, Q, kernel, zg, xm, &fm_, g);
+                /* the conditional sd of coordinate i given the other: 1 / sqrt(H_ii) */
+                const double hii = 0.5 * (fp_ - 2 * f0c + fm_) / (0.05 * 0.05);
+                double Pii = 0; /* (L L')^{-1} = cov; H_ii = (cov^{-1})_ii */
+                double C[4] = {0};
+                for (size_t a = 0; a < 2; a++)
+                    for (size_t b = 0; b < 2; b++)
+                        for (size_t j = 0; j < 2; j++) C[a * 2 + b] += lp.L[a * lp.dim + j] * lp.L[b * lp.dim + j];
+                const double det = C[0] * C[3] - C[1] * C[2];
+                Pii = (i == 0 ? C[3] : C[0]) / det;
+                worst = fmax(worst, fabs(Pii - hii) / hii);
+            }
+            pc_test_ok(rc == 0 && lp.dim == (kernel == PC_TC_KERNEL_FREE0 ? 3u : 2u) && worst < 0.02,
+                       "tc_laplace_curvature_kernel%d_zg%d got=%.2e tol=0.02 held=%zu", kernel, zg, worst, lp.n_held);
+            /* Draws at the estimate: their mean and sd per lag are the
+             * posterior's (4000 draws: sd of a mean 1.6 % of an sd, of an sd
+             * 1.1 %; tolerances 5 sd), and with zero gain each draw sums to 0. */
+            sink_t k = {H, 0, ND, 0};
+            pc_rng rng;
+            pc_rng_seed(&rng, 7);
+            if (rc == 0) rc = pc_tc_sample(&st, Q, zg, &res, NULL, 0, ND, &rng, collect, &k);
+            double dm = 0, ds = 0, sum = 0;
+            for (size_t l = 0; l < Q && rc == 0; l++) {
+                double m = 0, v = 0;
+                for (size_t j = 0; j < ND; j++) m += H[j * Q + l];
+                m /= ND;
+                for (size_t j = 0; j < ND; j++) v += (H[j * Q + l] - m) * (H[j * Q + l] - m);
+                v = sqrt(v / (ND - 1));
+                if (sd[l] > 0) dm = fmax(dm, fabs(m - ht[l]) / sd[l]), ds = fmax(ds, fabs(v - sd[l]) / sd[l]);
+            }
+            for (size_t j = 0; j < ND && rc == 0 && zg; j++) {
+                double t = 0, a = 0;
+                for (size_t l = 0; l < Q; l++) t += H[j * Q + l], a += fabs(H[j * Q + l]);
+                sum = fmax(sum, fabs(t) / a);
+            }
+            pc_test_ok(rc == 0 && k.n == ND && dm < 0.08 && ds < 0.06 && sum < 1e-12,
+                       "tc_sample_matches_posterior_kernel%d_zg%d mean=%.3f sd=%.3f tol=0.08,0.06 zero_gain=%.1e", kernel,
+                       zg, dm, ds, sum);
+            /* With the hyper-parameters drawn, the draws come in n_hyper blocks */
+            k.n = 0, k.blocks = 0;
+            if (rc == 0) rc = pc_tc_sample(&st, Q, zg, &res, &lp, 40, ND, &rng, collect, &k);
+            pc_test_ok(rc == 0 && k.n == ND && k.blocks == 40, "tc_sample_hyper_blocks got=%zu/%zu", k.blocks, k.n);
+            if (kernel == PC_TC_KERNEL_FREE0 && zg) {
+                pc_tc_laplace_t bad = lp;
+                bad.dim = 2;
+                pc_test_ok(pc_tc_sample(&st, Q, zg, &res, &bad, 4, 10, &rng, collect, &k) == PC_EINVAL,
+                           "tc_sample_laplace_dimension_einval");
+                pc_test_ok(pc_tc_sample(&st, Q, zg, &res, &lp, 4, 0, &rng, collect, &k) == PC_EINVAL,
+                           "tc_sample_no_draws_einval");
+                pc_test_ok(pc_tc_sample(&st, Q, zg, &res, &lp, 4, 10, &rng, NULL, &k) == PC_EINVAL,
+                           "tc_sample_no_sink_einval");
+                pc_test_ok(pc_tc_laplace(&st, Q, zg, &res, NULL) == PC_EINVAL, "tc_laplace_null_einval");
+                pc_tc_result r2 = res;
+                r2.lambda = 1.5;
+                pc_test_ok(pc_tc_laplace(&st, Q, zg, &r2, &lp) == PC_EINVAL, "tc_laplace_bad_lambda_einval");
+                r2 = res, r2.kernel = PC_TC_KERNEL_AUTO;
+                pc_test_ok(pc_tc_sample(&st, Q, zg, &r2, NULL, 0, 10, &rng, collect, &k) == PC_EINVAL,
+                           "tc_sample_auto_kernel_einval");
+            }
+        }
+    pc_fir_stats_free(&st);
+}
+
+/* pc_sysid_warmup on responses whose decay is known. */
+static void test_warmup(void)
+{
+    pc_sysid_result r;
+    pc_sysid_result_init(&r, 50);
+    /* output error b0 + b1 q^-1 over 1 - 0.9 q^-1: g_k = c 0.9^(k-1) for k >= 1,
+     * below 2 % of g_1 from k = 1 + ceil(log 0.02 / log 0.9) = 39 on */
+    memset(&r.oe, 0, sizeof r.oe);
+    r.oe.nb = 2, r.oe.nf = 1, r.oe.f[0] = 1, r.oe.f[1] = -0.9, r.oe.b[0] = 2, r.oe.b[1] = -1;
+    r.have[PC_SYSID_OE] = 1;
+    size_t n = 0;
+    int rc = pc_sysid_warmup(&r, PC_SYSID_OE, 0.02, 1000, &n);
+    const size_t want = 1 + (size_t)ceil(log(0.02) / log(0.9));
+    pc_test_ok(rc == 0 && n == want, "sysid_warmup_first_order got=%zu want=%zu", n, want);
+    /* the regularised FIR: its own lags; zero beyond lag 0 gives 1 */
+    for (size_t k = 0; k < 50; k++) r.h[PC_SYSID_TC][k] = k == 0 ? 3 : (k == 10 ? -1 : (k == 20 ? 0.05 : 0));
+    r.have[PC_SYSID_TC] = 1;
+    rc = pc_sysid_warmup(&r, PC_SYSID_TC, 0.02, 0, &n);
+    pc_test_ok(rc == 0 && n == 21, "sysid_warmup_fir got=%zu want=21", n);
+    for (size_t k = 1; k < 50; k++) r.h[PC_SYSID_TC][k] = 0;
+    rc = pc_sysid_warmup(&r, PC_SYSID_TC, 0.02, 0, &n);
+    pc_test_ok(rc == 0 && n == 1, "sysid_warmup_no_memory got=%zu want=1", n);
+    pc_test_ok(pc_sysid_warmup(&r, PC_SYSID_OE, 0.02, 10, &n) == PC_EINVAL, "sysid_warmup_short_horizon_einval");
+    pc_test_ok(pc_sysid_warmup(&r, PC_SYSID_OE, 1.5, 100, &n) == PC_EINVAL, "sysid_warmup_decay_einval");
+    pc_test_ok(pc_sysid_warmup(&r, PC_SYSID_FIR_LS, 0.02, 100, &n) == PC_EINVAL, "sysid_warmup_least_squares_einval");
+    r.have[PC_SYSID_OE] = 0;
+    pc_test_ok(pc_sysid_warmup(&r, PC_SYSID_OE, 0.02, 100, &n) == PC_EINVAL, "sysid_warmup_not_fitted_einval");
+    pc_sysid_result_free(&r);
 }
 
 /* ---- pc_oe ---- */
@@ -643,8 +794,15 @@ static void test_oe(void)
     pc_test_ok(m->stable && m->tail < 1e-6, "oe_stable_and_window_holds tail=%.1e", m->tail);
     /* The criterion picks the output-error model on this low-order, low-noise
      * system. */
-    pc_test_ok(res.choice == PC_SYSID_OE, "criterion_picks_oe_on_low_order bic_tc=%.1f bic_oe=%.1f",
-               res.bic[PC_SYSID_TC], res.bic[PC_SYSID_OE]);
+    pc_test_ok(res.choice == PC_SYSID_OE, "criterion_picks_oe_on_low_order gcv_tc=%.1f gcv_oe=%.1f",
+               res.gcv[PC_SYSID_TC], res.gcv[PC_SYSID_OE]);
+    /* GCV is n_eff log(n_eff RSS / (n_eff - k)^2), from the fields it reports */
+    {
+        const double ne = (double)st.n_eff, k = res.k[PC_SYSID_OE], r = res.rss[PC_SYSID_OE];
+        const double want = ne * log(ne * r / ((ne - k) * (ne - k)));
+        pc_test_ok(fabs(res.gcv[PC_SYSID_OE] - want) <= 1e-12 * fabs(want), "criterion_gcv_formula got=%.10g want=%.10g",
+                   res.gcv[PC_SYSID_OE], want);
+    }
     double h_oe_err = rel_err(res.h[PC_SYSID_OE], g, Q);
     pc_test_ok(h_oe_err < 0.01, "oe_recovers_response got=%.4f tol=0.01", h_oe_err);
     pc_sysid_result_free(&res);
@@ -660,8 +818,8 @@ static void test_oe(void)
     pc_sysid_result_init(&res, Q);
     o.zero_gain = 0;
     rc = pc_sysid_estimate(&st, &o, &res);
-    pc_test_ok(rc == 0 && res.choice == PC_SYSID_TC, "criterion_picks_fir_on_delayed_response bic_tc=%.1f bic_oe=%.1f",
-               res.bic[PC_SYSID_TC], res.bic[PC_SYSID_OE]);
+    pc_test_ok(rc == 0 && res.choice == PC_SYSID_TC, "criterion_picks_fir_on_delayed_response gcv_tc=%.1f gcv_oe=%.1f",
+               res.gcv[PC_SYSID_TC], res.gcv[PC_SYSID_OE]);
     pc_sysid_result_free(&res);
 
     /* an unstable start is reflected: an FIR growing as 1.05^k */
@@ -773,6 +931,8 @@ int main(void)
     test_tc_optimum();
     test_tc_recovery();
     test_coverage();
+    test_laplace();
+    test_warmup();
     test_oe();
     test_sysid();
     return pc_test_summary();
