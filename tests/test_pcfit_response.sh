@@ -100,6 +100,23 @@ else
     fail "pcfit_response_needs_results (make check builds $R and $X)"
 fi
 
+# ---- the warm-up rule: a record of the second configuration, which starts from
+# rest with a lightly damped mode; pcfit --first-target auto starts where the
+# experiment's rule does ----
+XO=results/response-estimation/runs-other-20.tsv
+if [ -f "$XO" ]; then
+    $PCSIM --duration 20 --seed 1 --irregularity-amplitude 0.5 --noise 0 --params experiments/response-estimation/other.par -o "$T/other.tsv"
+    $PCFIT --model auto --zero-gain on --first-target auto "$T/other.tsv" > "$T/wa.txt"
+    got=$(row first_target "$T/wa.txt")
+    want=$(awk -F'\t' '$1 == "other" && $2 == 20 && $3 == 0 && $4 == 0.5 && $5 == 1 && $6 == "choice" { printf "%d", $19 * 100 + 1.5 }' "$XO")
+    if [ -n "$got" ] && [ "$got" = "$want" ] && [ "$got" -gt 201 ]; then pass "pcfit_first_target_auto_equals_experiment got=$got want=$want"
+    else fail "pcfit_first_target_auto_equals_experiment got=$got want=$want (above 201)"; fi
+    $PCFIT --model auto --zero-gain on "$T/other.tsv" > "$T/w0.txt"
+    if [ "$(row first_target "$T/w0.txt")" = 200 ]; then pass "pcfit_first_target_default_lags"; else fail "pcfit_first_target_default_lags got=$(row first_target "$T/w0.txt")"; fi
+else
+    fail "pcfit_warmup_needs_results (make check builds $XO)"
+fi
+
 # ---- bad input: one line, non-zero exit, no output ----
 bad() {
     name=$1 pat=$2; shift 2
@@ -126,6 +143,7 @@ bad level "strictly between 0 and 1" --model fir $C --level 1.5 "$T/lobe.csv"
 bad oe_order "between 0 and" --model oe $C --oe-max-order 20 "$T/lobe.csv"
 bad oe_without_order "needs --oe-max-order" --model oe $C --oe-max-order 0 "$T/lobe.csv"
 bad first_target "need at least sample" --model fir $C --lags 80 --first-target 10 "$T/lobe.csv"
+bad first_target_word "first-target" --model fir $C --first-target soon "$T/lobe.csv"
 bad ls_lags "exceeds --lags" --model fir $C --lags 20 --ls-lags 30 "$T/lobe.csv"
 bad fir_ls_lags "fir-ls fits --lags" --model fir-ls $C --lags 20 --ls-lags 10 "$T/lobe.csv"
 bad zero_gain_value "is not on or off" --model fir $C --zero-gain yes "$T/lobe.csv"

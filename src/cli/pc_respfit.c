@@ -54,7 +54,8 @@ typedef struct {
     const char *est[RF_MAX_RECORDS], *val[RF_MAX_RECORDS];
     size_t n_est, n_val;
     size_t lags, ls_lags, first, oe_max, draws;
-    int ls_given, first_given;
+    int ls_given, first_given, first_auto;
+    size_t hyper;
     const char *periodic;       /* NULL: from a pcsim header when there is one, else none */
     double fmax, rate, level;
     int rate_given, sequential, zero_gain, kernel;
@@ -94,13 +95,17 @@ static void response_usage(void)
 "          by maximum marginal likelihood (Pillonetto & De Nicolao, Automatica 46,\n"
 "          2010; Chen, Ohlsson & Ljung, Automatica 48, 2012; MATLAB's impulseest);\n"
 "          the estimate is the posterior mean, the band its pointwise posterior range\n"
+"          with the hyper-parameters integrated out (their Laplace approximation;\n"
+"          MacKay, Neural Computation 4, 1992)\n"
 "  fir-ls  least squares on --lags lags (the baseline), band from its covariance\n"
 "  oe      the output-error model B(q)/F(q), b_0 .. b_{nb-1} (lag 0 included),\n"
 "          orders nf = 1 .. --oe-max-order with nb = nf or nf + 1 by BIC, started\n"
 "          from the regularised FIR, Levenberg-Marquardt with the poles kept inside\n"
 "          the unit circle (Ljung, System Identification, 1999, ch. 4 and 10)\n"
-"  auto    the criterion's choice between fir and oe: BIC, n log(RSS/n) + k log n,\n"
-"          k the trace of the regularised FIR's hat matrix or oe's parameter count\n"
+"  auto    the criterion's choice between fir and oe: the smaller prediction error\n"
+"          estimated by generalised cross-validation, n RSS / (n - k)^2 (Golub, Heath &\n"
+"          Wahba, Technometrics 21, 1979), k the trace of the regularised FIR's hat\n"
+"          matrix or oe's parameter count\n"
 "All four are fitted every time and printed; the model picks what -o writes and\n"
 "the variance_share rows.\n\n"
 "Options\n"
@@ -108,8 +113,13 @@ static void response_usage(void)
 "  --lags N                    lags 0 .. N-1 of the response (default 200)\n"
 "  --ls-lags N                 lags of the least squares when the model is not fir-ls\n"
 "                              (default 50, at most --lags; fir-ls uses --lags)\n"
-"  --first-target N            first target sample, 1-based (default --lags: the first\n"
-"                              with every lag); the samples before it are the warm-up\n"
+"  --first-target N|auto       first target sample, 1-based (default --lags: the first\n"
+"                              with every lag); the samples before it are the warm-up.\n"
+"                              auto, for records that start from rest (as pcsim's, from\n"
+"                              the static equilibrium): fit from --lags, then from where\n"
+"                              the chosen model's response beyond lag 0 has decayed below\n"
+"                              2 %% of its peak (the start transient decays with it), fit\n"
+"                              again and repeat once; at most half the shortest record\n"
 "  --periodic LIST             none; pcsim (the fundamental 1 / stiffness period =\n"
 "                              v / lcm(L, L1) of the record's '# param' lines, as pcsim\n"
 "                              writes them); f:F1[,F2...] fundamentals in Hz;\n"
@@ -131,11 +141,13 @@ static void response_usage(void)
 "                              0: no output-error model)\n"
 "  --draws N, --level L        posterior draws of the variance share (default 2000) and\n"
 "                              the level of its interval and of the bands (default 0.95)\n"
+"  --hyper-draws N             fir: draws of its hyper-parameters the share's draws are\n"
+"                              spread over (default 40; 0: held at their estimate)\n"
 "  --seed N                    seed of the draws (default 1)\n"
 "  -o FILE                     write the model's response: lag_s h lower upper\n\n"
 "stdout: rows NAME VALUE: the model and the criterion's choice, the regularised FIR's\n"
-"hyper-parameters and effective parameters, the output-error orders, BIC per\n"
-"estimator, and variance_share (with _lower, _upper): the share of the output's\n"
+"hyper-parameters and effective parameters, the output-error orders, GCV and BIC\n"
+"per estimator, first_target, and variance_share (with _lower, _upper): the share of the output's\n"
 "variance over the targets that the response to the centred input explains, the\n"
 "interval from the estimator's posterior (the least squares' is biased upward: under\n"
 "a flat prior h'Sh is); per estimator as share_ESTIMATOR; with --validation records,\n"
@@ -148,7 +160,7 @@ static void rparse(rconfig *c, int argc, char **argv)
 {
     memset(c, 0, sizeof *c);
     c->model = "fir", c->incol = "u_mm", c->outcol = "fc_noisy_N";
-    c->lags = 200, c->ls_lags = 50, c->oe_max = 6, c->draws = 2000;
+    c->lags = 200, c->ls_lags = 50, c->oe_max = 6, c->draws = 2000, c->hyper = 40;
     c->fmax = 20, c->rate = 1, c->level = 0.95, c->kernel = PC_TC_KERNEL_AUTO, c->seed = 1;
     int stdin_used = 0;
     for (int i = 1; i < argc; i++) {
@@ -160,9 +172,11 @@ static void rparse(rconfig *c, int argc, char **argv)
         else if (!strcmp(a, "--output")) { RNEEDV(); c->outcol = v; }
         else if (!strcmp(a, "--lags")) { c->lags = rf_count(a, v, 1, 100000); i++; }
         else if (!strcmp(a, "--ls-lags")) { c->ls_lags = rf_count(a, v, 1, 100000); c->ls_given = 1; i++; }
-        else if (!strcmp(a, "--first-target")) { c->first = rf_count(a, v, 1, (size_t)-1 / 2); c->first_given = 1; i++; }
+        else if (!strcmp(a, "--first-target") && v && !strcmp(v, "auto")) { c->first_auto = 1; c->first_given = 0; i++; }
+        else if (!strcmp(a, "--first-target")) { c->first = rf_count(a, v, 1, (size_t)-1 / 2); c->first_given = 1; c->first_auto = 0; i++; }
         else if (!strcmp(a, "--oe-max-order")) { c->oe_max = rf_count(a, v, 0, PC_OE_MAX_ORDER - 1); i++; }
         else if (!strcmp(a, "--draws")) { c->draws = rf_count(a, v, 0, 10000000); i++; }
+        else if (!strcmp(a, "--hyper-draws")) { c->hyper = rf_count(a, v, 0, 100000); i++; }
         else if (!strcmp(a, "--seed")) { RNEEDV(); c->seed = pc_cli_u64(a, v); }
         else if (!strcmp(a, "--periodic")) { RNEEDV(); c->periodic = v; }
         else if (!strcmp(a, "--periodic-max-hz")) {
@@ -337,6 +351,22 @@ static void record_stats(const rconfig *c, const pc_record *r, size_t t0, pc_fir
     *rate_used = rate;
 }
 
+/* The estimation records' statistics from target t0, pooled into st. */
+static void pooled_stats(const rconfig *c, const pc_record *recs, size_t n_est, size_t t0, pc_fir_stats *st,
+                         pc_fir_stats *one, size_t *n_harm, double *rate, const char **how)
+{
+    double rate0 = 0;
+    memset(st->A, 0, st->p * st->p * sizeof *st->A), memset(st->S, 0, st->p * st->p * sizeof *st->S);
+    memset(st->b, 0, st->p * sizeof *st->b);
+    st->yy = st->syy = 0, st->n = st->n_eff = st->n_rec = 0;
+    for (size_t i = 0; i < n_est; i++) {
+        record_stats(c, &recs[i], t0, one, n_harm, rate, how);
+        if (i && *rate != rate0) pc_cli_die("%s: sampled at %g Hz, the first record at %g Hz", recs[i].path, *rate, rate0);
+        rate0 = *rate;
+        if (pc_fir_stats_add(st, one)) pc_cli_die("the estimation records' statistics do not add up");
+    }
+}
+
 int pc_respfit_main(int argc, char **argv)
 {
     static rconfig c;
@@ -350,26 +380,38 @@ int pc_respfit_main(int argc, char **argv)
         const char *path = c.record ? c.record : i < n_est ? c.est[i] : c.val[i - n_est];
         if (pc_record_read(path, c.incol, c.outcol, &recs[i], err, sizeof err)) pc_cli_die("%s", err);
     }
-    const size_t t0 = (c.first_given ? c.first : c.lags) - 1;
+    size_t t0 = (c.first_given ? c.first : c.lags) - 1;
     static pc_fir_stats st, one;
     if (pc_fir_stats_init(&st, c.lags) || pc_fir_stats_init(&one, c.lags)) pc_cli_die("out of memory");
     size_t n_harm = 0;
-    double rate = c.rate, rate0 = 0;
+    double rate = c.rate;
     const char *how = "none";
-    for (size_t i = 0; i < n_est; i++) {
-        record_stats(&c, &recs[i], t0, &one, &n_harm, &rate, &how);
-        if (i && rate != rate0) pc_cli_die("%s: sampled at %g Hz, the first record at %g Hz", recs[i].path, rate, rate0);
-        rate0 = rate;
-        if (pc_fir_stats_add(&st, &one)) pc_cli_die("the estimation records' statistics do not add up");
-    }
+    pooled_stats(&c, recs, n_est, t0, &st, &one, &n_harm, &rate, &how);
     pc_sysid_options o;
     pc_sysid_options_default(&o);
     o.lags = c.lags, o.ls_lags = c.ls_lags, o.kernel = c.kernel, o.zero_gain = c.zero_gain;
-    o.oe_max_nf = c.oe_max, o.n_draw = c.draws, o.level = c.level, o.seed = c.seed;
+    o.oe_max_nf = c.oe_max, o.n_draw = c.draws, o.n_hyper = c.hyper, o.level = c.level, o.seed = c.seed;
     static pc_sysid_result res;
     if (pc_sysid_result_init(&res, c.lags)) pc_cli_die("out of memory");
     int rc = pc_sysid_estimate(&st, &o, &res);
     if (rc) pc_cli_die("the regularised FIR failed: %s", pc_strerror(rc));
+    if (c.first_auto) {
+        /* The warm-up rule (pc_sysid_warmup): refit from where the chosen
+         * model's response has decayed, and once more from the refit's. */
+        size_t shortest = recs[0].n;
+        for (size_t i = 1; i < n_est; i++) shortest = recs[i].n < shortest ? recs[i].n : shortest;
+        for (int it = 0; it < 2; it++) {
+            size_t w = 0;
+            if (pc_sysid_warmup(&res, res.choice, PC_SYSID_WARMUP_DECAY, 50 * c.lags, &w))
+                pc_cli_die("the warm-up rule failed");
+            if (w > shortest / 2) w = shortest / 2;
+            if (w <= t0) break;
+            t0 = w;
+            pooled_stats(&c, recs, n_est, t0, &st, &one, &n_harm, &rate, &how);
+            rc = pc_sysid_estimate(&st, &o, &res);
+            if (rc) pc_cli_die("the regularised FIR failed: %s", pc_strerror(rc));
+        }
+    }
     const int which = !strcmp(c.model, "fir-ls") ? PC_SYSID_FIR_LS : !strcmp(c.model, "fir") ? PC_SYSID_TC
                       : !strcmp(c.model, "oe") ? PC_SYSID_OE : res.choice;
     if (!res.have[which])
@@ -394,7 +436,7 @@ int pc_respfit_main(int argc, char **argv)
            c.sequential ? "sequentially" : "jointly");
     printf("# metric\tvalue\n");
     printf("model\t%s\nestimate\t%s\ncriterion_choice\t%s\n", c.model, pc_sysid_name(which), pc_sysid_name(res.choice));
-    printf("targets\t%zu\nperiodic_regressors\t%zu\n", st.n, st.m);
+    printf("targets\t%zu\nfirst_target\t%zu\nperiodic_regressors\t%zu\n", st.n, t0 + 1, st.m);
     const double sh_tot = st.syy > 0 ? 1 - st.yy / st.syy : NAN;
     rf_row("periodic_share", sh_tot, "the output is constant");
     printf("tc_kernel\t%s\n", res.tc.kernel == PC_TC_KERNEL_FREE0 ? "free0" : "tc");
@@ -413,7 +455,7 @@ int pc_respfit_main(int argc, char **argv)
     for (int e = 0; e < PC_SYSID_N; e++) {
         if (!res.have[e]) continue;
         const char *nm = pc_sysid_name(e);
-        printf("bic_%s\t%.10g\n", nm, res.bic[e]);
+        printf("gcv_%s\t%.10g\nbic_%s\t%.10g\n", nm, res.gcv[e], nm, res.bic[e]);
         printf("share_%s\t%.6g\nshare_%s_lower\t%.6g\nshare_%s_upper\t%.6g\n", nm, res.share[e].point, nm,
                res.share[e].lower, nm, res.share[e].upper);
     }
