@@ -344,6 +344,37 @@ int main(int argc, char **argv)
     pc_io_macrof(m, "RGTLagZeroMax", "%.2f", l0hi);
     pc_io_macrof(m, "RGTLagZeroSdPct", "%.1f", 100 * k.sd[0] / k.mean[0]);
     pc_io_macrof(m, "RGTKernelSpreadPct", "%.1f", 100 * kernel_spread);
+    /* |H-bar(f)| over 0-20 Hz: its peak (on a 0.001 Hz grid), at 0 and
+     * 20 Hz, and at the span-passing frequency v / L */
+    {
+        double peak = -1, fpk = 0, r, im, prev2 = 0, prev = 0;
+        /* and the first local maximum and the minimum after it: |H| is not
+         * monotone below its peak */
+        double first = -1, ffirst = 0, dip = -1, fdip = 0;
+        for (int i = 0; i <= 20000; i++) {
+            const double f = 0.001 * i;
+            pc_kernel_dtft(k.mean, NLAGS, RATE, f, &r, &im);
+            const double a = hypot(r, im);
+            if (a > peak) peak = a, fpk = f;
+            if (i >= 2 && first < 0 && prev > prev2 && prev >= a) first = prev, ffirst = f - 0.001;
+            else if (i >= 2 && first >= 0 && dip < 0 && prev < prev2 && prev <= a) dip = prev, fdip = f - 0.001;
+            prev2 = prev, prev = a;
+        }
+        pc_io_macrof(m, "RGTHPeak", "%.2f", peak);
+        pc_io_macrof(m, "RGTHPeakHz", "%.2f", fpk);
+        pc_io_macrof(m, "RGTHFirstPeak", "%.2f", first);
+        pc_io_macrof(m, "RGTHFirstPeakHz", "%.2f", ffirst);
+        pc_io_macrof(m, "RGTHDip", "%.2f", dip);
+        pc_io_macrof(m, "RGTHDipHz", "%.2f", fdip);
+        pc_kernel_dtft(k.mean, NLAGS, RATE, 0.0, &r, &im);
+        pc_io_macrof(m, "RGTHZeroHz", "%.1e", hypot(r, im));
+        pc_kernel_dtft(k.mean, NLAGS, RATE, 20.0, &r, &im);
+        pc_io_macrof(m, "RGTHTwentyHz", "%.2f", hypot(r, im));
+        const double fspan = v / p.L;
+        pc_kernel_dtft(k.mean, NLAGS, RATE, fspan, &r, &im);
+        pc_io_macrof(m, "RGTSpanHz", "%.3f", fspan);
+        pc_io_macrof(m, "RGTHSpan", "%.3f", hypot(r, im));
+    }
     static const char *const sp[3] = {"OneFifty", "TwoFifty", "ThreeFifty"};
     static const char *const num[3] = {"One", "Two", "Three"};
     char name[64];
