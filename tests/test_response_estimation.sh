@@ -77,6 +77,23 @@ awk -F'\t' '
     else
         printf "FAIL response_target_%s expected column %s\n", name, want
 }' "$TG"
+# ---- the reasons of the "not met" marks, against the run ----
+# v CONFIG LEN NOISE AMP ESTIMATOR COLUMN: a value of the summary
+v() { awk -F'\t' -v c="$1" -v l="$2" -v n="$3" -v a="$4" -v e="$5" -v k="$6" '!/^#/ { sub(/ +$/, "", $1) } !/^#/ && $1 == c && $2 == l && $3 == n && $4 == a && $5 == e { print $k }' "$S"; }
+claim() { if awk "BEGIN { exit !($2) }"; then echo "PASS response_reason_$1"; else echo "FAIL response_reason_$1 ($2)"; fi; }
+# other_paper_cell, other_100s_5pct: one pole in every (most) record(s); TC errs more than OE at 20 s
+claim other_20s_one_pole "$(v other 20 0.05 0.5 oe 21) == $(v other 20 0.05 0.5 oe 6)"
+claim other_100s_one_pole_most "$(v other 100 0.05 0.5 oe 21) * 2 > $(v other 100 0.05 0.5 oe 6)"
+claim other_20s_tc_errs_more "$(v other 20 0.05 0.5 tc 7) > $(v other 20 0.05 0.5 oe 7)"
+# other_20s_noise_free: without the start the bound is met, the fixed 2 s errs 1.5 times as much
+claim other_noise_free_without_start_meets "$(v other 20 0 0.5 choice-ss 7) <= 0.02"
+claim other_noise_free_fixed_warmup_half_again "$(v other 20 0 0.5 choice-w2 7) >= 1.4 * $(v other 20 0 0.5 choice 7)"
+# other_coverage_100s: every miss has the truth above the interval
+claim other_coverage_misses_above "$(v other 100 0.05 0.5 choice 24) == $(v other 100 0.05 0.5 choice 6) - $(v other 100 0.05 0.5 choice 13) && $(v other 100 0.05 0.5 choice 23) < 0"
+# the report's table: 2 configurations x 6 cells
+tr=$(grep -v '^%' results/response-estimation-table.tex | grep -c '&')
+if [ "$tr" -eq 12 ] && grep -q '^\\midrule$' results/response-estimation-table.tex; then echo "PASS response_table_rows n=$tr"; else echo "FAIL response_table_rows got=$tr want=12"; fi
+
 nt=$(grep -vc '^#' experiments/response-estimation/targets.tsv)
 nr=$(grep -vc '^#' "$TG")
 if [ "$nt" -eq "$nr" ] && [ "$nt" -ge 20 ]; then echo "PASS response_targets_all_evaluated n=$nr"; else echo "FAIL response_targets_all_evaluated targets=$nt results=$nr"; fi

@@ -27,7 +27,7 @@
  *   response-estimation record CONFIG LEN_S SEED AMP NOISE OUT.tsv
  *       the record as the grid builds it (t_s u_mm fc_N fc_noisy_N), for the
  *       test against pcsim
- *   response-estimation summary TARGETS.tsv OTHER.par OUT.tsv TARGETS_OUT.tsv MACROS.tex FIG.tsv RUNS.tsv...
+ *   response-estimation summary TARGETS.tsv OTHER.par OUT.tsv TARGETS_OUT.tsv MACROS.tex FIG.tsv TABLE.tex RUNS.tsv...
  *       per cell and estimator: the median and 10-90 % range of the errors,
  *       the coverage and width of the share intervals; each target of
  *       TARGETS.tsv against the best estimator and the criterion's choice */
@@ -52,12 +52,15 @@
 enum {
     RATE = 100,        /* the paper's sampling rate (Hz) */
     SUBSTEPS = 100,    /* pcsim's RK4 sub-steps per sample */
-    WARMUP = 200,      /* 2 s: the start from equilibrium has decayed to ~2 % */
+    WARMUP = 200,      /* the first target: the 200 lags need 2 s; the warm-up rule may
+                          move it later (pc_sysid_warmup) */
     LAGS = 200,        /* 2 s of response: the error is scored over these lags */
     LS_LAGS = 50,      /* the least-squares baseline (0.5 s) */
     TRUTH_LAGS = 1000, /* 10 s of h-bar for |H| (the slowest mode decays as e^{-2t}) */
     OE_MAX_NF = 6,
     N_DRAW = 2000,
+    N_HYPER = 40,      /* hyper-parameter draws of the regularised FIR's interval */
+    OE_HORIZON = 50 * 200, /* samples of the output-error response the warm-up rule reads */
     MAX_CELLS = 16
 };
 static const double F_MAX = 20.0;   /* Hz: the periodic harmonics and the |H| band */
@@ -69,16 +72,24 @@ static const double LEVEL = 0.95;
 static const double NOISES[3] = {0, 0.01, 0.05};
 static const double AMPS[3] = {0.5, 2, 10};
 
-/* The estimators scored, the fourth being the criterion's choice; the fifth
- * is the regularised FIR with the periodic part removed from the output
- * before the fit (sequentially), on the 5 %, 0.5 mm cells only: what the
- * joint removal changes. */
-enum { E_LS = 0, E_TC = 1, E_OE = 2, E_CHOICE = 3, E_TC_SEQ = 4, E_CHOICE_W6 = 5, N_EST = 6 };
-static const char *const EST_NAME[N_EST] = {"fir-ls", "tc", "oe", "choice", "tc-seq", "choice-w6"};
-/* choice-w6: the criterion's choice with a 6 s warm-up instead of 2 s, on the
- * 20 s noise-free 0.5 mm cell only: what the start from equilibrium leaves
- * in the first targets. */
-enum { WARMUP_LONG = 600 };
+/* The estimators scored, the fourth being the criterion's choice.
+ * Diagnostics: choice-bic, the choice by BIC instead of the criterion (the
+ * package's criterion before generalised cross-validation), on every record;
+ * tc-seq, the regularised FIR with the periodic part removed from the output
+ * before the fit (sequentially), on the 5 %, 0.5 mm cells; choice-w2, the
+ * choice with the fixed 2 s warm-up instead of the warm-up rule, and
+ * choice-ss, the choice on the same record without its start (the force
+ * without irregularity taken from its periodic steady state, the increment
+ * from rest), both on the 20 s noise-free 0.5 mm cell: what the start from
+ * equilibrium leaves in the first targets. */
+enum { E_LS = 0, E_TC = 1, E_OE = 2, E_CHOICE = 3, E_CHOICE_BIC = 4, E_TC_SEQ = 5, E_CHOICE_W2 = 6,
+       E_CHOICE_SS = 7, N_EST = 8 };
+static const char *const EST_NAME[N_EST] = {"fir-ls", "tc", "oe", "choice", "choice-bic", "tc-seq", "choice-w2",
+                                            "choice-ss"};
+/* Pre-roll of the steady-state baseline of choice-ss: at least this many
+ * seconds, a whole number of stiffness periods (the start has decayed by
+ * e^-29 on the second configuration's slowest mode). */
+enum { PREROLL_S = 30 };
 
 typedef struct {
     double noise, amp;
@@ -168,9 +179,10 @@ static void config_free(config_t *c)
  * the deviation system from the difference between pcsim's starting
  * equilibrium (which depends on u[0]: z = F/k - u[0], ...) and the run
  * without irregularity, chained through the one-sample maps. */
-static void increment(const config_t *c, const double *u_m, size_t n, double *dF)
+static void increment_from(const config_t *c, const double *u_m, size_t n, const double *x0, double *dF)
 {
-    double x[6] = {-u_m[0], -u_m[0], -u_m[0], 0, 0, 0}, y[6];
+    double x[6], y[6];
+    memcpy(x, x0, sizeof x);
     const size_t np = c->ph.n;
     for (size_t i = 0; i < n; i++) {
         const size_t ph = i % np;
@@ -183,6 +195,12 @@ static void increment(const config_t *c, const double *u_m, size_t n, double *dF
         }
         memcpy(x, y, sizeof x);
     }
+}
+
+static void increment(const config_t *c, const double *u_m, size_t n, double *dF)
+{
+    const double x0[6] = {-u_m[0], -u_m[0], -u_m[0], 0, 0, 0};
+    increment_from(c, u_m, n, x0, dF);
 }
 
 /* ---- one record, every estimator ---- */
@@ -219,7 +237,52 @@ static double freq_err(const config_t *c, const double *h, size_t q, const pc_oe
 static void write_header(FILE *fp)
 {
     fprintf(fp, "# config\tlen_s\tnoise\tamp_mm\tseed\testimator\trel_err\tfreq_err\tshare_lo\t"
-                "share\tshare_hi\tshare_true\tchosen\ttc_kernel\ttc_lambda\ttc_df\toe_nb\toe_nf\n");
+                "share\tshare_hi\tshare_true\tchosen\ttc_kernel\ttc_lambda\ttc_df\toe_nb\toe_nf\twarmup_s\n");
+}
+
+/* One row: estimator name, the model `which` of r scored on the record. */
+static void write_row(FILE *out, const config_t *c, double len, const cell_t *cl, uint64_t seed,
+                      const char *name, const pc_sysid_result *r, int which, int chosen, double share_true,
+                      size_t t0)
+{
+    const size_t q = which == PC_SYSID_FIR_LS ? LS_LAGS : LAGS;
+    const pc_sysid_share *sh = &r->share[which];
+    fprintf(out, "%s\t%g\t%g\t%g\t%llu\t%s\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%s\t%s\t%.6g\t%.4g\t%zu\t%zu\t%g\n",
+            c->name, len, cl->noise, cl->amp, (unsigned long long)seed, name, rel_err(c, r->h[which], q),
+            freq_err(c, r->h[which], q, which == PC_SYSID_OE ? &r->oe : NULL), sh->lower, sh->point, sh->upper,
+            share_true, pc_sysid_name(chosen), r->tc.kernel == PC_TC_KERNEL_FREE0 ? "free0" : "tc",
+            r->tc.lambda, r->tc.df, r->have[PC_SYSID_OE] ? r->oe.nb : 0, r->have[PC_SYSID_OE] ? r->oe.nf : 0,
+            (double)t0 / RATE);
+}
+
+/* The true share over the targets t0 .. n-1: the variance of the exact
+ * increment over the output's (st's syy). */
+static double true_share(const double *dF, size_t n, size_t t0, const pc_fir_stats *st)
+{
+    double m = 0, v = 0;
+    for (size_t t = t0; t < n; t++) m += dF[t];
+    m /= (double)(n - t0);
+    for (size_t t = t0; t < n; t++) v += (dF[t] - m) * (dF[t] - m);
+    return v / st->syy;
+}
+
+/* The statistics from t0 and every estimator on them. */
+static void fit(const config_t *c, const double *u_mm, const double *y, size_t n, size_t t0, int mode,
+                const pc_sysid_options *o, uint64_t seed, pc_fir_stats *st, pc_sysid_result *r)
+{
+    int rc = pc_fir_stats_compute(u_mm, y, n, t0, c->freqs, c->n_f, RATE, mode, st);
+    if (rc) pc_cli_die("statistics failed: %s", pc_strerror(rc));
+    rc = pc_sysid_estimate(st, o, r);
+    if (rc) pc_cli_die("seed %llu: the regularised FIR failed: %s", (unsigned long long)seed, pc_strerror(rc));
+}
+
+/* The warm-up rule's next first target after a fit (at most half the record). */
+static size_t next_warmup(const pc_sysid_result *r, size_t n)
+{
+    size_t w = 0;
+    if (pc_sysid_warmup(r, r->choice, PC_SYSID_WARMUP_DECAY, OE_HORIZON, &w)) pc_cli_die("the warm-up rule failed");
+    if (w < WARMUP) w = WARMUP;
+    return w > n / 2 ? n / 2 : w;
 }
 
 /* Build the record (u_mm, y) of a cell from the shared baseline. */
@@ -274,6 +337,18 @@ static int grid_main(int argc, char **argv)
     double *fc = malloc(n * sizeof *fc), *y = malloc(n * sizeof *y);
     if (!zero || !y0 || !u_mm || !u_m || !dF || !fc || !y) pc_cli_die("out of memory");
     if (pc_sim_run(&c.p, zero, n, RATE, SUBSTEPS, y0, NULL)) pc_cli_die("the baseline run failed");
+    /* choice-ss's baseline: the run after a pre-roll of whole stiffness periods */
+    double *y0ss = NULL;
+    for (size_t ci = 0; ci < n_cells; ci++)
+        if (cells[ci].noise == 0 && cells[ci].amp == 0.5 && len == 20 && !y0ss) {
+            const size_t np = c.ph.n, pre = (PREROLL_S * RATE + np - 1) / np * np;
+            double *z2 = calloc(pre + n, sizeof *z2), *y2 = malloc((pre + n) * sizeof *y2);
+            y0ss = malloc(n * sizeof *y0ss);
+            if (!z2 || !y2 || !y0ss) pc_cli_die("out of memory");
+            if (pc_sim_run(&c.p, z2, pre + n, RATE, SUBSTEPS, y2, NULL)) pc_cli_die("the baseline run failed");
+            memcpy(y0ss, y2 + pre, n * sizeof *y0ss);
+            free(z2), free(y2);
+        }
     pc_fir_stats st;
     pc_sysid_result res, seq;
     if (pc_fir_stats_init(&st, LAGS) || pc_sysid_result_init(&res, LAGS) || pc_sysid_result_init(&seq, LAGS))
@@ -281,83 +356,71 @@ static int grid_main(int argc, char **argv)
     pc_sysid_options opt;
     pc_sysid_options_default(&opt);
     opt.lags = LAGS, opt.ls_lags = LS_LAGS, opt.kernel = PC_TC_KERNEL_AUTO, opt.zero_gain = 1;
-    opt.oe_max_nf = OE_MAX_NF, opt.n_draw = N_DRAW, opt.level = LEVEL;
+    opt.oe_max_nf = OE_MAX_NF, opt.n_draw = N_DRAW, opt.n_hyper = N_HYPER, opt.level = LEVEL;
 
     FILE *out = pc_cli_create(argv[7]);
     pc_io_provenance(out, "response-estimation");
-    fprintf(out, "# config %s, %g s records (%zu samples), targets from sample %d, %d lags (least "
-                 "squares %d), %zu periodic harmonics of %.6g Hz up to %g Hz, truth over %zu phases\n",
+    fprintf(out, "# config %s, %g s records (%zu samples), targets from sample %d or the warm-up rule's "
+                 "(warmup_s), %d lags (least squares %d), %zu periodic harmonics of %.6g Hz up to %g Hz, "
+                 "truth over %zu phases\n",
             c.name, len, n, WARMUP + 1, LAGS, LS_LAGS, c.n_f, 1.0 / c.ph.period_s, F_MAX, c.ph.n);
     write_header(out);
     for (uint64_t seed = s1; seed <= s2; seed++) {
         for (size_t ci = 0; ci < n_cells; ci++) {
             const cell_t *cl = &cells[ci];
             make_record(&c, y0, n, seed, cl->amp, cl->noise, u_mm, u_m, dF, fc, y);
-            int rc = pc_fir_stats_compute(u_mm, y, n, WARMUP, c.freqs, c.n_f, RATE, PC_FIR_JOINT, &st);
-            if (rc) pc_cli_die("statistics failed: %s", pc_strerror(rc));
             opt.seed = seed;
-            rc = pc_sysid_estimate(&st, &opt, &res);
-            if (rc) pc_cli_die("seed %llu: the regularised FIR failed: %s", (unsigned long long)seed,
-                               pc_strerror(rc));
-            /* The true share: the exact increment's variance over the targets. */
-            double m = 0, v = 0;
-            for (size_t t = WARMUP; t < n; t++) m += dF[t];
-            m /= (double)(n - WARMUP);
-            for (size_t t = WARMUP; t < n; t++) v += (dF[t] - m) * (dF[t] - m);
-            const double share_true = v / st.syy;
-            for (int e = 0; e < E_TC_SEQ; e++) {
-                const int which = e == E_CHOICE ? res.choice : e;
+            /* The warm-up rule: from the lags' 2 s, then from the decay of the
+             * chosen model's response, refitted and repeated once. */
+            size_t t0 = WARMUP;
+            fit(&c, u_mm, y, n, t0, PC_FIR_JOINT, &opt, seed, &st, &res);
+            if (cl->noise == 0 && cl->amp == 0.5 && len == 20)
+                write_row(out, &c, len, cl, seed, EST_NAME[E_CHOICE_W2], &res, res.choice, res.choice,
+                          true_share(dF, n, t0, &st), t0);
+            for (int it = 0; it < 2; it++) {
+                const size_t w = next_warmup(&res, n);
+                if (w <= t0) break;
+                t0 = w;
+                fit(&c, u_mm, y, n, t0, PC_FIR_JOINT, &opt, seed, &st, &res);
+            }
+            const double share_true = true_share(dF, n, t0, &st);
+            for (int e = 0; e <= E_CHOICE_BIC; e++) {
+                const int bic_oe = res.have[PC_SYSID_OE] && res.bic[PC_SYSID_OE] < res.bic[PC_SYSID_TC];
+                const int which = e == E_CHOICE ? res.choice : e == E_CHOICE_BIC ? (bic_oe ? PC_SYSID_OE : PC_SYSID_TC) : e;
                 if (!res.have[which]) {
-                    fprintf(out, "# %s %g %g %g %llu %s: not fitted (%s)\n", c.name, len, cl->noise,
-                            cl->amp, (unsigned long long)seed, EST_NAME[e], pc_strerror(res.err[which]));
+                    fprintf(out, "# %s %g %g %g %llu %s: not fitted (%s)\n", c.name, len, cl->noise, cl->amp,
+                            (unsigned long long)seed, EST_NAME[e], pc_strerror(res.err[which]));
                     continue;
                 }
-                const size_t q = which == PC_SYSID_FIR_LS ? LS_LAGS : LAGS;
-                const double re = rel_err(&c, res.h[which], q);
-                const double fe = freq_err(&c, res.h[which], q, which == PC_SYSID_OE ? &res.oe : NULL);
-                const pc_sysid_share *sh = &res.share[which];
-                fprintf(out, "%s\t%g\t%g\t%g\t%llu\t%s\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%s\t%s\t%.6g\t%.4g\t%zu\t%zu\n",
-                        c.name, len, cl->noise, cl->amp, (unsigned long long)seed, EST_NAME[e], re, fe,
-                        sh->lower, sh->point, sh->upper, share_true, pc_sysid_name(res.choice),
-                        res.tc.kernel == PC_TC_KERNEL_FREE0 ? "free0" : "tc", res.tc.lambda, res.tc.df,
-                        res.have[PC_SYSID_OE] ? res.oe.nb : 0, res.have[PC_SYSID_OE] ? res.oe.nf : 0);
+                write_row(out, &c, len, cl, seed, EST_NAME[e], &res, which, e == E_CHOICE_BIC ? which : res.choice,
+                          share_true, t0);
             }
             if (cl->noise == 0 && cl->amp == 0.5 && len == 20) {
-                rc = pc_fir_stats_compute(u_mm, y, n, WARMUP_LONG, c.freqs, c.n_f, RATE, PC_FIR_JOINT, &st);
-                if (rc == PC_OK) rc = pc_sysid_estimate(&st, &opt, &seq);
-                if (rc) pc_cli_die("seed %llu: the fit with the long warm-up failed: %s",
-                                   (unsigned long long)seed, pc_strerror(rc));
-                const int w = seq.choice;
-                const pc_sysid_share *sh = &seq.share[w];
-                fprintf(out, "%s\t%g\t%g\t%g\t%llu\t%s\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%s\t%s\t%.6g\t%.4g\t%zu\t%zu\n",
-                        c.name, len, cl->noise, cl->amp, (unsigned long long)seed, EST_NAME[E_CHOICE_W6],
-                        rel_err(&c, seq.h[w], LAGS), freq_err(&c, seq.h[w], LAGS, w == PC_SYSID_OE ? &seq.oe : NULL),
-                        sh->lower, sh->point, sh->upper, share_true, pc_sysid_name(w),
-                        seq.tc.kernel == PC_TC_KERNEL_FREE0 ? "free0" : "tc", seq.tc.lambda, seq.tc.df,
-                        seq.have[PC_SYSID_OE] ? seq.oe.nb : 0, seq.have[PC_SYSID_OE] ? seq.oe.nf : 0);
+                /* The record without its start: the steady-state baseline
+                 * (the phase of sample 0 unchanged), the increment from rest. */
+                double x0[6] = {0};
+                increment_from(&c, u_m, n, x0, dF);
+                for (size_t i = 0; i < n; i++) fc[i] = y0ss[i] + dF[i];
+                pc_rng r;
+                pc_rng_seed_stream(&r, seed, PC_STREAM_NOISE);
+                if (pc_data_add_noise(&r, cl->noise, PC_NOISE_RELATIVE, fc, n, y)) pc_cli_die("noise failed");
+                fit(&c, u_mm, y, n, WARMUP, PC_FIR_JOINT, &opt, seed, &st, &seq);
+                write_row(out, &c, len, cl, seed, EST_NAME[E_CHOICE_SS], &seq, seq.choice, seq.choice,
+                          true_share(dF, n, WARMUP, &st), WARMUP);
             }
             if (cl->noise == 0.05 && cl->amp == 0.5) {
                 /* The same regularised FIR on sequential statistics. */
-                rc = pc_fir_stats_compute(u_mm, y, n, WARMUP, c.freqs, c.n_f, RATE, PC_FIR_SEQUENTIAL, &st);
-                if (rc) pc_cli_die("statistics failed: %s", pc_strerror(rc));
                 pc_sysid_options os = opt;
-                os.ls_lags = 0, os.oe_max_nf = 0;
-                rc = pc_sysid_estimate(&st, &os, &seq);
-                if (rc) pc_cli_die("seed %llu: the sequential regularised FIR failed: %s",
-                                   (unsigned long long)seed, pc_strerror(rc));
-                const pc_sysid_share *sh = &seq.share[PC_SYSID_TC];
-                fprintf(out, "%s\t%g\t%g\t%g\t%llu\t%s\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%s\t%s\t%.6g\t%.4g\t0\t0\n",
-                        c.name, len, cl->noise, cl->amp, (unsigned long long)seed, EST_NAME[E_TC_SEQ],
-                        rel_err(&c, seq.h[PC_SYSID_TC], LAGS), freq_err(&c, seq.h[PC_SYSID_TC], LAGS, NULL),
-                        sh->lower, sh->point, sh->upper, share_true, "tc",
-                        seq.tc.kernel == PC_TC_KERNEL_FREE0 ? "free0" : "tc", seq.tc.lambda, seq.tc.df);
+                os.ls_lags = 0, os.oe_max_nf = 0, os.n_draw = 0; /* its point estimate only */
+                fit(&c, u_mm, y, n, t0, PC_FIR_SEQUENTIAL, &os, seed, &st, &seq);
+                write_row(out, &c, len, cl, seed, EST_NAME[E_TC_SEQ], &seq, PC_SYSID_TC, PC_SYSID_TC, share_true, t0);
             }
         }
     }
     pc_fir_stats_free(&st);
     pc_sysid_result_free(&res);
     pc_sysid_result_free(&seq);
-    free(zero), free(y0), free(u_mm), free(u_m), free(dF), free(fc), free(y);
+    free(zero), free(y0), free(y0ss), free(u_mm), free(u_m), free(dF), free(fc), free(y);
     config_free(&c);
     pc_cli_finish();
     return 0;
@@ -391,7 +454,7 @@ static int record_main(int argc, char **argv)
 
 typedef struct {
     char config[160], est[16];
-    double len, noise, amp, rel, freq, lo, share, hi, truth;
+    double len, noise, amp, rel, freq, lo, share, hi, truth, warmup;
     int oe_chosen, free0, oe_nf;
 } row_t;
 
@@ -437,6 +500,9 @@ typedef struct {
     size_t n, n_cover, n_oe, n_free0, n_first;
     double rel_med, rel_q10, rel_q90, freq_med, freq_q10, freq_q90, width_med, truth_med, cover;
     double spread, post_sd;  /* sd over seeds of the share's point; median (hi - lo) / (2 z) */
+    double z_rms, z_mean;    /* rms and mean over seeds of (point - truth) / ((hi - lo) / (2 z)) */
+    size_t n_above;          /* seeds whose truth lies above the interval */
+    double warm_med, warm_max; /* the warm-up (s): median and largest */
 } group_t;
 
 static group_t *find_group(group_t *g, size_t ng, const char *config, double len, double noise,
@@ -449,14 +515,74 @@ static group_t *find_group(group_t *g, size_t ng, const char *config, double len
     return NULL;
 }
 
+/* The cells of the report's table (results/response-estimation-table.tex). */
+typedef struct {
+    double len, noise, amp;
+    const char *label, *tex;
+} table_cell;
+static const table_cell TABLE_CELLS[] = {
+    {20, 0.05, 0.5, "20 s, 5 \\%, 0.5 mm (the paper's record)", "PaperCell"},
+    {100, 0.05, 0.5, "100 s, 5 \\%, 0.5 mm", "HundredFive"},
+    {600, 0.05, 0.5, "600 s, 5 \\%, 0.5 mm", "SixHundredFive"},
+    {600, 0.01, 0.5, "600 s, 1 \\%, 0.5 mm", "SixHundredOne"},
+    {20, 0.05, 10, "20 s, 5 \\%, 10 mm", "TwentyTenMm"},
+    {20, 0, 0.5, "20 s, noise-free, 0.5 mm", "NoiseFree"},
+};
+enum { N_TABLE = sizeof TABLE_CELLS / sizeof TABLE_CELLS[0] };
+
+/* "median (q10--q90)" of the relative error into buf. */
+static const char *med_range(const group_t *G, char *buf, size_t cap)
+{
+    if (!G) snprintf(buf, cap, "--");
+    else snprintf(buf, cap, "%.3f (%.3f--%.3f)", G->rel_med, G->rel_q10, G->rel_q90);
+    return buf;
+}
+
+/* The body rows of the report's table: per configuration and cell, the
+ * seeds, each estimator's median relative error with its 10-90 % range, the
+ * choice's |H| error and its share interval's coverage. */
+static void write_table(const char *path, group_t *g, size_t ng)
+{
+    FILE *fp = pc_cli_create(path);
+    fprintf(fp, "%% generated by experiments/response-estimation (summary): the body rows of a booktabs "
+                "table with the columns\n%% cell & seeds & FIR-LS (50 lags) & TC & OE & the criterion's "
+                "choice & the choice's |H| error & the choice's share-interval coverage (%%)\n%% "
+                "(errors: median relative error over lags 0-2 s, 10-90 %% range in parentheses; |H|: "
+                "the median relative error over 0-20 Hz)\n");
+    static const char *const CFG[2] = {"paper", "other"};
+    static const char *const CFG_LABEL[2] = {"the paper's pantograph and catenary",
+                                             "the second configuration (\\texttt{other.par})"};
+    for (int k = 0; k < 2; k++) {
+        if (k) fprintf(fp, "\\midrule\n");
+        fprintf(fp, "\\multicolumn{8}{@{}l}{\\emph{%s}}\\\\\n", CFG_LABEL[k]);
+        for (int t = 0; t < N_TABLE; t++) {
+            const table_cell *c = &TABLE_CELLS[t];
+            const group_t *G[4];
+            for (int e = 0; e <= E_CHOICE; e++) G[e] = find_group(g, ng, CFG[k], c->len, c->noise, c->amp, EST_NAME[e]);
+            if (!G[E_CHOICE]) pc_cli_die("table: no cell %s %g s %g %g mm in the runs", CFG[k], c->len, c->noise, c->amp);
+            char b[4][64];
+            fputs(c->label, fp);
+            fprintf(fp, " & %zu & %s & %s & %s & %s & %.3f & %.0f\\\\\n", G[E_CHOICE]->n, med_range(G[0], b[0], 64),
+                    med_range(G[1], b[1], 64), med_range(G[2], b[2], 64), med_range(G[3], b[3], 64),
+                    G[E_CHOICE]->freq_med, 100 * G[E_CHOICE]->cover);
+        }
+    }
+}
+
+/* A field that is a number or "nan" (an estimate without an interval). */
+static double double_or_nan(const char *name, const char *v)
+{
+    return !strcmp(v, "nan") ? NAN : pc_cli_double(name, v);
+}
+
 static int summary_main(int argc, char **argv)
 {
-    if (argc < 9)
-        pc_cli_die("usage: response-estimation summary TARGETS.tsv OTHER.par OUT.tsv TARGETS_OUT.tsv MACROS.tex FIG.tsv RUNS.tsv...");
+    if (argc < 10)
+        pc_cli_die("usage: response-estimation summary TARGETS.tsv OTHER.par OUT.tsv TARGETS_OUT.tsv MACROS.tex FIG.tsv TABLE.tex RUNS.tsv...");
     size_t cap = 4096, nr = 0;
     row_t *rows = malloc(cap * sizeof *rows);
     if (!rows) pc_cli_die("out of memory");
-    for (int a = 8; a < argc; a++) {
+    for (int a = 9; a < argc; a++) {
         FILE *fp = fopen(argv[a], "r");
         if (!fp) pc_cli_die("%s: cannot open", argv[a]);
         char line[4096];
@@ -465,7 +591,7 @@ static int summary_main(int argc, char **argv)
             ln++;
             if (line[0] == '#' || line[0] == '\n') continue;
             char *f[20];
-            if (pc_cli_split_tabs(line, f, 20) != 18) pc_cli_die("%s: line %zu: expected 18 fields", argv[a], ln);
+            if (pc_cli_split_tabs(line, f, 20) != 19) pc_cli_die("%s: line %zu: expected 19 fields", argv[a], ln);
             if (nr == cap) {
                 row_t *t = realloc(rows, 2 * cap * sizeof *rows);
                 if (!t) pc_cli_die("out of memory");
@@ -476,11 +602,12 @@ static int summary_main(int argc, char **argv)
             snprintf(r->est, sizeof r->est, "%s", f[5]);
             r->len = pc_cli_double("len", f[1]), r->noise = pc_cli_double("noise", f[2]);
             r->amp = pc_cli_double("amp", f[3]), r->rel = pc_cli_double("rel_err", f[6]);
-            r->freq = pc_cli_double("freq_err", f[7]), r->lo = pc_cli_double("share_lo", f[8]);
-            r->share = pc_cli_double("share", f[9]), r->hi = pc_cli_double("share_hi", f[10]);
+            r->freq = pc_cli_double("freq_err", f[7]), r->lo = double_or_nan("share_lo", f[8]);
+            r->share = pc_cli_double("share", f[9]), r->hi = double_or_nan("share_hi", f[10]);
             r->truth = pc_cli_double("share_true", f[11]);
             r->oe_chosen = !strcmp(f[12], "oe"), r->free0 = !strcmp(f[13], "free0");
             r->oe_nf = (int)pc_cli_u64("oe_nf", f[17]);
+            r->warmup = pc_cli_double("warmup_s", f[18]);
         }
         fclose(fp);
     }
@@ -515,12 +642,23 @@ static int summary_main(int argc, char **argv)
         G->spread = G->n > 1 ? sqrt(var / (double)(G->n - 1)) : NAN;
         for (size_t k = i; k < j; k++) buf[k - i] = (rows[k].hi - rows[k].lo) / (2 * 1.959963984540054);
         G->post_sd = quant(buf, G->n, 0.5);
+        double zz = 0, zs = 0;
+        for (size_t k = i; k < j; k++) {
+            const double sdk = (rows[k].hi - rows[k].lo) / (2 * 1.959963984540054), z = (rows[k].share - rows[k].truth) / sdk;
+            zz += z * z, zs += z;
+            G->n_above += rows[k].truth > rows[k].hi;
+        }
+        G->z_rms = sqrt(zz / (double)G->n), G->z_mean = zs / (double)G->n;
+        for (size_t k = i; k < j; k++) buf[k - i] = rows[k].warmup;
+        G->warm_med = quant(buf, G->n, 0.5), G->warm_max = buf[G->n - 1];
+        int have_int = 1;
+        for (size_t k = i; k < j; k++) have_int &= !isnan(rows[k].lo);
         for (size_t k = i; k < j; k++) {
             G->n_cover += rows[k].lo <= rows[k].truth && rows[k].truth <= rows[k].hi;
             G->n_oe += rows[k].oe_chosen, G->n_free0 += rows[k].free0;
             G->n_first += rows[k].oe_nf == 1;
         }
-        G->cover = (double)G->n_cover / (double)G->n;
+        G->cover = have_int ? (double)G->n_cover / (double)G->n : NAN;
         i = j;
     }
     FILE *out = pc_cli_create(argv[4]);
@@ -531,17 +669,22 @@ static int summary_main(int argc, char **argv)
                  "on which the criterion chose the output-error model; n_free0: on which the marginal "
                  "likelihood freed lag 0; share_spread: the sd over seeds of the share's point, "
                  "share_sd_median: the median of the intervals' half-width over 1.96; n_oe_first_order: "
-                 "records whose output-error model has one pole; tc-seq: the periodic part removed "
-                 "sequentially; choice-w6: the choice with a 6 s warm-up\n", F_MAX);
+                 "records whose output-error model has one pole; share_z_rms: the rms over seeds of "
+                 "(point - truth) / (half-width / 1.96), about 1 for calibrated intervals; warmup: the "
+                 "warm-up rule's first target (s), median and largest; choice-bic: the choice by BIC; "
+                 "tc-seq: the periodic part removed sequentially; choice-w2: the choice with the fixed 2 s "
+                 "warm-up; choice-ss: the choice on the record without its start\n", F_MAX);
     fprintf(out, "# config\tlen_s\tnoise\tamp_mm\testimator\tn\trel_median\trel_q10\trel_q90\t"
                  "freq_median\tfreq_q10\tfreq_q90\tn_cover\tcoverage\twidth_median\tshare_true_median\t"
-                 "n_oe\tn_free0\tshare_spread\tshare_sd_median\tn_oe_first_order\n");
+                 "n_oe\tn_free0\tshare_spread\tshare_sd_median\tn_oe_first_order\tshare_z_rms\tshare_z_mean\t"
+                 "n_truth_above\twarmup_median_s\twarmup_max_s\n");
     for (size_t i = 0; i < ng; i++) {
         const group_t *G = &g[i];
-        fprintf(out, "%s\t%g\t%g\t%g\t%s\t%zu\t%.5g\t%.5g\t%.5g\t%.5g\t%.5g\t%.5g\t%zu\t%.4g\t%.5g\t%.5g\t%zu\t%zu\t%.5g\t%.5g\t%zu\n",
+        fprintf(out, "%s\t%g\t%g\t%g\t%s\t%zu\t%.5g\t%.5g\t%.5g\t%.5g\t%.5g\t%.5g\t%zu\t%.4g\t%.5g\t%.5g\t%zu\t%zu\t%.5g\t%.5g\t%zu\t%.3f\t%.3f\t%zu\t%g\t%g\n",
                 G->config, G->len, G->noise, G->amp, G->est, G->n, G->rel_med, G->rel_q10, G->rel_q90,
                 G->freq_med, G->freq_q10, G->freq_q90, G->n_cover, G->cover, G->width_med, G->truth_med,
-                G->n_oe, G->n_free0, G->spread, G->post_sd, G->n_first);
+                G->n_oe, G->n_free0, G->spread, G->post_sd, G->n_first, G->z_rms, G->z_mean, G->n_above,
+                G->warm_med, G->warm_max);
     }
     /* The figure's table: one block per noise level and estimator (gnuplot
      * index = 4 noise + estimator), the paper's pantograph at 0.5 mm. */
@@ -626,10 +769,9 @@ static int summary_main(int argc, char **argv)
         pc_io_macrof(mac, mn, "%.3f", J->rel_med);
         snprintf(mn, sizeof mn, "RESequential%s", SEQ_TEX[k]);
         pc_io_macrof(mac, mn, "%.3f", Q->rel_med);
-        snprintf(mn, sizeof mn, "RESequentialCover%s", SEQ_TEX[k]);
-        pc_io_macrof(mac, mn, "%.0f", 100 * Q->cover);
     }
-    static const char *const TEX[N_EST] = {"LS", "TC", "OE", "Choice", "TCSeq", "ChoiceWarm"};
+    static const char *const TEX[N_EST] = {"LS", "TC", "OE", "Choice", "ChoiceBIC", "TCSeq", "ChoiceWarmTwo",
+                                           "ChoiceSteady"};
     for (int e = 0; e < N_EST; e++) {
         const group_t *G = find_group(g, ng, "paper", 20, 0.05, 0.5, EST_NAME[e]);
         if (!G) continue;
@@ -673,17 +815,111 @@ static int summary_main(int argc, char **argv)
             snprintf(mn, sizeof mn, "REOE%s%sSeeds", k ? "Other" : "Paper", SEQ_TEX[l]);
             pc_io_macrof(mac, mn, "%zu", G->n);
         }
+    /* The noise-free 20 s cell: the warm-up rule against the fixed 2 s */
     for (int k = 0; k < 2; k++) {
         const char *cf = k ? "other" : "paper";
-        const group_t *G = find_group(g, ng, cf, 20, 0, 0.5, "choice-w6");
+        const group_t *G = find_group(g, ng, cf, 20, 0, 0.5, "choice-w2");
         const group_t *H = find_group(g, ng, cf, 20, 0, 0.5, "choice");
         if (!G || !H) continue;
         char mn[64];
-        snprintf(mn, sizeof mn, "RENoiseFreeWarmSix%s", k ? "Other" : "Paper");
-        pc_io_macrof(mac, mn, "%.3f", G->rel_med);
         snprintf(mn, sizeof mn, "RENoiseFreeWarmTwo%s", k ? "Other" : "Paper");
+        pc_io_macrof(mac, mn, "%.3f", G->rel_med);
+        snprintf(mn, sizeof mn, "RENoiseFreeRule%s", k ? "Other" : "Paper");
         pc_io_macrof(mac, mn, "%.3f", H->rel_med);
+        snprintf(mn, sizeof mn, "RENoiseFreeWarmup%s", k ? "Other" : "Paper");
+        pc_io_macrof(mac, mn, "%.2f", H->warm_med);
+        snprintf(mn, sizeof mn, "RENoiseFreeWarmupMax%s", k ? "Other" : "Paper");
+        pc_io_macrof(mac, mn, "%.2f", H->warm_max);
+        const group_t *S = find_group(g, ng, cf, 20, 0, 0.5, "choice-ss");
+        if (S) {
+            snprintf(mn, sizeof mn, "RENoiseFreeSteady%s", k ? "Other" : "Paper");
+            pc_io_macrof(mac, mn, "%.3f", S->rel_med);
+        }
     }
+    {
+        const group_t *G = find_group(g, ng, "other", 100, 0, 0.5, "choice");
+        if (G) pc_io_macrof(mac, "RENoiseFreeHundredOther", "%.3f", G->rel_med);
+    }
+    /* The warm-up rule over every cell of a configuration: records whose
+     * warm-up it moved beyond 2 s, and the largest */
+    for (int k = 0; k < 2; k++) {
+        const char *cf = k ? "other" : "paper";
+        size_t moved = 0, all = 0;
+        double wmax = 0;
+        for (size_t i = 0; i < nr; i++)
+            if (!strcmp(rows[i].config, cf) && !strcmp(rows[i].est, "choice")) {
+                all++, moved += rows[i].warmup > WARMUP / (double)RATE + 1e-9;
+                wmax = fmax(wmax, rows[i].warmup);
+            }
+        char mn[64];
+        snprintf(mn, sizeof mn, "REWarmupMoved%s", k ? "Other" : "Paper");
+        pc_io_macrof(mac, mn, "%zu", moved);
+        snprintf(mn, sizeof mn, "REWarmupRecords%s", k ? "Other" : "Paper");
+        pc_io_macrof(mac, mn, "%zu", all);
+        snprintf(mn, sizeof mn, "REWarmupMax%s", k ? "Other" : "Paper");
+        pc_io_macrof(mac, mn, "%.2f", wmax);
+    }
+    /* The criterion (GCV) against BIC on the cells of the table: the
+     * choice's median error and how often each picks the output-error model */
+    for (int k = 0; k < 2; k++)
+        for (int t = 0; t < N_TABLE; t++) {
+            const char *cf = k ? "other" : "paper";
+            const table_cell *tc = &TABLE_CELLS[t];
+            const group_t *G = find_group(g, ng, cf, tc->len, tc->noise, tc->amp, "choice");
+            const group_t *B = find_group(g, ng, cf, tc->len, tc->noise, tc->amp, "choice-bic");
+            if (!G || !B) continue;
+            char mn[96];
+            snprintf(mn, sizeof mn, "RE%s%sChoiceMedian", k ? "Other" : "Paper", tc->tex);
+            pc_io_macrof(mac, mn, "%.3f", G->rel_med);
+            snprintf(mn, sizeof mn, "RE%s%sChoiceOE", k ? "Other" : "Paper", tc->tex);
+            pc_io_macrof(mac, mn, "%zu", G->n_oe);
+            snprintf(mn, sizeof mn, "RE%s%sBICMedian", k ? "Other" : "Paper", tc->tex);
+            pc_io_macrof(mac, mn, "%.3f", B->rel_med);
+            snprintf(mn, sizeof mn, "RE%s%sBICOE", k ? "Other" : "Paper", tc->tex);
+            pc_io_macrof(mac, mn, "%zu", B->n_oe);
+            snprintf(mn, sizeof mn, "RE%s%sBICFreq", k ? "Other" : "Paper", tc->tex);
+            pc_io_macrof(mac, mn, "%.3f", B->freq_med);
+            snprintf(mn, sizeof mn, "RE%s%sChoiceFreq", k ? "Other" : "Paper", tc->tex);
+            pc_io_macrof(mac, mn, "%.3f", G->freq_med);
+            snprintf(mn, sizeof mn, "RE%s%sSeeds", k ? "Other" : "Paper", tc->tex);
+            pc_io_macrof(mac, mn, "%zu", G->n);
+        }
+    /* Cells on which GCV's choice errs less than BIC's, more, or the same */
+    {
+        size_t better = 0, worse = 0, same = 0;
+        for (size_t i = 0; i < ng; i++) {
+            if (strcmp(g[i].est, "choice")) continue;
+            const group_t *B = find_group(g, ng, g[i].config, g[i].len, g[i].noise, g[i].amp, "choice-bic");
+            if (!B) continue;
+            if (fabs(g[i].rel_med - B->rel_med) <= 1e-4 * B->rel_med) same++;
+            else if (g[i].rel_med < B->rel_med) better++;
+            else worse++;
+        }
+        pc_io_macrof(mac, "RECriterionBetterCells", "%zu", better);
+        pc_io_macrof(mac, "RECriterionWorseCells", "%zu", worse);
+        pc_io_macrof(mac, "RECriterionSameCells", "%zu", same);
+    }
+    /* The calibration of the share intervals at 5 %, 0.5 mm */
+    for (int k = 0; k < 2; k++)
+        for (int l = 0; l < 3; l++) {
+            const char *cf = k ? "other" : "paper";
+            const group_t *G = find_group(g, ng, cf, SEQ_LEN[l], 0.05, 0.5, "choice");
+            if (!G) continue;
+            char mn[64];
+            snprintf(mn, sizeof mn, "REZrms%s%s", k ? "Other" : "Paper", SEQ_TEX[l]);
+            pc_io_macrof(mac, mn, "%.2f", G->z_rms);
+            snprintf(mn, sizeof mn, "REZmean%s%s", k ? "Other" : "Paper", SEQ_TEX[l]);
+            pc_io_macrof(mac, mn, "%.2f", G->z_mean);
+            snprintf(mn, sizeof mn, "RETruthAbove%s%s", k ? "Other" : "Paper", SEQ_TEX[l]);
+            pc_io_macrof(mac, mn, "%zu", G->n_above);
+            snprintf(mn, sizeof mn, "REMisses%s%s", k ? "Other" : "Paper", SEQ_TEX[l]);
+            pc_io_macrof(mac, mn, "%zu", G->n - G->n_cover);
+            snprintf(mn, sizeof mn, "RECoverCount%s%s", k ? "Other" : "Paper", SEQ_TEX[l]);
+            pc_io_macrof(mac, mn, "%zu", G->n_cover);
+            snprintf(mn, sizeof mn, "RECoverSeeds%s%s", k ? "Other" : "Paper", SEQ_TEX[l]);
+            pc_io_macrof(mac, mn, "%zu", G->n);
+        }
+    write_table(argv[8], g, ng);
     /* How often the criterion chose the output-error model, over every cell */
     size_t n_choice = 0, n_oe = 0;
     for (size_t i = 0; i < ng; i++)
@@ -709,6 +945,12 @@ static int summary_main(int argc, char **argv)
         char mn[64];
         snprintf(mn, sizeof mn, "RETail%sPct", pre);
         pc_io_macrof(mac, mn, "%.2f", 100 * outside / (in + outside));
+        /* The kernel's variation over the span phases: for a white input the
+         * share of the exact increment's variance that h-bar leaves out */
+        double var_sd = 0;
+        for (size_t l = 0; l < TRUTH_LAGS; l++) var_sd += c.truth.sd[l] * c.truth.sd[l];
+        snprintf(mn, sizeof mn, "REKernelVariation%sPct", pre);
+        pc_io_macrof(mac, mn, "%.2f", 100 * var_sd / (in + outside + var_sd));
         snprintf(mn, sizeof mn, "RESlowMode%sHz", pre);
         pc_io_macrof(mac, mn, "%.2f", fm[0]);
         snprintf(mn, sizeof mn, "RESlowMode%sZeta", pre);
