@@ -219,6 +219,24 @@ static double rel_err(const config_t *c, const double *h, size_t q)
     return sqrt(s) / c->hnorm;
 }
 
+/* The error of h by segment of lags: lag 0 (the instant gain, signed, relative
+ * to the truth's), lags 1 .. SEG_LOBE (the lobe, 10-200 ms) and SEG_LOBE + 1 ..
+ * LAGS - 1 (the tail, to 2 s), each relative to the truth's norm over the
+ * same lags. */
+#define SEG_LOBE 20
+static void seg_err(const config_t *c, const double *h, size_t q, double *h0, double *lobe, double *tail)
+{
+    const double *m = c->truth.mean;
+    double s[2] = {0, 0}, t[2] = {0, 0};
+    for (size_t l = 1; l < LAGS; l++) {
+        double d = (l < q ? h[l] : 0.0) - m[l];
+        int k = l > SEG_LOBE;
+        s[k] += d * d, t[k] += m[l] * m[l];
+    }
+    *h0 = (h[0] - m[0]) / m[0];
+    *lobe = sqrt(s[0] / t[0]), *tail = sqrt(s[1] / t[1]);
+}
+
 static double freq_err(const config_t *c, const double *h, size_t q, const pc_oe_model *oe)
 {
     double s = 0;
@@ -237,7 +255,8 @@ static double freq_err(const config_t *c, const double *h, size_t q, const pc_oe
 static void write_header(FILE *fp)
 {
     fprintf(fp, "# config\tlen_s\tnoise\tamp_mm\tseed\testimator\trel_err\tfreq_err\tshare_lo\t"
-                "share\tshare_hi\tshare_true\tchosen\ttc_kernel\ttc_lambda\ttc_df\toe_nb\toe_nf\twarmup_s\n");
+                "share\tshare_hi\tshare_true\tchosen\ttc_kernel\ttc_lambda\ttc_df\toe_nb\toe_nf\twarmup_s\t"
+                "h0_err\tlobe_err\ttail_err\n");
 }
 
 /* One row: estimator name, the model `which` of r scored on the record. */
@@ -247,12 +266,14 @@ static void write_row(FILE *out, const config_t *c, double len, const cell_t *cl
 {
     const size_t q = which == PC_SYSID_FIR_LS ? LS_LAGS : LAGS;
     const pc_sysid_share *sh = &r->share[which];
-    fprintf(out, "%s\t%g\t%g\t%g\t%llu\t%s\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%s\t%s\t%.6g\t%.4g\t%zu\t%zu\t%g\n",
+    double e0, e1, e2;
+    seg_err(c, r->h[which], q, &e0, &e1, &e2);
+    fprintf(out, "%s\t%g\t%g\t%g\t%llu\t%s\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%.6g\t%s\t%s\t%.6g\t%.4g\t%zu\t%zu\t%g\t%.6g\t%.6g\t%.6g\n",
             c->name, len, cl->noise, cl->amp, (unsigned long long)seed, name, rel_err(c, r->h[which], q),
             freq_err(c, r->h[which], q, which == PC_SYSID_OE ? &r->oe : NULL), sh->lower, sh->point, sh->upper,
             share_true, pc_sysid_name(chosen), r->tc.kernel == PC_TC_KERNEL_FREE0 ? "free0" : "tc",
             r->tc.lambda, r->tc.df, r->have[PC_SYSID_OE] ? r->oe.nb : 0, r->have[PC_SYSID_OE] ? r->oe.nf : 0,
-            (double)t0 / RATE);
+            (double)t0 / RATE, e0, e1, e2);
 }
 
 /* The true share over the targets t0 .. n-1: the variance of the exact
@@ -454,7 +475,7 @@ static int record_main(int argc, char **argv)
 
 typedef struct {
     char config[160], est[16];
-    double len, noise, amp, rel, freq, lo, share, hi, truth, warmup;
+    double len, noise, amp, rel, freq, lo, share, hi, truth, warmup, h0, lobe, tail;
     int oe_chosen, free0, oe_nf;
 } row_t;
 
@@ -503,6 +524,8 @@ typedef struct {
     double z_rms, z_mean;    /* rms and mean over seeds of (point - truth) / ((hi - lo) / (2 z)) */
     size_t n_above;          /* seeds whose truth lies above the interval */
     double warm_med, warm_max; /* the warm-up (s): median and largest */
+    double h0_sd, h0_absmed;   /* lag 0's relative error: rms over seeds, median of |.| */
+    double lobe_med, tail_med; /* the lobe's and the tail's relative errors: medians */
 } group_t;
 
 static group_t *find_group(group_t *g, size_t ng, const char *config, double len, double noise,
@@ -590,8 +613,8 @@ static int summary_main(int argc, char **argv)
         while (fgets(line, sizeof line, fp)) {
             ln++;
             if (line[0] == '#' || line[0] == '\n') continue;
-            char *f[20];
-            if (pc_cli_split_tabs(line, f, 20) != 19) pc_cli_die("%s: line %zu: expected 19 fields", argv[a], ln);
+            char *f[23];
+            if (pc_cli_split_tabs(line, f, 23) != 22) pc_cli_die("%s: line %zu: expected 22 fields", argv[a], ln);
             if (nr == cap) {
                 row_t *t = realloc(rows, 2 * cap * sizeof *rows);
                 if (!t) pc_cli_die("out of memory");
@@ -608,6 +631,8 @@ static int summary_main(int argc, char **argv)
             r->oe_chosen = !strcmp(f[12], "oe"), r->free0 = !strcmp(f[13], "free0");
             r->oe_nf = (int)pc_cli_u64("oe_nf", f[17]);
             r->warmup = pc_cli_double("warmup_s", f[18]);
+            r->h0 = pc_cli_double("h0_err", f[19]), r->lobe = pc_cli_double("lobe_err", f[20]);
+            r->tail = pc_cli_double("tail_err", f[21]);
         }
         fclose(fp);
     }
@@ -631,6 +656,13 @@ static int summary_main(int argc, char **argv)
         G->freq_med = quant(buf, G->n, 0.5), G->freq_q10 = quant(buf, G->n, 0.1), G->freq_q90 = quant(buf, G->n, 0.9);
         for (size_t k = i; k < j; k++) buf[k - i] = rows[k].hi - rows[k].lo;
         G->width_med = quant(buf, G->n, 0.5);
+        double ss = 0;
+        for (size_t k = i; k < j; k++) buf[k - i] = fabs(rows[k].h0), ss += rows[k].h0 * rows[k].h0;
+        G->h0_absmed = quant(buf, G->n, 0.5), G->h0_sd = sqrt(ss / (double)G->n);
+        for (size_t k = i; k < j; k++) buf[k - i] = rows[k].lobe;
+        G->lobe_med = quant(buf, G->n, 0.5);
+        for (size_t k = i; k < j; k++) buf[k - i] = rows[k].tail;
+        G->tail_med = quant(buf, G->n, 0.5);
         for (size_t k = i; k < j; k++) buf[k - i] = rows[k].truth;
         G->truth_med = quant(buf, G->n, 0.5);
         /* the spread of the point over the seeds against the intervals' own
@@ -788,6 +820,23 @@ static int summary_main(int argc, char **argv)
         if (e == E_TC) pc_io_macrof(mac, "REPaperTCFreeZero", "%zu", G->n_free0);
         if (e == E_TC) pc_io_macrof(mac, "REPaperShareTruePct", "%.2f", 100 * G->truth_med);
     }
+    /* The criterion's choice by segment of lags (lag 0, the lobe to 200 ms, the
+     * tail to 2 s), in every cell of the table, the paper's configuration. */
+    for (size_t k = 0; k < sizeof TABLE_CELLS / sizeof *TABLE_CELLS; k++) {
+        const table_cell *T = &TABLE_CELLS[k];
+        const group_t *G = find_group(g, ng, "paper", T->len, T->noise, T->amp, "choice");
+        if (!G) continue;
+        char mn[64];
+        snprintf(mn, sizeof mn, "RE%sHZeroRmsPct", T->tex);
+        pc_io_macrof(mac, mn, "%.0f", 100 * G->h0_sd);
+        snprintf(mn, sizeof mn, "RE%sHZeroMedPct", T->tex);
+        pc_io_macrof(mac, mn, "%.0f", 100 * G->h0_absmed);
+        snprintf(mn, sizeof mn, "RE%sLobeMedian", T->tex);
+        pc_io_macrof(mac, mn, "%.2f", G->lobe_med);
+        snprintf(mn, sizeof mn, "RE%sTailMedian", T->tex);
+        pc_io_macrof(mac, mn, "%.2f", G->tail_med);
+    }
+    pc_io_macrof(mac, "RELobeEndMs", "%d", SEG_LOBE * 1000 / (int)RATE);
     /* The share intervals' scale against the spread of the points, 5 %, 0.5 mm */
     for (int k = 0; k < 3; k++) {
         const group_t *G = find_group(g, ng, "paper", SEQ_LEN[k], 0.05, 0.5, "choice");
@@ -898,6 +947,7 @@ static int summary_main(int argc, char **argv)
         pc_io_macrof(mac, "RECriterionBetterCells", "%zu", better);
         pc_io_macrof(mac, "RECriterionWorseCells", "%zu", worse);
         pc_io_macrof(mac, "RECriterionSameCells", "%zu", same);
+        pc_io_macrof(mac, "RECriterionCells", "%zu", better + worse + same);
     }
     /* The calibration of the share intervals at 5 %, 0.5 mm */
     for (int k = 0; k < 2; k++)
