@@ -38,6 +38,10 @@ no searched bp setting came closer | answered with the distance beside it
 no spring ties | physics, not runs
 the results depend on most | a reading of the paper, not a count of runs
 none widened | the tolerances, not runs: none was widened after it was first set
+every result file records | design: every program writes the provenance header (tests/test_version.sh)
+never mixes two | design: make rebuilds every result when the kernels change
+one record | the estimation problem: what a single measured record can tell, not a count of runs
+never loses contact | physics: the two-sided contact of eq. (1) cannot lose contact
 never ends worse than it started | design: the free-run training keeps its best point
 EOF
 
