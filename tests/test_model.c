@@ -416,7 +416,15 @@ static void test_poly_model(void)
     pc_test_ok(ok, "model_poly_predict_is_simulate_bitwise");
     pc_model_free(&r);
     char *e = edit(buf, len, "\n4 4 0\n", "\n5 4 0\n", &el);
-    refuse("poly_term_out_of_range", e, el, PC_EPARSE, "line 20: term 2 '5 4 0' is not 'A B C': columns 1..4");
+    /* the edited term's line number, counted in the file (the header's
+     * provenance lines come before it) */
+    char want[128] = "";
+    if (e) {
+        size_t line = 2; /* the term follows the newline the match starts with */
+        for (const char *c = e; c < strstr(e, "\n5 4 0\n"); c++) line += *c == '\n';
+        snprintf(want, sizeof want, "line %zu: term 2 '5 4 0' is not 'A B C': columns 1..4", line);
+    }
+    refuse("poly_term_out_of_range", e, el, PC_EPARSE, want);
     free(e);
     e = edit(buf, len, "\n2 1 0\n", "\n1 2 0\n", &el);
     refuse("poly_term_increasing", e, el, PC_EPARSE, "term 3 '1 2 0' is not 'A B C'");
