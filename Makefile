@@ -239,28 +239,29 @@ $(B)/exp/$(1): experiments/$(1)/$(1).c $(CLILIB) $(LIB)
 endef
 $(foreach e,$(EXPS),$(if $(wildcard experiments/$(e)/$(e).c),$(eval $(call exp_prog,$(e)))))
 
-# Draw figures/NAME.tex + figures/NAME.pdf from experiments/NAME/NAME.gp, in a
+# Draw figures/FIG.tex + figures/FIG.pdf from experiments/NAME/FIG.gp ($(1) = NAME,
+# $(2) = FIG: NAME itself, or NAME-calibrated for its calibrated companion), in a
 # scratch directory so that the two outputs appear together or not at all and
 # the .tex refers to the pdf by its bare name (the report's graphicspath).
 # Cairo stamps the PDF with the wall-clock time; the stamp is replaced by a
 # fixed one of the same length, so a figure is byte-identical from run to run.
 define exp_fig
-figures/$(1).tex figures/$(1).pdf &: experiments/$(1)/$(1).gp figures/style.gp $$($(1)_DATA) | $(B)/deps-paper.ok
-	$$(call msg,PLOT,$(1))
-	$$(Q)rm -rf $(B)/gp/$(1) && mkdir -p $(B)/gp/$(1) figures
-	$$(Q)cd $(B)/gp/$(1) && TOP=$$(CURDIR) gnuplot -e "top='$$(CURDIR)'; canon='$(CANONICAL_SEED)'; seeds='$(strip $(SEEDS))'" $$(CURDIR)/experiments/$(1)/$(1).gp
-	$$(Q)perl -pi -e 's{/CreationDate \(D:\d{14}Z\)}{/CreationDate (D:19700101000000Z)}' $(B)/gp/$(1)/$(1).pdf
-	$$(Q)mv $(B)/gp/$(1)/$(1).pdf figures/$(1).pdf && mv $(B)/gp/$(1)/$(1).tex figures/$(1).tex
+figures/$(2).tex figures/$(2).pdf &: experiments/$(1)/$(2).gp figures/style.gp $$($(2)_DATA) | $(B)/deps-paper.ok
+	$$(call msg,PLOT,$(2))
+	$$(Q)rm -rf $(B)/gp/$(2) && mkdir -p $(B)/gp/$(2) figures
+	$$(Q)cd $(B)/gp/$(2) && TOP=$$(CURDIR) gnuplot -e "top='$$(CURDIR)'; canon='$(CANONICAL_SEED)'; seeds='$(strip $(SEEDS))'" $$(CURDIR)/experiments/$(1)/$(2).gp
+	$$(Q)perl -pi -e 's{/CreationDate \(D:\d{14}Z\)}{/CreationDate (D:19700101000000Z)}' $(B)/gp/$(2)/$(2).pdf
+	$$(Q)mv $(B)/gp/$(2)/$(2).pdf figures/$(2).pdf && mv $(B)/gp/$(2)/$(2).tex figures/$(2).tex
 
 # The same figure alone, its labels typeset by LaTeX as in the report, on a
 # page cut to the figure (figures/standalone.tex; pdflatex sets the page size).
-figures/$(1)-standalone.pdf: figures/$(1).tex figures/$(1).pdf figures/standalone.tex | $(B)/deps-paper.ok
+figures/$(2)-standalone.pdf: figures/$(2).tex figures/$(2).pdf figures/standalone.tex | $(B)/deps-paper.ok
 	$$(call msg,TEX,$$@)
-	$$(Q)rm -rf $(B)/standalone/$(1) && mkdir -p $(B)/standalone/$(1)
-	$$(Q)cp figures/$(1).tex figures/$(1).pdf $(B)/standalone/$(1)/ && \
-	  sed 's/FIGURE/$(1)/' figures/standalone.tex > $(B)/standalone/$(1)/standalone.tex && \
-	  cd $(B)/standalone/$(1) && SOURCE_DATE_EPOCH=0 pdflatex -interaction=nonstopmode -halt-on-error standalone.tex > log.txt 2>&1 || { tail -n 20 log.txt; exit 1; }
-	$$(Q)cp $(B)/standalone/$(1)/standalone.pdf $$@.tmp && mv $$@.tmp $$@
+	$$(Q)rm -rf $(B)/standalone/$(2) && mkdir -p $(B)/standalone/$(2)
+	$$(Q)cp figures/$(2).tex figures/$(2).pdf $(B)/standalone/$(2)/ && \
+	  sed 's/FIGURE/$(2)/' figures/standalone.tex > $(B)/standalone/$(2)/standalone.tex && \
+	  cd $(B)/standalone/$(2) && SOURCE_DATE_EPOCH=0 pdflatex -interaction=nonstopmode -halt-on-error standalone.tex > log.txt 2>&1 || { tail -n 20 log.txt; exit 1; }
+	$$(Q)cp $(B)/standalone/$(2)/standalone.pdf $$@.tmp && mv $$@.tmp $$@
 endef
 
 FIGURES :=
@@ -277,7 +278,10 @@ empty :=
 space := $(empty) $(empty)
 SEL_CHOSEN := results/select-hyperparameters-chosen.txt
 include $(wildcard experiments/*/rules.mk)
-$(foreach e,$(EXPS),$(if $(wildcard experiments/$(e)/$(e).gp),$(eval $(call exp_fig,$(e)))$(eval FIGURES += figures/$(e).tex)$(eval STANDALONE += figures/$(e)-standalone.pdf)))
+$(foreach e,$(EXPS),$(if $(wildcard experiments/$(e)/$(e).gp),$(eval $(call exp_fig,$(e),$(e)))$(eval FIGURES += figures/$(e).tex)$(eval STANDALONE += figures/$(e)-standalone.pdf)))
+# A figure's companion in the calibrated reading (experiments/NAME/NAME-calibrated.gp):
+# figures/NAME-calibrated.{tex,pdf} and its standalone page, drawn the same way.
+$(foreach e,$(EXPS),$(if $(wildcard experiments/$(e)/$(e)-calibrated.gp),$(eval $(call exp_fig,$(e),$(e)-calibrated))$(eval FIGURES += figures/$(e)-calibrated.tex)$(eval STANDALONE += figures/$(e)-calibrated-standalone.pdf)))
 
 results:
 	$(Q)mkdir -p results

@@ -27,7 +27,13 @@
  *       RECORD_TEMPLATE a pcsim record path with '@' for the seed
  *   calibrate-to-paper rank SCREEN.tsv... > READINGS (best first)
  *   calibrate-to-paper choose PAPER.tsv CHOSEN.tsv SEARCH.tsv RUN.tsv...
- *   calibrate-to-paper report PAPER.tsv CHOSEN.tsv SEARCH.tsv MACROS.tex */
+ *   calibrate-to-paper report PAPER.tsv CHOSEN.tsv SEARCH.tsv MACROS.tex
+ *   calibrate-to-paper figdata PREDICTIONS.tsv OUTPUTS.tsv
+ *       make paper's calibrated runs for the figures: a RECORD-mode pcfit -o
+ *       file written with --save-scaled (the scaled output the metrics rows
+ *       are computed on) as the outputs file the principled figures read
+ *       (sample, block, target, output; output is the prediction Table 1
+ *       scores: one-step-ahead where the model has it, else the simulation) */
 #include "pc_cli.h"
 #include "pc_elman.h"
 #include "pc_err.h"
@@ -39,6 +45,7 @@
 #include "pc_protocol.h"
 #include "pc_rng.h"
 #include "pc_sim.h"
+#include "pc_table.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -871,13 +878,57 @@ static int cmd_report(int argc, char **argv)
     return 0;
 }
 
+/* figdata: pcfit's predictions of one calibrated run as a figure's outputs
+ * file.  The values are copied as printed (%.10g both ways), so that the
+ * figure's lines and R are those of the run's metrics rows. */
+static int cmd_figdata(int argc, char **argv)
+{
+    if (argc != 4) pc_cli_die("usage: calibrate-to-paper figdata PREDICTIONS.tsv OUTPUTS.tsv");
+    const char *in = argv[2];
+    /* only the scaled file: pcfit's default unit would plot newtons */
+    FILE *chk = fopen(in, "r");
+    if (!chk) pc_cli_die("%s: cannot open", in);
+    char line[4096];
+    int scaled = 0;
+    while (fgets(line, sizeof line, chk) && line[0] == '#')
+        if (strstr(line, "# scaling of the output:") && strstr(line, "on the scaled output")) scaled = 1;
+    fclose(chk);
+    if (!scaled) pc_cli_die("%s: not a pcfit -o file on the scaled output (give pcfit --save-scaled)", in);
+    pc_table t;
+    char err[512];
+    if (pc_table_read(in, &t, err, sizeof err)) pc_cli_die("%s", err);
+    long cset = pc_table_column(&t, "set"), csam = pc_table_column(&t, "sample"),
+         ctar = pc_table_column(&t, "target"), cone = pc_table_column(&t, "onestep"),
+         cfree = pc_table_column(&t, "freerun");
+    long cout = cone >= 0 ? cone : cfree;
+    if (cset < 0 || csam < 0 || ctar < 0 || cout < 0)
+        pc_cli_die("%s: needs the columns set, sample, target and onestep or freerun", in);
+    FILE *fp = pc_cli_create(argv[3]);
+    pc_io_provenance(fp, "calibrate-to-paper figdata");
+    fprintf(fp, "# CALIBRATED run (settings chosen by looking at the testing block)\n"
+                "# from: %s (block 0: training, 1: testing; output: its %s column)\n"
+                "# sample\tblock\ttarget\toutput\n", in, cone >= 0 ? "onestep" : "freerun");
+    int seen_test = 0;
+    for (size_t i = 0; i < t.nrow; i++) {
+        const double *row = t.data + i * t.ncol, b = row[cset];
+        if (b != 0.0 && b != 1.0) pc_cli_die("%s: line %zu: set must be 0 or 1", in, t.line[i]);
+        if (b == 0.0 && seen_test) pc_cli_die("%s: line %zu: a training row after the testing block", in, t.line[i]);
+        seen_test |= b == 1.0;
+        fprintf(fp, "%.0f\t%d\t%.10g\t%.10g\n", row[csam], (int)b, row[ctar], row[cout]);
+    }
+    pc_table_free(&t);
+    pc_cli_finish();
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     pc_cli_init("calibrate-to-paper");
     if (argc >= 2 && !strcmp(argv[1], "report")) return cmd_report(argc, argv);
-    if (argc < 2) pc_cli_die("usage: calibrate-to-paper run|rank|choose|report ...");
+    if (argc < 2) pc_cli_die("usage: calibrate-to-paper run|rank|choose|report|figdata ...");
     if (!strcmp(argv[1], "run")) return cmd_run(argc, argv);
     if (!strcmp(argv[1], "rank")) return cmd_rank(argc, argv);
     if (!strcmp(argv[1], "choose")) return cmd_choose(argc, argv);
-    pc_cli_die("unknown command '%s' (run, rank, choose, report)", argv[1]);
+    if (!strcmp(argv[1], "figdata")) return cmd_figdata(argc, argv);
+    pc_cli_die("unknown command '%s' (run, rank, choose, report, figdata)", argv[1]);
 }

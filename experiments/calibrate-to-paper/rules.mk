@@ -74,11 +74,19 @@ $(CAL_RUN)/records/seed-%.tsv: $(PCSIM) $(CAL_CHOSEN)
 	$(call msg,RUN,pcsim calibrated seed $*)
 	$(Q)mkdir -p $(@D)
 	$(Q)$(call timed,calibrate-to-paper) $(PCSIM) $(CAL_SIM_OPTS) --seed $* -o $@
+# The same fit also keeps what the calibrated figures draw: its training curve
+# (pcfit --curve) and its targets and outputs on the scaled output (pcfit
+# --save-scaled -o, turned by `calibrate-to-paper figdata` into the outputs
+# file of the principled figures: sample, block, target, output), so that the
+# figures and the calibrated column of Table 1 are the same runs.
 define cal_model
-$(CAL_RUN)/$(1)/seed-%-metrics.tsv: $(PCFIT) $(CAL_CHOSEN) $(CAL_RUN)/records/seed-%.tsv
+$(CAL_RUN)/$(1)/seed-%-metrics.tsv $(CAL_RUN)/$(1)/seed-%-outputs.tsv $(CAL_RUN)/$(1)/seed-%-curve.tsv: $(PCFIT) $(B)/exp/$(CAL) $(CAL_CHOSEN) $(CAL_RUN)/records/seed-%.tsv
 	$$(call msg,FIT,calibrated $(1) seed $$*)
 	$$(Q)mkdir -p $$(@D)
-	$$(Q)$$(call timed,calibrate-to-paper) $(PCFIT) $(call cal_opts,$(1),3) --seed $$* $(CAL_RUN)/records/seed-$$*.tsv > $$@.tmp && mv $$@.tmp $$@
+	$$(Q)p=$(CAL_RUN)/$(1)/seed-$$*; $$(call timed,calibrate-to-paper) $(PCFIT) $(call cal_opts,$(1),3) --seed $$* \
+	  --curve $$$$p-curve.tsv --save-scaled -o $$$$p-predictions.tmp $(CAL_RUN)/records/seed-$$*.tsv > $$$$p-metrics.tsv.tmp && \
+	  $(B)/exp/$(CAL) figdata $$$$p-predictions.tmp $$$$p-outputs.tsv && rm -f $$$$p-predictions.tmp && \
+	  mv $$$$p-metrics.tsv.tmp $$$$p-metrics.tsv || { rm -f $$$$p-predictions.tmp $$$$p-metrics.tsv.tmp; exit 1; }
 endef
 $(foreach m,BP Elman-LM NARX-R,$(eval $(call cal_model,$(m))))
 CAL_METRICS := $(foreach m,BP Elman-LM NARX-R,$(SEEDS:%=$(CAL_RUN)/$(m)/seed-%-metrics.tsv))
@@ -93,4 +101,4 @@ MACROS += results/macros/$(CAL).tex
 calibrate-to-paper_ITEM := Table 1, calibrated column (beyond the paper; looks at the testing block)
 calibrate-to-paper_TARGET := calibrate (the search); table1 (the confirmation)
 calibrate-to-paper_IN := experiments/calibrate-to-paper/chosen.tsv experiments/calibrate-to-paper/search.tsv experiments/table1-model-comparison/paper-table1.tsv
-calibrate-to-paper_OUT := results/calibrated/records/seed-N.tsv results/calibrated/NARX-R/seed-N-metrics.tsv results/calibrated/BP/seed-N-metrics.tsv results/calibrated/Elman-LM/seed-N-metrics.tsv results/macros/calibrate-to-paper.tex
+calibrate-to-paper_OUT := results/calibrated/records/seed-N.tsv $(foreach m,NARX-R BP Elman-LM,results/calibrated/$(m)/seed-N-metrics.tsv results/calibrated/$(m)/seed-N-outputs.tsv results/calibrated/$(m)/seed-N-curve.tsv) results/macros/calibrate-to-paper.tex

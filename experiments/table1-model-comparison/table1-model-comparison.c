@@ -379,6 +379,8 @@ int main(int argc, char **argv)
                 MAC("NReachPaper", "%zu", reach);
             }
             if (has_cal) {
+                /* the canonical seed's calibrated run: the one its figures draw */
+                MAC("CalSingle", "%.4f", C[pk].single[k]);
                 MAC("CalMean", "%.4f", C[pk].mean[k]);
                 MAC("CalSd", "%.4f", C[pk].sd[k]);
                 MAC("CalMin", "%.4f", C[pk].lo[k]);

@@ -29,7 +29,7 @@
  *   free run     freerun_train; finish_model; fit_starts (--starts, chosen by
  *                estimation_freerun);
  *   evaluation   evaluate (pc_model_predict, the code predict runs), gather;
- *   save         open_outputs (before any training), save_predictions,
+ *   save         open_outputs (before any training), save_curve, save_predictions,
  *                save_model;
  *   plot         write_plot (gnuplot, no shell);
  *   report       print_metrics, print_outside, print_resid, print_poly,
@@ -148,6 +148,8 @@ typedef struct {
     const char *out, *model_out, *model_in;
     const char *initial;        /* predict --initial V[,V...]: a free run's initial outputs */
     const char *plot;           /* --plot FILE.pdf */
+    const char *curve;          /* --curve FILE: the training curve of the kept fit */
+    int save_scaled;            /* --save-scaled: -o on the scaled output, not in its unit */
     const char *record;
     const char *est[MAX_RECORDS], *val[MAX_RECORDS];
     size_t n_est, n_val;
@@ -262,6 +264,14 @@ static void usage(void)
 "  --resid-lags M         lags of the residual tests (default %d, MATLAB resid's)\n"
 "  -o FILE                write every target and prediction, in the output's unit\n"
 "                         (default: none)\n"
+"  --save-scaled          -o writes the targets and predictions on the scaled output\n"
+"                         (eq. 13), the scale the metrics rows are computed on, instead\n"
+"                         of the output's unit (the paper's Figures 5 and 8-11 plot it)\n"
+"  --curve FILE           narx, bp, elman: write the training curve of the kept fit, one\n"
+"                         row per epoch: the training RMSE of the gradient descent (narx;\n"
+"                         scaled output) or the training MSE and damping mu of\n"
+"                         Levenberg-Marquardt (bp, elman; entry 0: the start); the\n"
+"                         series-parallel fit's, before any --freerun-epochs (default: none)\n"
 "  -m FILE                save the model (training) / the model to apply (predict;\n"
 "                         required there); default: none\n"
 "  --plot FILE.pdf        draw, with gnuplot, the measured and simulated (free-run) output\n"
@@ -475,6 +485,8 @@ static void set_validation(config *c, const char *opt, const char *v)
 static void set_out(config *c, const char *opt, const char *v) { (void)opt; c->out = v; }
 static void set_initial(config *c, const char *opt, const char *v) { (void)opt; c->initial = v; }
 static void set_plot(config *c, const char *opt, const char *v) { (void)opt; c->plot = v; }
+static void set_curve(config *c, const char *opt, const char *v) { (void)opt; c->curve = v; }
+static void set_save_scaled(config *c, const char *opt, const char *v) { (void)opt, (void)v; c->save_scaled = 1; }
 
 /* --grid-...: a comma-separated list of counts. */
 static void parse_grid(const char *opt, const char *v, grid_list *g, size_t lo, size_t hi)
@@ -562,6 +574,8 @@ static const option OPTIONS[] = {
     SETTER("--initial", 1, IN_PREDICT, set_initial),
     SETTER("--plot", 1, ANYWHERE, set_plot),
     SETTER("-o", 1, ANYWHERE, set_out),
+    SETTER("--save-scaled", 0, ANYWHERE, set_save_scaled),
+    SETTER("--curve", 1, IN_TRAINING, set_curve),
     SETTER("-m", 1, ANYWHERE, set_m),
 };
 #undef COUNT
@@ -676,6 +690,7 @@ static void resolve_model(config *c)
 /* The checks that involve more than one option. */
 static void check_config(config *c)
 {
+    if (c->save_scaled && !c->out) pc_cli_die("--save-scaled says how -o writes: it needs -o FILE");
     if (c->predict) {
         if (!c->model_in) pc_cli_die("predict needs -m MODEL (a file saved by pcfit -m)");
         if (c->n_val == 0) pc_cli_die("predict needs at least one RECORD (or --validation FILE)");
@@ -684,8 +699,8 @@ static void check_config(config *c)
         if (c->voutcol) c->outcol = c->voutcol, c->outcol_given = 1;
         return;
     }
-    const char *outs[2] = {c->out, c->model_out};
-    pc_cli_outputs_distinct(outs, 2); /* before any work */
+    const char *outs[3] = {c->out, c->model_out, c->curve};
+    pc_cli_outputs_distinct(outs, 3); /* before any work */
     c->measured = c->record == NULL;
     if (!c->incol) c->incol = c->measured ? "u" : "u_mm";
     if (!c->outcol) c->outcol = c->measured ? "y" : "fc_noisy_N";
@@ -747,6 +762,8 @@ static void check_config(config *c)
     if (c->kind == PC_MODEL_ELMAN && c->NK_given)
         pc_cli_die("--input-delay does not apply to elman (its input is u(t))");
     if (c->kind == PC_MODEL_ELMAN) c->NK = 0;
+    if (c->curve && (c->kind == PC_MODEL_ARX || c->kind == PC_MODEL_POLY))
+        pc_cli_die("--curve: %s is fitted by least squares in one step, it has no training curve", m);
 }
 
 /* ==== records ============================================================= */
@@ -838,8 +855,14 @@ typedef struct {
     double *start_crit;
     char label[128];         /* the progress line's text, "start k/N: ..." */
     size_t search_i, search_n; /* pcfit search: the configuration being fitted */
+    /* --curve: the training curve of the fit in progress (LM: mse and mu,
+     * entries 0..curve_n-1; gradient descent: the RMSE of epochs 1..curve_n
+     * in curve_v), and the kept start's copy (curve_keep_*) */
+    double *curve_v, *curve_mu, *curve_keep_v, *curve_keep_mu;
+    size_t curve_cap, curve_n, curve_keep_n, curve_best, curve_keep_best;
+    int curve_stop, curve_keep_stop;
     /* outputs, created before training so that a bad path fails first */
-    FILE *out_fp, *model_fp, *plot_fp;
+    FILE *out_fp, *model_fp, *plot_fp, *curve_fp;
     char what[2048];         /* one line: what was fitted on what */
 } fit_run;
 
@@ -936,9 +959,10 @@ static void fit_narx(const config *c, fit_run *r)
     pc_progress_start(&r->prog, label(r, kind_of(m->kind)->progress));
     if (r->prog.tty) sp.observe = pc_progress_sgd_observe, sp.observe_ctx = &r->prog;
     int rc = pc_fit_narx_sgdreg_segments(&m->net, &m->tdl, r->es, r->n_es, &sp,
-                                         c->shuffle ? &order : NULL, m->w, NULL);
+                                         c->shuffle ? &order : NULL, m->w, r->curve_v);
     pc_progress_end(&r->prog);
     if (rc) pc_cli_die("fitting failed: %s", pc_strerror(rc));
+    r->curve_n = sp.epochs;
 }
 
 /* Linear ARX: least squares. */
@@ -1064,7 +1088,14 @@ static void fit_model(const config *c, fit_run *r)
     memset(&r->lrec, 0, sizeof r->lrec);
     r->lrec.observe = pc_progress_lm_observe;
     r->lrec.observe_ctx = &r->prog;
+    if (r->curve_v && c->kind != PC_MODEL_NARX) r->lrec.mse = r->curve_v, r->lrec.mu = r->curve_mu;
+    r->curve_n = 0;
     k->fit(c, r);
+    if (r->curve_v && c->kind != PC_MODEL_NARX) {
+        r->curve_n = r->lrec.n_epochs + 1, r->curve_best = r->lrec.best_epoch, r->curve_stop = r->lrec.stop;
+        /* free-run training records its own epochs, never into the curve */
+        r->lrec.mse = r->lrec.mu = NULL;
+    }
 }
 
 /* ---- records, scaling and segments ---- */
@@ -1313,11 +1344,23 @@ static void fit_starts(const config *c, fit_run *r)
             if (!best_w) best_w = xmalloc(r->m.P, sizeof *best_w);
             best = v, r->best_start = k;
             memcpy(best_w, r->m.w, r->m.P * sizeof *best_w);
+            if (r->curve_v) { /* the kept start's curve (buffers from open_outputs) */
+                memcpy(r->curve_keep_v, r->curve_v, r->curve_n * sizeof *r->curve_v);
+                memcpy(r->curve_keep_mu, r->curve_mu, r->curve_n * sizeof *r->curve_mu);
+                r->curve_keep_n = r->curve_n, r->curve_keep_best = r->curve_best;
+                r->curve_keep_stop = r->curve_stop;
+            }
             fr.initial = r->fr_initial, fr.final = r->fr_final, fr.epochs = r->fr_epochs_done;
             fr.best = r->fr_best, fr.stop = r->fr_stop;
         }
     }
     memcpy(r->m.w, best_w, r->m.P * sizeof *best_w);
+    if (r->curve_v) {
+        memcpy(r->curve_v, r->curve_keep_v, r->curve_keep_n * sizeof *r->curve_v);
+        memcpy(r->curve_mu, r->curve_keep_mu, r->curve_keep_n * sizeof *r->curve_mu);
+        r->curve_n = r->curve_keep_n, r->curve_best = r->curve_keep_best;
+        r->curve_stop = r->curve_keep_stop;
+    }
     r->fr_initial = fr.initial, r->fr_final = fr.final, r->fr_epochs_done = fr.epochs;
     r->fr_best = fr.best, r->fr_stop = fr.stop;
     free(best_w);
@@ -1408,11 +1451,45 @@ static void open_outputs(const config *c, fit_run *r)
     r->out_fp = c->out ? pc_cli_create(c->out) : NULL;
     r->model_fp = c->model_out ? pc_cli_create(c->model_out) : NULL;
     r->plot_fp = c->plot ? pc_cli_create(c->plot) : NULL;
+    r->curve_fp = c->curve ? pc_cli_create(c->curve) : NULL;
+    if (c->curve) { /* LM records entries 0..epochs, gradient descent 1..epochs */
+        r->curve_cap = (c->epochs ? c->epochs : default_epochs(c)) + 1;
+        r->curve_v = xmalloc(r->curve_cap, sizeof *r->curve_v);
+        r->curve_mu = xmalloc(r->curve_cap, sizeof *r->curve_mu);
+        if (c->starts > 1) {
+            r->curve_keep_v = xmalloc(r->curve_cap, sizeof *r->curve_keep_v);
+            r->curve_keep_mu = xmalloc(r->curve_cap, sizeof *r->curve_keep_mu);
+        }
+    }
+}
+
+/* The training curve of the kept fit (--curve): the columns of the
+ * experiments' curve files (gradient descent: epoch, train_rmse from epoch 1;
+ * Levenberg-Marquardt: epoch, train_mse, mu from entry 0, the start). */
+static void save_curve(FILE *fp, const config *c, const fit_run *r)
+{
+    pc_io_provenance(fp, "pcfit");
+    fprintf(fp, "# %s\n", r->what);
+    if (r->n_starts > 1)
+        fprintf(fp, "# the kept start: %zu of %zu (seed %llu)\n", r->best_start + 1, r->n_starts,
+                (unsigned long long)(c->seed + r->best_start));
+    if (c->fr_epochs)
+        fprintf(fp, "# the series-parallel fit, before the free-run training (--freerun-epochs)\n");
+    if (c->kind == PC_MODEL_NARX) {
+        fprintf(fp, "# gradient descent (eqs. 9-12): %zu epochs; training RMSE on the scaled output\n"
+                    "# epoch\ttrain_rmse\n", r->curve_n);
+        for (size_t e = 0; e < r->curve_n; e++) fprintf(fp, "%zu\t%.10g\n", e + 1, r->curve_v[e]);
+        return;
+    }
+    fprintf(fp, "# lm: ran %zu, stop: %s; weights of epoch %zu; training MSE on the scaled output\n"
+                "# epoch\ttrain_mse\tmu\n", r->curve_n - 1, pc_gn_stop_name(r->curve_stop), r->curve_best);
+    for (size_t e = 0; e < r->curve_n; e++)
+        fprintf(fp, "%zu\t%.10g\t%.3g\n", e, r->curve_v[e], r->curve_mu[e]);
 }
 
 /* Write every target and prediction in the output's unit. */
 static void save_predictions(FILE *fp, const seg_t *seg, size_t n_seg, const pc_minmax *sy,
-                             const char *what)
+                             const char *what, int scaled)
 {
     int have[N_MODES] = {0}, targets = 0;
     for (size_t s = 0; s < n_seg; s++) {
@@ -1421,7 +1498,8 @@ static void save_predictions(FILE *fp, const seg_t *seg, size_t n_seg, const pc_
     }
     pc_io_provenance(fp, "pcfit");
     fprintf(fp, "# %s\n", what);
-    fprintf(fp, "# scaling of the output: [%.17g, %.17g]; values below in the output's unit\n", sy->min, sy->max);
+    fprintf(fp, "# scaling of the output: [%.17g, %.17g]; values below %s\n", sy->min, sy->max,
+            scaled ? "on the scaled output (eq. 13), as the metrics rows" : "in the output's unit");
     fprintf(fp, "# set: 0 estimation, 1 validation; record: its number in the set; sample: 1-based in the record\n");
     fprintf(fp, "# set\trecord\tsample%s", targets ? "\ttarget" : "");
     for (int k = 0; k < N_MODES; k++)
@@ -1431,11 +1509,12 @@ static void save_predictions(FILE *fp, const seg_t *seg, size_t n_seg, const pc_
         const seg_t *g = &seg[s];
         for (size_t i = 0; i < g->n; i++) {
             fprintf(fp, "%d\t%zu\t%zu", g->set, g->index, g->t0 + i + 1);
-            if (targets) fprintf(fp, "\t%.10g", g->input_only ? NAN : g->r->rec->y[g->t0 + i]);
+            if (targets)
+                fprintf(fp, "\t%.10g", g->input_only ? NAN : scaled ? g->r->y[g->t0 + i] : g->r->rec->y[g->t0 + i]);
             for (int k = 0; k < N_MODES; k++) {
                 if (!have[k]) continue;
                 double v = g->pred[k] ? g->pred[k][i] : NAN;
-                pc_minmax_invert(sy, &v, 1, &v);
+                if (!scaled) pc_minmax_invert(sy, &v, 1, &v);
                 fprintf(fp, "\t%.10g", v);
             }
             fputc('\n', fp);
@@ -1947,7 +2026,8 @@ static void complete(const config *c, fit_run *r, int argc, char **argv)
     finish_model(c, r);
     evaluate(&r->pm, r->seg, r->n_seg, c->horizon, r->single && c->kind == PC_MODEL_ELMAN);
     describe(c, r);
-    if (r->out_fp) save_predictions(r->out_fp, r->seg, r->n_seg, &r->sy, r->what);
+    if (r->out_fp) save_predictions(r->out_fp, r->seg, r->n_seg, &r->sy, r->what, c->save_scaled);
+    if (r->curve_fp) save_curve(r->curve_fp, c, r);
     if (r->model_fp) save_model(c, r, argc, argv);
     report(c, r);
     if (r->plot_fp)
@@ -1960,6 +2040,7 @@ static void free_run(fit_run *r)
     free_records(r->recs, r->n_rec);
     free(r->recs), free(r->raw), free(r->seg), free(r->es), free(r->m.w), free(r->m.terms);
     free(r->poly_err), free(r->poly_crit), free(r->start_crit);
+    free(r->curve_v), free(r->curve_mu), free(r->curve_keep_v), free(r->curve_keep_mu);
 }
 
 static int run_fit(const config *c, int argc, char **argv)
@@ -2252,7 +2333,7 @@ static int run_predict(const config *c)
     snprintf(what, sizeof what, "pcfit predict: %s model %s (%s -> %s) on %zu record%s, first target "
              "sample %zu", pc_model_kind_name(pm.kind), c->model_in, incol, outcol, c->n_val,
              c->n_val == 1 ? "" : "s", pm.first_target + 1);
-    if (out_fp) save_predictions(out_fp, seg, c->n_val, &pm.sy, what);
+    if (out_fp) save_predictions(out_fp, seg, c->n_val, &pm.sy, what, c->save_scaled);
     pc_io_provenance(stdout, "pcfit predict");
     printf("# %s\n", what);
     print_predict_records(c, &pm, outcol, seg, n_input_only);
