@@ -885,18 +885,25 @@ static int cmd_figdata(int argc, char **argv)
 {
     if (argc != 4) pc_cli_die("usage: calibrate-to-paper figdata PREDICTIONS.tsv OUTPUTS.tsv");
     const char *in = argv[2];
-    /* only the scaled file: pcfit's default unit would plot newtons */
-    FILE *chk = fopen(in, "r");
-    if (!chk) pc_cli_die("%s: cannot open", in);
-    char line[4096];
-    int scaled = 0;
-    while (fgets(line, sizeof line, chk) && line[0] == '#')
-        if (strstr(line, "# scaling of the output:") && strstr(line, "on the scaled output")) scaled = 1;
-    fclose(chk);
-    if (!scaled) pc_cli_die("%s: not a pcfit -o file on the scaled output (give pcfit --save-scaled)", in);
     pc_table t;
     char err[512];
     if (pc_table_read(in, &t, err, sizeof err)) pc_cli_die("%s", err);
+    /* only the scaled file (pcfit's default unit would plot newtons); its
+     * header (pcfit's provenance and what was fitted) is kept, the
+     * predictions file itself being a temporary one */
+    FILE *chk = fopen(in, "r");
+    if (!chk) pc_cli_die("%s: cannot open", in);
+    static char head[64][1024];
+    size_t nhead = 0;
+    char line[4096];
+    int scaled = 0;
+    while (fgets(line, sizeof line, chk) && line[0] == '#') {
+        if (strstr(line, "# scaling of the output:") && strstr(line, "on the scaled output")) scaled = 1;
+        line[strcspn(line, "\r\n")] = '\0';
+        if (nhead < 64) snprintf(head[nhead++], sizeof head[0], "%s", line + 1);
+    }
+    fclose(chk);
+    if (!scaled) pc_cli_die("%s: not a pcfit -o file on the scaled output (give pcfit --save-scaled)", in);
     long cset = pc_table_column(&t, "set"), csam = pc_table_column(&t, "sample"),
          ctar = pc_table_column(&t, "target"), cone = pc_table_column(&t, "onestep"),
          cfree = pc_table_column(&t, "freerun");
@@ -905,9 +912,11 @@ static int cmd_figdata(int argc, char **argv)
         pc_cli_die("%s: needs the columns set, sample, target and onestep or freerun", in);
     FILE *fp = pc_cli_create(argv[3]);
     pc_io_provenance(fp, "calibrate-to-paper figdata");
-    fprintf(fp, "# CALIBRATED run (settings chosen by looking at the testing block)\n"
-                "# from: %s (block 0: training, 1: testing; output: its %s column)\n"
-                "# sample\tblock\ttarget\toutput\n", in, cone >= 0 ? "onestep" : "freerun");
+    fprintf(fp, "# CALIBRATED run (settings chosen by looking at the testing block); the predictions\n"
+                "# of pcfit --save-scaled -o (block = its set: 0 training, 1 testing; output = its %s\n"
+                "# column, the one the metrics rows score), whose header was:\n", cone >= 0 ? "onestep" : "freerun");
+    for (size_t i = 0; i + 1 < nhead; i++) fprintf(fp, "#  %s\n", head[i]); /* the last: its columns */
+    fprintf(fp, "# sample\tblock\ttarget\toutput\n");
     int seen_test = 0;
     for (size_t i = 0; i < t.nrow; i++) {
         const double *row = t.data + i * t.ncol, b = row[cset];

@@ -83,7 +83,7 @@ define cal_model
 $(CAL_RUN)/$(1)/seed-%-metrics.tsv $(CAL_RUN)/$(1)/seed-%-outputs.tsv $(CAL_RUN)/$(1)/seed-%-curve.tsv: $(PCFIT) $(B)/exp/$(CAL) $(CAL_CHOSEN) $(CAL_RUN)/records/seed-%.tsv
 	$$(call msg,FIT,calibrated $(1) seed $$*)
 	$$(Q)mkdir -p $$(@D)
-	$$(Q)p=$(CAL_RUN)/$(1)/seed-$$*; $$(call timed,calibrate-to-paper) $(PCFIT) $(call cal_opts,$(1),3) --seed $$* \
+	$$(Q)p=$(CAL_RUN)/$(1)/seed-$$*; sh tools/timed.sh $(B)/timing/calibrate-to-paper/$(1)-seed-$$*.s $(PCFIT) $(call cal_opts,$(1),3) --seed $$* \
 	  --curve $$$$p-curve.tsv --save-scaled -o $$$$p-predictions.tmp $(CAL_RUN)/records/seed-$$*.tsv > $$$$p-metrics.tsv.tmp && \
 	  $(B)/exp/$(CAL) figdata $$$$p-predictions.tmp $$$$p-outputs.tsv && rm -f $$$$p-predictions.tmp && \
 	  mv $$$$p-metrics.tsv.tmp $$$$p-metrics.tsv || { rm -f $$$$p-predictions.tmp $$$$p-metrics.tsv.tmp; exit 1; }

@@ -10,7 +10,7 @@ set multiplot layout 2,1
 set ylabel 'Normalised contact force'
 set yrange [-0.1:1.3]
 set key top right horizontal
-set label 1 'CALIBRATED' at graph 0.01, graph 0.92 left front
+set label 1 'CALIBRATED' at graph 0.01, graph 0.045 left front
 set xlabel '(a) Training block (calibrated): sample number'
 set xrange [0:1300]
 plot f using ($1==0 ? $3 : 1/0):4 with lines ls 1 lw 0.8 title 'Target outputs', \

@@ -647,7 +647,7 @@ static void parse_args(config *c, int argc, char **argv)
         if (!c->predict && !(o->where & IN_TRAINING))
             pc_cli_die("%s is an option of pcfit predict", a);
         if (c->predict && !(o->where & IN_PREDICT))
-            pc_cli_die("%s is a training option; predict takes -m, --validation, --horizon, --input, --output, --initial, --plot and -o", a);
+            pc_cli_die("%s is a training option; predict takes -m, --validation, --horizon, --input, --output, --initial, --plot, -o and --save-scaled", a);
         if (eq && !o->takes_value) pc_cli_die("%s takes no value (got '%s')", a, v);
         if (eq && !*v) pc_cli_die("%s= needs a value after the '='", a);
         if (o->takes_value && !eq) {
