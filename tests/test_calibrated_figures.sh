@@ -150,9 +150,12 @@ for d in experiments/fig0[5-9]-* experiments/fig1[01]-*; do
     else echo "FAIL calibrated_figure_both_readings_$e missing:$miss"; fi
     if grep -q 'CALIBRATED' "figures/$e-calibrated.tex" 2>/dev/null; then echo "PASS calibrated_figure_labelled_$e"
     else echo "FAIL calibrated_figure_labelled_$e (figures/$e-calibrated.tex has no CALIBRATED label)"; fi
-    if grep -qF "\\input{../figures/$e-calibrated.tex}" paper/sections.tex && grep -qF "\\ref{$e-calibrated}" paper/sections.tex; then
-        echo "PASS calibrated_figure_in_report_$e"
-    else echo "FAIL calibrated_figure_in_report_$e (paper/sections.tex does not input and refer to it)"; fi
+    # In the report both readings share the paper's figure number: one float.
+    if P="\\input{../figures/$e.tex}" C="\\input{../figures/$e-calibrated.tex}" L="\\label{$e}" awk '
+        /\\begin\{figure/ { a = b = k = 0 } index($0, ENVIRON["P"]) { a = 1 } index($0, ENVIRON["C"]) { b = 1 }
+        index($0, ENVIRON["L"]) { k = 1 } /\\end\{figure/ { if (a && b && k) ok = 1 } END { exit !ok }' paper/sections.tex; then
+        echo "PASS calibrated_figure_in_report_$e (one float with both readings)"
+    else echo "FAIL calibrated_figure_in_report_$e (paper/sections.tex has no figure with both readings and label $e)"; fi
     if sed -n '/^## The chain/,/^## /p' "$d/README.md" | grep -q "figures/$e-calibrated"; then echo "PASS calibrated_figure_in_readme_chain_$e"
     else echo "FAIL calibrated_figure_in_readme_chain_$e ($d/README.md's chain does not list it)"; fi
     short=$(echo "$e" | cut -d- -f1)
