@@ -20,7 +20,7 @@ fig08-calibrated: figures/fig08-elman-regression-calibrated.pdf figures/fig08-el
 .PHONY: fig08 fig08-calibrated
 
 # Experiment index (README.md, make list, the report's appendix); N = a seed.
-fig08-elman-regression_ITEM := Figure 8; its calibrated companion
+fig08-elman-regression_ITEM := Figure 8 and its calibrated companion
 fig08-elman-regression_TARGET := fig08 (both readings); fig08-calibrated (the calibrated one)
 fig08-elman-regression_IN := results/models/elman/static-seed-N-outputs.tsv results/calibrated/Elman-LM/seed-N-outputs.tsv
 fig08-elman-regression_OUT := results/fig08-elman-regression.gp results/macros/fig08-elman-regression.tex figures/fig08-elman-regression.pdf figures/fig08-elman-regression-standalone.pdf results/fig08-elman-regression-calibrated.gp results/macros/fig08-elman-regression-calibrated.tex figures/fig08-elman-regression-calibrated.pdf figures/fig08-elman-regression-calibrated-standalone.pdf

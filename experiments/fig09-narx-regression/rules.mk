@@ -20,7 +20,7 @@ fig09-calibrated: figures/fig09-narx-regression-calibrated.pdf figures/fig09-nar
 .PHONY: fig09 fig09-calibrated
 
 # Experiment index (README.md, make list, the report's appendix); N = a seed.
-fig09-narx-regression_ITEM := Figure 9; its calibrated companion
+fig09-narx-regression_ITEM := Figure 9 and its calibrated companion
 fig09-narx-regression_TARGET := fig09 (both readings); fig09-calibrated (the calibrated one)
 fig09-narx-regression_IN := results/models/narx-r/seed-N-outputs.tsv results/calibrated/NARX-R/seed-N-outputs.tsv
 fig09-narx-regression_OUT := results/fig09-narx-regression.gp results/macros/fig09-narx-regression.tex figures/fig09-narx-regression.pdf figures/fig09-narx-regression-standalone.pdf results/fig09-narx-regression-calibrated.gp results/macros/fig09-narx-regression-calibrated.tex figures/fig09-narx-regression-calibrated.pdf figures/fig09-narx-regression-calibrated-standalone.pdf

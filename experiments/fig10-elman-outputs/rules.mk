@@ -20,7 +20,7 @@ fig10-calibrated: figures/fig10-elman-outputs-calibrated.pdf figures/fig10-elman
 .PHONY: fig10 fig10-calibrated
 
 # Experiment index (README.md, make list, the report's appendix); N = a seed.
-fig10-elman-outputs_ITEM := Figure 10; its calibrated companion
+fig10-elman-outputs_ITEM := Figure 10 and its calibrated companion
 fig10-elman-outputs_TARGET := fig10 (both readings); fig10-calibrated (the calibrated one)
 fig10-elman-outputs_IN := results/models/elman/static-seed-N-outputs.tsv results/calibrated/Elman-LM/seed-N-outputs.tsv
 fig10-elman-outputs_OUT := results/fig10-elman-outputs.tsv results/macros/fig10-elman-outputs.tex figures/fig10-elman-outputs.pdf figures/fig10-elman-outputs-standalone.pdf results/fig10-elman-outputs-calibrated.tsv results/macros/fig10-elman-outputs-calibrated.tex figures/fig10-elman-outputs-calibrated.pdf figures/fig10-elman-outputs-calibrated-standalone.pdf

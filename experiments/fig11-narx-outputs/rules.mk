@@ -20,7 +20,7 @@ fig11-calibrated: figures/fig11-narx-outputs-calibrated.pdf figures/fig11-narx-o
 .PHONY: fig11 fig11-calibrated
 
 # Experiment index (README.md, make list, the report's appendix); N = a seed.
-fig11-narx-outputs_ITEM := Figure 11; its calibrated companion
+fig11-narx-outputs_ITEM := Figure 11 and its calibrated companion
 fig11-narx-outputs_TARGET := fig11 (both readings); fig11-calibrated (the calibrated one)
 fig11-narx-outputs_IN := results/models/narx-r/seed-N-outputs.tsv results/calibrated/NARX-R/seed-N-outputs.tsv
 fig11-narx-outputs_OUT := results/fig11-narx-outputs.tsv results/macros/fig11-narx-outputs.tex figures/fig11-narx-outputs.pdf figures/fig11-narx-outputs-standalone.pdf results/fig11-narx-outputs-calibrated.tsv results/macros/fig11-narx-outputs-calibrated.tex figures/fig11-narx-outputs-calibrated.pdf figures/fig11-narx-outputs-calibrated-standalone.pdf
