@@ -110,9 +110,14 @@ done
 # ---- the training curves: Figure 6's is the calibrated Elman start's -----------
 # Levenberg-Marquardt's MSE at the kept epoch is the run's training MSE (the
 # same targets; relative tolerance 1e-8 for the 10 printed digits).
-ep_opt() { awk -F'\t' -v m="$1" '$1 == m { n = split($3, a, " "); for (i = 1; i < n; i++) if (a[i] == "--epochs") print a[i + 1] }' experiments/calibrate-to-paper/chosen.tsv; }
+# (A BP fit with early stopping on scores its curve on the first 80 % of the
+# training targets only: there the curve is checked for its epochs alone.)
+opt() { awk -F'\t' -v m="$1" -v o="$2" '$1 == m { n = split($3, a, " "); for (i = 1; i < n; i++) if (a[i] == o) print a[i + 1] }' experiments/calibrate-to-paper/chosen.tsv; }
+ep_opt() { opt "$1" --epochs; }
 for m in Elman-LM BP; do
     bad=0
+    all_targets=1
+    [ "$m" = BP ] && [ "$(opt BP --early-stopping)" != off ] && all_targets=0
     for s in $seeds; do
         c=results/calibrated/$m/seed-$s-curve.tsv f=results/calibrated/$m/seed-$s-metrics.tsv
         kept=$(sed -n 's/^# lm: ran [0-9]*, stop: [^;]*; weights of epoch \([0-9]*\);.*/\1/p' "$c" 2>/dev/null)
@@ -120,18 +125,25 @@ for m in Elman-LM BP; do
         rows=$(grep -vc '^#' "$c" 2>/dev/null)
         mse=$(awk -F'\t' -v e="$kept" '!/^#/ && $1 == e { print $2 }' "$c" 2>/dev/null)
         trr=$(metric "$f" train_rmse)
-        if [ -z "$kept" ] || [ -z "$mse" ] || [ "$rows" != $((ran + 1)) ] ||
-           ! awk -v a="$mse" -v r="$trr" 'BEGIN { d = sqrt(a) - r; if (d < 0) d = -d; exit !(d <= 1e-8 * r) }'; then
-            echo "FAIL calibrated_curve_ends_at_the_run_${m}_seed_$s kept=$kept ran=$ran rows=$rows sqrt(mse)=$mse^0.5 train_rmse=$trr"; bad=1
+        if [ -z "$kept" ] || [ -z "$mse" ] || [ "$rows" != $((ran + 1)) ] || { [ $all_targets = 1 ] &&
+           ! awk -v a="$mse" -v r="$trr" 'BEGIN { d = sqrt(a) - r; if (d < 0) d = -d; exit !(d <= 1e-8 * r) }'; }; then
+            echo "FAIL calibrated_curve_ends_at_the_run_${m}_seed_$s kept=$kept ran=$ran rows=$rows mse=$mse train_rmse=$trr"; bad=1
         fi
-        [ -n "$ran" ] && [ "$ran" -le "$(ep_opt "$m")" ] || { echo "FAIL calibrated_curve_epochs_${m}_seed_$s ran=$ran limit=$(ep_opt "$m")"; bad=1; }
+        lim=$(ep_opt "$m")
+        if [ -z "$ran" ] || { [ -n "$lim" ] && [ "$ran" -gt "$lim" ]; }; then
+            echo "FAIL calibrated_curve_epochs_${m}_seed_$s ran=$ran limit=$lim"; bad=1
+        fi
     done
-    [ $bad -eq 0 ] && echo "PASS calibrated_curve_ends_at_the_run_$m seeds=$(echo $seeds | wc -w) (sqrt of the kept epoch's MSE = train_rmse, rel tol 1e-8; at most --epochs $(ep_opt "$m") epochs)"
+    if [ $all_targets = 1 ]; then what="sqrt of the kept epoch's MSE = train_rmse, rel tol 1e-8"
+    else what="early stopping on: epochs only"; fi
+    [ $bad -eq 0 ] && echo "PASS calibrated_curve_ends_at_the_run_$m seeds=$(echo $seeds | wc -w) ($what; at most --epochs ${lim:-default} epochs)"
 done
 c=results/calibrated/NARX-R/seed-$canon-curve.tsv
 rows=$(grep -vc '^#' "$c" 2>/dev/null)
-if [ "$rows" = "$(ep_opt NARX-R)" ]; then echo "PASS calibrated_curve_narx_one_row_per_epoch rows=$rows"
-else echo "FAIL calibrated_curve_narx_one_row_per_epoch got=$rows want=$(ep_opt NARX-R) (chosen.tsv --epochs)"; fi
+want=$(ep_opt NARX-R)
+[ -n "$want" ] || want=$(sed -n 's/^# gradient descent (eqs. 9-12): \([0-9]*\) epochs;.*/\1/p' "$c")
+if [ -n "$rows" ] && [ "$rows" = "$want" ]; then echo "PASS calibrated_curve_narx_one_row_per_epoch rows=$rows"
+else echo "FAIL calibrated_curve_narx_one_row_per_epoch got=$rows want=$want (chosen.tsv --epochs)"; fi
 got=$(awk -F'\t' '!/^#/ { l = $2 } END { printf "%.4f", l }' "$c")
 if [ "$got" = "$(macro FigSevenCalFinalTrainRmse)" ]; then echo "PASS calibrated_fig07_macro_from_the_curve $got"
 else echo "FAIL calibrated_fig07_macro_from_the_curve got=$(macro FigSevenCalFinalTrainRmse) want=$got"; fi
