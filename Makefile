@@ -26,7 +26,10 @@ CFLAGS  ?= -O2 -Wall -Wextra
 # no fast-math), appended after any CFLAGS from the environment or the command
 # line so that none can drop them.
 override CFLAGS += -std=c11 -ffp-contract=off -fno-fast-math
-CPPFLAGS = -Isrc -Isrc/cli -MMD -MP
+# The library's areas, one folder each under src/ (one header per module,
+# included by its bare name: every area is on the include path).
+LIB_DIRS := base sim nn train sysid eval io
+CPPFLAGS = $(LIB_DIRS:%=-Isrc/%) -Isrc/cli -MMD -MP
 LDLIBS   = -lopenblas -lm
 
 # SAN=1: the sanitizer build (AddressSanitizer with leak checking, and
@@ -63,12 +66,13 @@ export OPENBLAS_NUM_THREADS := 1
 # tree (tools/commit.sh: git's, or an archive's COMMIT file).
 PC_VERSION := $(shell cat VERSION 2>/dev/null || echo unknown)
 export PC_COMMIT := $(shell sh tools/commit.sh | tr -cd 'A-Za-z0-9._+-')
-# The build stamp (src/pc_build.h): every link compiles src/pc_build.c with
-# the version and the commit and links it ahead of libpc.a.  It is made inside
+# The build stamp (src/base/pc_build.h): every link compiles
+# src/base/pc_build.c with the version and the commit and links it ahead of
+# libpc.a.  It is made inside
 # the link recipe, never a prerequisite: a program is relinked only when its
 # code changes, so a commit alone recomputes no result, and each program says
 # the commit of the tree it was linked from.
-stamp = $(CC) -Isrc $(CFLAGS) -DPC_BUILD_VERSION='"$(PC_VERSION)"' -DPC_BUILD_COMMIT='"$(PC_COMMIT)"' -c src/pc_build.c -o $@.build.o
+stamp = $(CC) -Isrc/base $(CFLAGS) -DPC_BUILD_VERSION='"$(PC_VERSION)"' -DPC_BUILD_COMMIT='"$(PC_COMMIT)"' -c src/base/pc_build.c -o $@.build.o
 
 ifeq ($(V),1)
 Q :=
@@ -94,9 +98,10 @@ CANONICAL_SEED := 1
 SEEDS := $(shell seq 1 20)
 
 # ---- library and tools -------------------------------------------------------
-# libpc.a: the numerical library (never prints, never exits).  libpccli.a:
-# src/cli/, the command-line helpers the tools and experiments share.
-LIB_SRC  := $(wildcard src/*.c)
+# libpc.a: the numerical library (never prints, never exits), src/AREA/ for
+# each area of LIB_DIRS.  libpccli.a: src/cli/, the command-line helpers the
+# tools and experiments share.
+LIB_SRC  := $(foreach d,$(LIB_DIRS),$(wildcard src/$(d)/*.c))
 LIB_OBJ  := $(LIB_SRC:src/%.c=$(B)/obj/%.o)
 LIB      := $(B)/libpc.a
 CLI_SRC  := $(wildcard src/cli/*.c)
@@ -126,10 +131,10 @@ $(CLI_OBJ): $(B)/obj/cli/%.o: src/cli/%.c | $(B)/deps-build.ok
 
 # The eqs. (9)-(12) loop is the package's hot spot; -O3 lets gcc vectorise it
 # (IEEE semantics unchanged: no fast-math, no FMA contraction), see pc_sgdreg.c.
-$(B)/obj/pc_sgdreg.o: override CFLAGS += -O3
+$(B)/obj/train/pc_sgdreg.o: override CFLAGS += -O3
 # The lagged-product pass of the FIR statistics (pc_fir.c) likewise: 1.5x
 # faster vectorised across the lags.
-$(B)/obj/pc_fir.o: override CFLAGS += -O3
+$(B)/obj/sysid/pc_fir.o: override CFLAGS += -O3
 
 # The OpenBLAS version and core type this environment runs with (OpenBLAS's
 # choice for the CPU, or the one OPENBLAS_CORETYPE names), rewritten only when
@@ -180,7 +185,7 @@ TEST_BINS += $(B)/oom/test_oom
 # Fuzz harnesses (tests/fuzz/fuzz_NAME.c, corpus tests/fuzz/NAME/): in the
 # ordinary build each is linked with tests/fuzz/replay.c instead of libFuzzer,
 # and tests/test_fuzz_replay.sh feeds it every file of its corpus.
-#   >>> The saved-model reader (src/pc_model.c) gets its harness here: add
+#   >>> The saved-model reader (src/io/pc_model.c) gets its harness here: add
 #   >>> tests/fuzz/fuzz_model.c and a seed corpus in tests/fuzz/model/; the
 #   >>> wildcard picks both up for make check, make fuzz and .ci/run.
 FUZZ_SRC    := $(wildcard tests/fuzz/fuzz_*.c)

@@ -1,4 +1,4 @@
-/* bench_sysid -- cost of one response fit (src/pc_sysid.h) on a record of the
+/* bench_sysid -- cost of one response fit (src/sysid/pc_sysid.h) on a record of the
  * paper's kind: 200 lags, the 69 periodic regressors of the paper's catenary
  * (34 harmonics of 0.5787 Hz up to 20 Hz and the constant), 2 s warm-up, at
  * 2000 samples (the paper's 20 s) and 60000 (600 s).  Lines:

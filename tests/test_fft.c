@@ -1,4 +1,4 @@
-/* test_fft.c -- the DFT of any length (src/pc_fft.c) against a direct DFT
+/* test_fft.c -- the DFT of any length (src/base/pc_fft.c) against a direct DFT
  * summed in long double with exactly reduced arguments, the round trip, the
  * band-pass filter, and the error paths. */
 #include "pc_err.h"

@@ -1,4 +1,4 @@
-/* test_track.c -- the irregularity along the track (src/pc_track.c): the
+/* test_track.c -- the irregularity along the track (src/sim/pc_track.c): the
  * spline through given points (exact at knots and for straight lines, fourth
  * order in the spacing), the spectral-representation synthesis (exact RMS
  * over one repeat length, components in the band, the n^-2 slope, the

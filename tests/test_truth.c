@@ -1,7 +1,7 @@
 /* test_truth.c -- the ground truth of the response to the irregularity: the
- * time-varying kernel (src/pc_kernel.c) against the difference of two full
+ * time-varying kernel (src/sim/pc_kernel.c) against the difference of two full
  * simulations and against the deviation run, its phase average h-bar against
- * the closed form of the pantograph on the mean spring (src/pc_lti.c) at
+ * the closed form of the pantograph on the mean spring (src/sim/pc_lti.c) at
  * three speeds and on another configuration, the closed form against a fine
  * RK4 written here and the constant-stiffness simulator, the matrix
  * exponential against analytic cases, the modes against the undamped

@@ -1,6 +1,6 @@
 /* irregularity-speed -- beyond the paper: an irregularity defined along the
  * track against the paper's per-sample draw.  A band-limited Gaussian track
- * (1-60 m, spectral representation, src/pc_track.h) is run over at 150, 250
+ * (1-60 m, spectral representation, src/sim/pc_track.h) is run over at 150, 250
  * and 350 km/h; the standard deviation of the 0-20 Hz force increment it
  * causes is compared with the prediction from the time-invariant response and
  * the spectrum, sum_k (a_k^2/2) |H(v n_k)|^2 over the components below 20 Hz

@@ -15,5 +15,5 @@ speed: figures/$(IRS).pdf figures/$(IRS)-standalone.pdf results/macros/$(IRS).te
 # Experiment index (README.md, make list, the report's appendix).
 irregularity-speed_ITEM := beyond the paper (an irregularity along the track)
 irregularity-speed_TARGET := speed
-irregularity-speed_IN := src/pc_track.c src/pc_lti.c
+irregularity-speed_IN := src/sim/pc_track.c src/sim/pc_lti.c
 irregularity-speed_OUT := $(IRS_OUT) results/macros/$(IRS).tex figures/$(IRS).pdf figures/$(IRS)-standalone.pdf

@@ -1,7 +1,7 @@
 /* response-estimation -- beyond the paper: how well one record identifies the
  * true response of the contact force to the irregularity, for each estimator
- * of src/pc_sysid.h, scored against the simulator's ground truth (the kernel
- * of eqs. (1)-(4) averaged over the span phases, h-bar, src/pc_kernel.c).
+ * of src/sysid/pc_sysid.h, scored against the simulator's ground truth (the kernel
+ * of eqs. (1)-(4) averaged over the span phases, h-bar, src/sim/pc_kernel.c).
  *
  * A record of length LEN is what `pcsim --duration LEN --seed S
  * --irregularity-amplitude A --noise L` writes: the irregularity from seed S's

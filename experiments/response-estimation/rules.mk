@@ -1,4 +1,4 @@
-# Beyond the paper: the response estimators (src/pc_sysid.h) against the
+# Beyond the paper: the response estimators (src/sysid/pc_sysid.h) against the
 # simulator's ground truth on a grid of record length x force noise x
 # irregularity amplitude, and on a second pantograph and catenary
 # (other.par).  One make job per slice of the grid, so that -j2 runs them

@@ -2,8 +2,8 @@
  * the contact force to the irregularity.  With the paper's two-sided contact,
  * eqs. (1)-(4) are linear in u with the span-periodic stiffness k(t): the
  * kernel at each of the 864 distinct span phases of the 100 Hz grid
- * (src/pc_kernel.c), its phase average h-bar against the closed form of the
- * pantograph on the mean spring (src/pc_lti.c), both frequency responses and
+ * (src/sim/pc_kernel.c), its phase average h-bar against the closed form of the
+ * pantograph on the mean spring (src/sim/pc_lti.c), both frequency responses and
  * the modes, lag 0 along the span against k(t)/1000, linearity at 0.5-50 mm,
  * the share of the paper's force increment h-bar explains, and what one-sided
  * contact changes.  Nothing is fitted.

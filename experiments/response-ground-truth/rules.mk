@@ -15,5 +15,5 @@ truth: figures/$(RGT).pdf figures/$(RGT)-standalone.pdf results/macros/$(RGT).te
 # Experiment index (README.md, make list, the report's appendix).
 response-ground-truth_ITEM := beyond the paper (the true response to the irregularity)
 response-ground-truth_TARGET := truth
-response-ground-truth_IN := src/pc_kernel.c src/pc_lti.c
+response-ground-truth_IN := src/sim/pc_kernel.c src/sim/pc_lti.c
 response-ground-truth_OUT := $(RGT_OUT) results/macros/$(RGT).tex figures/$(RGT).pdf figures/$(RGT)-standalone.pdf
