@@ -15,6 +15,13 @@
 #   make clean      remove everything generated
 # Quiet by default; V=1 shows the commands.
 
+# Grouped targets (`A B &: ...`, one recipe making several files) need GNU
+# make 4.3; an older make would read them as independent targets and run a
+# recipe once per file, side by side under -j.
+ifeq ($(filter grouped-target,$(.FEATURES)),)
+$(error GNU make 4.3 or newer is needed (grouped targets); this is make $(MAKE_VERSION))
+endif
+
 .DELETE_ON_ERROR:
 .SUFFIXES:
 .SECONDARY:
@@ -85,6 +92,18 @@ endif
 B := $(if $(filter 1,$(SAN)),build-san,build)
 export B
 
+# $(B)/flags.txt: the compiler and flags the objects of $(B) are built with.
+# It is rewritten only when they change, and every object depends on it: `make
+# CFLAGS=...` (or CC, CPPFLAGS, LDFLAGS, LDLIBS) rebuilds the library and so
+# relinks every program, the same flags again rebuild nothing (SAN=1 builds in
+# its own tree).  Compared when the Makefile is read and written by the rule,
+# so that make -n shows the rebuild without writing the file.
+FLAGS_TEXT := CC=$(CC) CPPFLAGS=$(CPPFLAGS) CFLAGS=$(CFLAGS) LDFLAGS=$(LDFLAGS) LDLIBS=$(LDLIBS)
+FLAGS_STAMP := $(B)/flags.txt
+flags_echo = printf '%s\n' '$(subst ','\'',$(FLAGS_TEXT))'
+$(FLAGS_STAMP): $(shell $(flags_echo) | cmp -s - $(FLAGS_STAMP) || echo FORCE)
+	$(Q)mkdir -p $(@D) && $(flags_echo) > $@
+
 # $(call timed,EXPERIMENT) prefixes a command: its wall time goes to
 # $(B)/timing/EXPERIMENT/TARGET.s; `make readmes` sums them into each
 # experiment's README (the reference machine's time); `make bench` prints the
@@ -119,12 +138,12 @@ $(B)/deps-build.ok: tools/deps.sh
 	$(Q)sh tools/deps.sh check build
 	$(Q)mkdir -p $(@D) && touch $@
 
-$(LIB_OBJ): $(B)/obj/%.o: src/%.c | $(B)/deps-build.ok
+$(LIB_OBJ): $(B)/obj/%.o: src/%.c $(FLAGS_STAMP) | $(B)/deps-build.ok
 	$(call msg,CC,$<)
 	$(Q)mkdir -p $(@D)
 	$(Q)$(CC) $(CPPFLAGS) $(CFLAGS) -c $< -o $@
 
-$(CLI_OBJ): $(B)/obj/cli/%.o: src/cli/%.c | $(B)/deps-build.ok
+$(CLI_OBJ): $(B)/obj/cli/%.o: src/cli/%.c $(FLAGS_STAMP) | $(B)/deps-build.ok
 	$(call msg,CC,$<)
 	$(Q)mkdir -p $(@D)
 	$(Q)$(CC) $(CPPFLAGS) $(CFLAGS) -c $< -o $@
@@ -132,8 +151,8 @@ $(CLI_OBJ): $(B)/obj/cli/%.o: src/cli/%.c | $(B)/deps-build.ok
 # The eqs. (9)-(12) loop is the package's hot spot; -O3 lets gcc vectorise it
 # (IEEE semantics unchanged: no fast-math, no FMA contraction), see pc_sgdreg.c.
 $(B)/obj/train/pc_sgdreg.o: override CFLAGS += -O3
-# The lagged-product pass of the FIR statistics (pc_fir.c) likewise: 1.5x
-# faster vectorised across the lags.
+# The lagged-product pass of the FIR statistics (pc_fir.c) likewise, vectorised
+# across the lags.
 $(B)/obj/sysid/pc_fir.o: override CFLAGS += -O3
 
 # The OpenBLAS version and core type this environment runs with (OpenBLAS's
@@ -170,7 +189,7 @@ TEST_BINS := $(TEST_SRC:tests/%.c=$(B)/tests/%)
 # the library test, and the tools for tests/test_oom_tools.sh.
 OOM_WRAP := -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free,--wrap=strdup,--wrap=getline
 OOM_TOOLS := $(TOOL_SRC:src/tools/%.c=$(B)/oom/%)
-$(B)/oom/shim.o: tests/oom/shim.c tests/oom/shim.h | $(B)/deps-build.ok
+$(B)/oom/shim.o: tests/oom/shim.c tests/oom/shim.h $(FLAGS_STAMP) | $(B)/deps-build.ok
 	$(call msg,CC,$<)
 	$(Q)mkdir -p $(@D)
 	$(Q)$(CC) $(CPPFLAGS) $(CFLAGS) -c $< -o $@
@@ -185,9 +204,6 @@ TEST_BINS += $(B)/oom/test_oom
 # Fuzz harnesses (tests/fuzz/fuzz_NAME.c, corpus tests/fuzz/NAME/): in the
 # ordinary build each is linked with tests/fuzz/replay.c instead of libFuzzer,
 # and tests/test_fuzz_replay.sh feeds it every file of its corpus.
-#   >>> The saved-model reader (src/io/pc_model.c) gets its harness here: add
-#   >>> tests/fuzz/fuzz_model.c and a seed corpus in tests/fuzz/model/; the
-#   >>> wildcard picks both up for make check, make fuzz and .ci/run.
 FUZZ_SRC    := $(wildcard tests/fuzz/fuzz_*.c)
 FUZZ_NAMES  := $(FUZZ_SRC:tests/fuzz/fuzz_%.c=%)
 REPLAY_BINS := $(FUZZ_NAMES:%=$(B)/fuzz/replay-%)
@@ -272,16 +288,53 @@ FIGURES :=
 STANDALONE :=
 MACROS  :=
 TABLES  :=
-# Files that several experiments share, named here because rule prerequisites
-# are expanded when read and the rules.mk files are read in name order.
-FIG04_REC  := results/fig04-simulated-data.tsv
-RECORDS    := $(SEEDS:%=results/records/seed-%.tsv)
-TAB1_PAPER := experiments/table1-model-comparison/paper-table1.tsv
 comma := ,
 empty :=
 space := $(empty) $(empty)
+# The files experiments hand to each other: one experiment's rules.mk makes
+# them, others read them.  Every name that more than one rules.mk uses is
+# defined here, before any rules.mk is read, and nowhere else: make expands a
+# rule's targets and prerequisites when it reads them, so a name defined in
+# another rules.mk would depend on the order they are read in.
+FIG04_REC  := results/fig04-simulated-data.tsv
+RECORDS    := $(SEEDS:%=results/records/seed-%.tsv)
+TAB1_PAPER := experiments/table1-model-comparison/paper-table1.tsv
 SEL_CHOSEN := results/select-hyperparameters-chosen.txt
-include $(wildcard experiments/*/rules.mk)
+# Per-seed model runs (fig05, fig06, fig07 and the Table 1 extra rows).
+BP_DIR     := results/models/bp
+BP_METRICS := $(SEEDS:%=$(BP_DIR)/seed-%-metrics.tsv)
+ELMAN_DIR  := results/models/elman
+ELMAN_METRICS := $(SEEDS:%=$(ELMAN_DIR)/static-seed-%-metrics.tsv)
+NARX_DIR   := results/models/narx-r
+NARX_METRICS := $(SEEDS:%=$(NARX_DIR)/seed-%-metrics.tsv) $(SEEDS:%=$(NARX_DIR)/seed-%-freerun-metrics.tsv)
+ARX_DIR    := results/models/linear-arx
+ARX_METRICS := $(SEEDS:%=$(ARX_DIR)/seed-%-metrics.tsv)
+ABL_DIR    := results/models/narx-r-independent-u
+ABL_METRICS := $(SEEDS:%=$(ABL_DIR)/seed-%-metrics.tsv)
+HARM_DIR   := results/models/harmonic-time
+HARM_METRICS := $(SEEDS:%=$(HARM_DIR)/seed-%-metrics.tsv)
+# Elman-LM from several starts (experiments/elman-starts): the runs of make
+# calibrate, their committed copy, and make paper's per-seed files.
+ES_W       := results/elman-starts
+ES_RUNS    := experiments/elman-starts/runs.tsv
+ES_DIR     := results/models/elman-starts
+# The start whose runs are Table 1's and the spread figure's Elman oscillator rows.
+ES_TABLE_START := oscillator-ls-exact
+# The calibrated column (experiments/calibrate-to-paper): the committed
+# choice, the seeds its search looked at, make paper's confirmation runs.
+CAL_CHOSEN := experiments/calibrate-to-paper/chosen.tsv
+CAL_SEEDS  := 1 2 3 4 5
+CAL_RUN    := results/calibrated
+CAL_METRICS := $(foreach m,BP Elman-LM NARX-R,$(SEEDS:%=$(CAL_RUN)/$(m)/seed-%-metrics.tsv))
+
+# RULES_ORDER=reverse reads the rules.mk files in reverse name order (for
+# tests/test_make.sh, which checks that the order changes no rule, no
+# prerequisite and no command).
+RULES_MK := $(sort $(wildcard experiments/*/rules.mk))
+ifeq ($(RULES_ORDER),reverse)
+RULES_MK := $(shell printf '%s\n' $(RULES_MK) | sort -r)
+endif
+include $(RULES_MK)
 $(foreach e,$(EXPS),$(if $(wildcard experiments/$(e)/$(e).gp),$(eval $(call exp_fig,$(e)))$(eval FIGURES += figures/$(e).tex)$(eval STANDALONE += figures/$(e)-standalone.pdf)))
 
 results:

@@ -5,10 +5,8 @@
 # fresh checkout never reruns the search).
 CAL := calibrate-to-paper
 CAL_EXP := experiments/$(CAL)
-CAL_CHOSEN := $(CAL_EXP)/chosen.tsv
 CAL_SEARCH := $(CAL_EXP)/search.tsv
 CAL_W := results/calibrate
-CAL_SEEDS := 1 2 3 4 5
 CAL_SEEDLIST := $(subst $(space),$(comma),$(strip $(CAL_SEEDS)))
 CAL_LEVELS := 0.03 0.035 0.04 0.045 0.05
 CAL_FORMS := relative mean
@@ -67,7 +65,6 @@ calibrate:
 # ---- make paper: the calibrated column, confirmed on all the seeds ----------
 # For each seed, pcsim makes the record with the chosen data reading (shared by
 # the three models) and pcfit fits each model with its chosen options.
-CAL_RUN := results/calibrated
 cal_opts = $(shell awk -F'\t' -v m='$(1)' '$$1 == m { print $$$(2) }' $(CAL_CHOSEN) 2>/dev/null)
 CAL_SIM_OPTS := $(call cal_opts,NARX-R,2)
 $(CAL_RUN)/records/seed-%.tsv: $(PCSIM) $(CAL_CHOSEN)
@@ -81,7 +78,6 @@ $(CAL_RUN)/$(1)/seed-%-metrics.tsv: $(PCFIT) $(CAL_CHOSEN) $(CAL_RUN)/records/se
 	$$(Q)$$(call timed,calibrate-to-paper) $(PCFIT) $(call cal_opts,$(1),3) --seed $$* $(CAL_RUN)/records/seed-$$*.tsv > $$@.tmp && mv $$@.tmp $$@
 endef
 $(foreach m,BP Elman-LM NARX-R,$(eval $(call cal_model,$(m))))
-CAL_METRICS := $(foreach m,BP Elman-LM NARX-R,$(SEEDS:%=$(CAL_RUN)/$(m)/seed-%-metrics.tsv))
 
 results/macros/$(CAL).tex: $(B)/exp/$(CAL) $(TAB1_PAPER) $(CAL_CHOSEN) $(CAL_SEARCH)
 	$(call msg,RUN,$(CAL) report)

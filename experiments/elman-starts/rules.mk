@@ -3,8 +3,6 @@
 # (results/elman-starts/) and copies the runs into this directory, where they
 # are committed; make paper turns them into per-seed metrics and macros.
 ES := elman-starts
-ES_RUNS := experiments/$(ES)/runs.tsv
-ES_W := results/elman-starts
 ES_STARTS := 0 1 2 3
 ES_SEEDLIST := $(subst $(space),$(comma),$(strip $(SEEDS)))
 define es_run
@@ -19,9 +17,6 @@ $(ES_W)/runs.tsv: $(ES_RUN_FILES)
 	$(Q){ sed -n '1,/^# openblas_threads:/p' $<; echo "# Elman-LM from several starts (experiments/elman-starts), all runs"; grep -h "^# start" $<; grep -hv "^#" $^; } > $@.tmp && mv $@.tmp $@
 
 # make paper: per-seed metrics files and macros from the committed runs.
-ES_DIR := results/models/elman-starts
-# The start whose runs are Table 1's and the spread figure's Elman oscillator rows.
-ES_TABLE_START := oscillator-ls-exact
 $(ES_DIR)/done.stamp results/macros/$(ES).tex &: $(B)/exp/$(ES) $(ES_RUNS)
 	$(call msg,RUN,$(ES) report)
 	$(Q)mkdir -p $(ES_DIR) results/macros

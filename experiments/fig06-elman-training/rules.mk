@@ -4,7 +4,6 @@
 # (Table 1's Elman-LM-exact row) are the committed nw-exact runs of
 # experiments/elman-starts, the same computation (tests/test_calibrated.sh
 # checks that the canonical seed's two agree).
-ELMAN_DIR := results/models/elman
 define elman_rule
 $(ELMAN_DIR)/$(1)-seed-%-curve.tsv $(ELMAN_DIR)/$(1)-seed-%-outputs.tsv $(ELMAN_DIR)/$(1)-seed-%-metrics.tsv $(ELMAN_DIR)/$(1)-seed-%-macros.tex: $(B)/exp/fig06-elman-training results/records/seed-%.tsv
 	$$(call msg,TRAIN,Elman-LM $(1) seed $$*)
@@ -13,7 +12,6 @@ $(ELMAN_DIR)/$(1)-seed-%-curve.tsv $(ELMAN_DIR)/$(1)-seed-%-outputs.tsv $(ELMAN_
 endef
 $(eval $(call elman_rule,static))
 $(eval $(call elman_rule,exact))
-ELMAN_METRICS := $(SEEDS:%=$(ELMAN_DIR)/static-seed-%-metrics.tsv)
 ELMAN_EXACT_METRICS := $(ELMAN_DIR)/exact-seed-$(CANONICAL_SEED)-metrics.tsv
 fig06-elman-training_DATA := $(SEEDS:%=$(ELMAN_DIR)/static-seed-%-curve.tsv) $(ELMAN_DIR)/exact-seed-$(CANONICAL_SEED)-curve.tsv
 MACROS += $(ELMAN_DIR)/static-seed-$(CANONICAL_SEED)-macros.tex $(ELMAN_DIR)/exact-seed-$(CANONICAL_SEED)-macros.tex

@@ -1,10 +1,8 @@
 # NARX-R trained once per seed; Figures 7, 9 and 11 and Table 1 read the files.
-NARX_DIR := results/models/narx-r
 $(NARX_DIR)/seed-%-curve.tsv $(NARX_DIR)/seed-%-outputs.tsv $(NARX_DIR)/seed-%-metrics.tsv $(NARX_DIR)/seed-%-freerun-metrics.tsv $(NARX_DIR)/seed-%-macros.tex: $(B)/exp/fig07-narx-training results/records/seed-%.tsv $(SEL_CHOSEN)
 	$(call msg,TRAIN,NARX-R seed $*)
 	$(Q)mkdir -p $(NARX_DIR)
 	$(Q)$(call timed,fig07-narx-training) $(B)/exp/fig07-narx-training $* results/records/seed-$*.tsv $(SEL_CHOSEN) $(NARX_DIR)/seed-$*
-NARX_METRICS := $(SEEDS:%=$(NARX_DIR)/seed-%-metrics.tsv) $(SEEDS:%=$(NARX_DIR)/seed-%-freerun-metrics.tsv)
 fig07-narx-training_DATA := $(SEEDS:%=$(NARX_DIR)/seed-%-curve.tsv)
 MACROS += $(NARX_DIR)/seed-$(CANONICAL_SEED)-macros.tex
 fig07: figures/fig07-narx-training.pdf figures/fig07-narx-training-standalone.pdf

@@ -5,10 +5,10 @@
 # with the programs and options make paper uses, in $(B)/rounding/CORE/
 # (outside results/, which holds the results of one core type), and copies
 # every run's numbers into experiments/rounding-sensitivity/runs.tsv, which is
-# committed (too slow for make paper: about 50 min with -j2 on the shared
-# reference machine; the committed run's time is its last line); make paper only
-# reads it and writes the comparison, and make check compares make paper's
-# own runs with the committed runs of the same core type.
+# committed (too slow for make paper; the committed run's wall time is its
+# last line); make paper only reads it and writes the comparison, and make
+# check compares make paper's own runs with the committed runs of the same
+# core type.
 RS := rounding-sensitivity
 RS_EXP := experiments/$(RS)
 RS_RUNS := $(RS_EXP)/runs.tsv
