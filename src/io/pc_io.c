@@ -228,35 +228,56 @@ int pc_io_kv_get(const char *path, const char *key, double *val, char *err,
 
 static int kv_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
 
+int pc_io_kv_next(FILE *fp, char **line, size_t *cap, pc_io_kv_line *kv)
+{
+    size_t len;
+    int got;
+    while ((got = pc_io_getline(fp, line, cap, &len)) == 1) {
+        kv->lineno++;
+        kv->key = kv->value = NULL;
+        kv->value_len = 0;
+        const char *nul = memchr(*line, '\0', len);
+        kv->nul_at = nul ? (size_t)(nul - *line) + 1 : 0;
+        if (nul) return 1;
+        char *s = *line, *hash = strchr(s, '#');
+        if (hash) *hash = '\0';
+        while (kv_blank(*s)) s++;
+        if (*s == '\0') continue;
+        char *eq = strchr(s, '=');
+        if (!eq) return 1;
+        char *e = eq, *v = eq + 1, *ve = v + strlen(v);
+        while (e > s && kv_blank(e[-1])) e--;
+        *e = '\0';
+        while (kv_blank(*v)) v++;
+        while (ve > v && kv_blank(ve[-1])) *--ve = '\0';
+        kv->key = s;
+        kv->value = v;
+        kv->value_len = (size_t)(ve - v);
+        return 1;
+    }
+    return got;
+}
+
 int pc_io_kv_get_fp(FILE *fp, const char *name, const char *key, double *val, char *err,
                     size_t errlen)
 {
     char *line = NULL;
-    size_t cap = 0, len = 0, lineno = 0, klen = strlen(key);
+    size_t cap = 0;
+    pc_io_kv_line kv = {0};
     int rc = PC_EINVAL, got;
-    while ((got = pc_io_getline(fp, &line, &cap, &len)) == 1) {
-        lineno++;
-        if (memchr(line, '\0', len)) {
-            pc_err_set(err, errlen, "%s: line %zu: contains a NUL byte", name, lineno);
+    while ((got = pc_io_kv_next(fp, &line, &cap, &kv)) == 1) {
+        if (kv.nul_at) {
+            pc_err_set(err, errlen, "%s: line %zu: contains a NUL byte", name, kv.lineno);
             rc = PC_EPARSE;
             break;
         }
-        char *s = line, *hash = strchr(line, '#');
-        if (hash) *hash = '\0';
-        while (kv_blank(*s)) s++;
-        if (klen == 0 || strncmp(s, key, klen) != 0) continue;
-        char *e = s + klen;
-        while (*e == ' ' || *e == '\t') e++;
-        if (*e != '=') continue;
-        char *v = e + 1, *ve = v + strlen(v);
-        while (kv_blank(*v)) v++;
-        while (ve > v && kv_blank(ve[-1])) *--ve = '\0';
+        if (!kv.key || key[0] == '\0' || strcmp(kv.key, key) != 0) continue;
         double x;
-        if (pc_parse_double(v, &x) != PC_OK) {
+        if (pc_parse_double(kv.value, &x) != PC_OK) {
             char shown[200];
-            pc_io_show(shown, sizeof shown, v, (size_t)(ve - v));
+            pc_io_show(shown, sizeof shown, kv.value, kv.value_len);
             pc_err_set(err, errlen, "%s: line %zu: value of '%s' is not a number: '%s'", name,
-                   lineno, key, shown);
+                   kv.lineno, key, shown);
             rc = PC_EPARSE;
         } else {
             *val = x;

@@ -87,6 +87,27 @@ int pc_io_kv_get(const char *path, const char *key, double *val, char *err,
 int pc_io_kv_get_fp(FILE *fp, const char *name, const char *key, double *val, char *err,
                     size_t errlen);
 
+/* One line of a "key = value" file, as pc_io_kv_next splits it. */
+typedef struct {
+    size_t lineno;    /* the line's number, from 1 (set it to 0 before the first call) */
+    size_t nul_at;    /* 0, or the byte (from 1) of the line's first NUL byte; key
+                       * and value are then NULL */
+    char *key;        /* the text before the first '=', blanks around it removed;
+                       * NULL when the line has no '=' */
+    char *value;      /* the text after the first '=', blanks around it removed;
+                       * NULL when the line has no '=' */
+    size_t value_len; /* strlen(value), 0 without one */
+} pc_io_kv_line;
+
+/* The next line of a "key = value" file (pc_io_kv_get's and the simulator's
+ * parameter files) that is not blank once its '#' comment is cut off, read
+ * into *line (*cap bytes, grown as needed; the caller frees *line; kv's
+ * strings point into it) and split at its first '=' into *kv.  Blanks are
+ * spaces, tabs and line ends.  What a line must hold is the caller's to say
+ * (a NUL byte, a missing '=', an empty key, a value that is not a number).
+ * Returns 1 with *kv set, 0 at the end of the file, PC_ENOMEM or PC_EIO. */
+int pc_io_kv_next(FILE *fp, char **line, size_t *cap, pc_io_kv_line *kv);
+
 /* Read one line of `fp` into *line (getline: *line and *cap grown as needed,
  * the caller frees *line).  Returns 1 and sets *len to the bytes read (line
  * end included; the line may hold NUL bytes, which *len counts); 0 at the end

@@ -525,7 +525,7 @@ int pc_sim_params_read(const char *path, pc_sim_params *p, char *err, size_t err
 {
     FILE *fp = fopen(path, "r");
     if (!fp) {
-        snprintf(err, errlen, "%s: cannot open parameter file: %s", path, strerror(errno));
+        pc_err_set(err, errlen, "%s: cannot open parameter file: %s", path, strerror(errno));
         return PC_EIO;
     }
     int rc = pc_sim_params_read_fp(fp, path, p, err, errlen);
@@ -533,59 +533,45 @@ int pc_sim_params_read(const char *path, pc_sim_params *p, char *err, size_t err
     return rc;
 }
 
-static int par_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
-
 int pc_sim_params_read_fp(FILE *fp, const char *path, pc_sim_params *p, char *err,
                           size_t errlen)
 {
     pc_sim_params q = *p; /* applied to a copy: all or nothing */
     char *line = NULL, shown[200];
-    size_t cap = 0, len = 0, lineno = 0;
+    size_t cap = 0;
+    pc_io_kv_line kv = {0};
     int rc = PC_OK, got;
-    while ((got = pc_io_getline(fp, &line, &cap, &len)) == 1) {
-        lineno++;
-        const char *nul = memchr(line, '\0', len);
-        if (nul) {
-            snprintf(err, errlen, "%s: line %zu: contains a NUL byte (byte %zu)", path, lineno,
-                     (size_t)(nul - line) + 1);
+    while ((got = pc_io_kv_next(fp, &line, &cap, &kv)) == 1) {
+        if (kv.nul_at) {
+            pc_err_set(err, errlen, "%s: line %zu: contains a NUL byte (byte %zu)", path,
+                       kv.lineno, kv.nul_at);
             rc = PC_EPARSE;
             break;
         }
-        char *s = line, *hash = strchr(s, '#');
-        if (hash) *hash = '\0';
-        while (par_blank(*s)) s++;
-        if (*s == '\0') continue;
-        char *eq = strchr(s, '=');
-        char *name = s, *e = eq;
-        if (eq)
-            while (e > name && par_blank(e[-1])) e--;
-        if (!eq || e == name) {
-            snprintf(err, errlen, "%s: line %zu: expected 'name = value'", path, lineno);
+        if (!kv.key || kv.key[0] == '\0') {
+            pc_err_set(err, errlen, "%s: line %zu: expected 'name = value'", path, kv.lineno);
             rc = PC_EPARSE;
             break;
         }
-        *e = '\0';
-        char *val = eq + 1, *ve = val + strlen(val);
-        while (par_blank(*val)) val++;
-        while (ve > val && par_blank(ve[-1])) *--ve = '\0';
         double v;
-        if (pc_parse_double(val, &v) != PC_OK) {
-            pc_io_show(shown, sizeof shown, val, (size_t)(ve - val));
-            snprintf(err, errlen, "%s: line %zu: '%s' is not a number", path, lineno, shown);
+        if (pc_parse_double(kv.value, &v) != PC_OK) {
+            pc_io_show(shown, sizeof shown, kv.value, kv.value_len);
+            pc_err_set(err, errlen, "%s: line %zu: '%s' is not a number", path, kv.lineno, shown);
             rc = PC_EPARSE;
             break;
         }
-        if (strcmp(name, "speed_kmh") == 0) name = "v";
+        const char *name = strcmp(kv.key, "speed_kmh") == 0 ? "v" : kv.key;
         if (pc_sim_param_set(&q, name, v) != PC_OK) {
             pc_io_show(shown, sizeof shown, name, strlen(name));
-            snprintf(err, errlen, "%s: line %zu: unknown parameter '%s'", path, lineno, shown);
+            pc_err_set(err, errlen, "%s: line %zu: unknown parameter '%s'", path, kv.lineno,
+                       shown);
             rc = PC_EINVAL;
             break;
         }
     }
     if (rc == PC_OK && got < 0) {
         rc = got;
-        snprintf(err, errlen, "%s: %s", path, got == PC_ENOMEM ? "out of memory" : "read error");
+        pc_err_set(err, errlen, "%s: %s", path, got == PC_ENOMEM ? "out of memory" : "read error");
     }
     free(line);
     if (rc == PC_OK) *p = q;
