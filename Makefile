@@ -327,6 +327,16 @@ CAL_SEEDS  := 1 2 3 4 5
 CAL_RUN    := results/calibrated
 CAL_METRICS := $(foreach m,BP Elman-LM NARX-R,$(SEEDS:%=$(CAL_RUN)/$(m)/seed-%-metrics.tsv))
 
+# The experiment index's lists of inputs and outputs (NAME_IN, NAME_OUT) come
+# from the rules: in a rule, $(call exp_out,NAME,FILES) and $(call
+# exp_in,NAME,FILES) stand for FILES and add them to NAME's list (a pattern's
+# % shown as N, a seed); an experiment with NAME.gp gets its figure and
+# standalone page added after every rules.mk is read.  A rules.mk adds by hand
+# (NAME_IN += ...) only what no rule of it names: the library sources a
+# program rests on, or one file of a family its rules make or read.
+exp_out = $(eval $(1)_OUT += $(subst %,N,$(2)))$(2)
+exp_in = $(eval $(1)_IN += $(subst %,N,$(2)))$(2)
+
 # RULES_ORDER=reverse reads the rules.mk files in reverse name order (for
 # tests/test_make.sh, which checks that the order changes no rule, no
 # prerequisite and no command).
@@ -335,14 +345,14 @@ ifeq ($(RULES_ORDER),reverse)
 RULES_MK := $(shell printf '%s\n' $(RULES_MK) | sort -r)
 endif
 include $(RULES_MK)
-$(foreach e,$(EXPS),$(if $(wildcard experiments/$(e)/$(e).gp),$(eval $(call exp_fig,$(e)))$(eval FIGURES += figures/$(e).tex)$(eval STANDALONE += figures/$(e)-standalone.pdf)))
+$(foreach e,$(EXPS),$(if $(wildcard experiments/$(e)/$(e).gp),$(eval $(call exp_fig,$(e)))$(eval FIGURES += figures/$(e).tex)$(eval STANDALONE += figures/$(e)-standalone.pdf)$(eval $(e)_OUT += $(filter-out $($(e)_OUT),figures/$(e).pdf figures/$(e)-standalone.pdf))))
 
 results:
 	$(Q)mkdir -p results
 
 # ---- experiment index ------------------------------------------------------------
-# One row per experiment from its rules.mk (NAME_ITEM, NAME_TARGET, NAME_IN,
-# NAME_OUT), rewritten only when it changes; tools/expindex.sh turns it into
+# One row per experiment from its rules.mk (NAME_ITEM, NAME_TARGET, and
+# NAME_IN, NAME_OUT from its rules, exp_in and exp_out above), rewritten only when it changes; tools/expindex.sh turns it into
 # `make list`, the generated part of every README.md (`make readmes`, with the
 # times of the last build) and the report's appendix.
 EXP_INDEX := results/experiments.tsv

@@ -67,19 +67,19 @@ calibrate:
 # the three models) and pcfit fits each model with its chosen options.
 cal_opts = $(shell awk -F'\t' -v m='$(1)' '$$1 == m { print $$$(2) }' $(CAL_CHOSEN) 2>/dev/null)
 CAL_SIM_OPTS := $(call cal_opts,NARX-R,2)
-$(CAL_RUN)/records/seed-%.tsv: $(PCSIM) $(CAL_CHOSEN)
+$(call exp_out,$(CAL),$(CAL_RUN)/records/seed-%.tsv): $(PCSIM) $(CAL_CHOSEN)
 	$(call msg,RUN,pcsim calibrated seed $*)
 	$(Q)mkdir -p $(@D)
 	$(Q)$(call timed,calibrate-to-paper) $(PCSIM) $(CAL_SIM_OPTS) --seed $* -o $@
 define cal_model
-$(CAL_RUN)/$(1)/seed-%-metrics.tsv: $(PCFIT) $(CAL_CHOSEN) $(CAL_RUN)/records/seed-%.tsv
+$(call exp_out,$(CAL),$(CAL_RUN)/$(1)/seed-%-metrics.tsv): $(PCFIT) $(CAL_CHOSEN) $(CAL_RUN)/records/seed-%.tsv
 	$$(call msg,FIT,calibrated $(1) seed $$*)
 	$$(Q)mkdir -p $$(@D)
 	$$(Q)$$(call timed,calibrate-to-paper) $(PCFIT) $(call cal_opts,$(1),3) --seed $$* $(CAL_RUN)/records/seed-$$*.tsv > $$@.tmp && mv $$@.tmp $$@
 endef
-$(foreach m,BP Elman-LM NARX-R,$(eval $(call cal_model,$(m))))
+$(foreach m,NARX-R BP Elman-LM,$(eval $(call cal_model,$(m))))
 
-results/macros/$(CAL).tex: $(B)/exp/$(CAL) $(TAB1_PAPER) $(CAL_CHOSEN) $(CAL_SEARCH)
+$(call exp_out,$(CAL),results/macros/$(CAL).tex): $(B)/exp/$(CAL) $(call exp_in,$(CAL),$(CAL_CHOSEN) $(CAL_SEARCH) $(TAB1_PAPER))
 	$(call msg,RUN,$(CAL) report)
 	$(Q)mkdir -p $(@D)
 	$(Q)$(call timed,calibrate-to-paper) $(B)/exp/$(CAL) report $(TAB1_PAPER) $(CAL_CHOSEN) $(CAL_SEARCH) $@
@@ -88,5 +88,3 @@ MACROS += results/macros/$(CAL).tex
 # Experiment index (README.md, make list, the report's appendix); N = a seed.
 calibrate-to-paper_ITEM := Table 1, calibrated column (beyond the paper; looks at the testing block)
 calibrate-to-paper_TARGET := calibrate (the search); table1 (the confirmation)
-calibrate-to-paper_IN := experiments/calibrate-to-paper/chosen.tsv experiments/calibrate-to-paper/search.tsv experiments/table1-model-comparison/paper-table1.tsv
-calibrate-to-paper_OUT := results/calibrated/records/seed-N.tsv results/calibrated/NARX-R/seed-N-metrics.tsv results/calibrated/BP/seed-N-metrics.tsv results/calibrated/Elman-LM/seed-N-metrics.tsv results/macros/calibrate-to-paper.tex

@@ -3,7 +3,7 @@
 # beside the reference ranges of reference-ranges.tsv.
 CFS := contact-force-statistics
 CFS_REF := experiments/$(CFS)/reference-ranges.tsv
-results/$(CFS).tsv results/$(CFS)-figure.tsv results/$(CFS)-table.tex results/macros/$(CFS).tex &: $(B)/exp/$(CFS) $(CFS_REF) | results
+$(call exp_out,$(CFS),results/$(CFS).tsv results/$(CFS)-figure.tsv results/$(CFS)-table.tex results/macros/$(CFS).tex) &: $(B)/exp/$(CFS) $(call exp_in,$(CFS),$(CFS_REF)) | results
 	$(call msg,RUN,$(CFS))
 	$(Q)mkdir -p results/macros
 	$(Q)$(call timed,$(CFS)) $(B)/exp/$(CFS) $(CFS_REF) results/$(CFS).tsv results/$(CFS)-table.tex results/macros/$(CFS).tex
@@ -16,5 +16,3 @@ stats: figures/$(CFS).pdf figures/$(CFS)-standalone.pdf results/macros/$(CFS).te
 # Experiment index (README.md, make list, the report's appendix).
 contact-force-statistics_ITEM := beyond the paper (EN 50318 contact-force statistics)
 contact-force-statistics_TARGET := stats
-contact-force-statistics_IN := $(CFS_REF)
-contact-force-statistics_OUT := results/$(CFS).tsv results/$(CFS)-figure.tsv results/$(CFS)-table.tex results/macros/$(CFS).tex figures/$(CFS).pdf figures/$(CFS)-standalone.pdf

@@ -17,7 +17,7 @@ $(ES_W)/runs.tsv: $(ES_RUN_FILES)
 	$(Q){ sed -n '1,/^# openblas_threads:/p' $<; echo "# Elman-LM from several starts (experiments/elman-starts), all runs"; grep -h "^# start" $<; grep -hv "^#" $^; } > $@.tmp && mv $@.tmp $@
 
 # make paper: per-seed metrics files and macros from the committed runs.
-$(ES_DIR)/done.stamp results/macros/$(ES).tex &: $(B)/exp/$(ES) $(ES_RUNS)
+$(ES_DIR)/done.stamp $(call exp_out,$(ES),results/macros/$(ES).tex) &: $(B)/exp/$(ES) $(call exp_in,$(ES),$(ES_RUNS))
 	$(call msg,RUN,$(ES) report)
 	$(Q)mkdir -p $(ES_DIR) results/macros
 	$(Q)$(call timed,elman-starts) $(B)/exp/$(ES) report $(ES_RUNS) $(ES_DIR) results/macros/$(ES).tex && touch $(ES_DIR)/done.stamp
@@ -26,5 +26,7 @@ MACROS += results/macros/$(ES).tex
 # Experiment index (README.md, make list, the report's appendix); N = a seed.
 elman-starts_ITEM := beyond the paper (Elman start counts; Table 1 extra rows)
 elman-starts_TARGET := calibrate (the runs); paper (their report)
-elman-starts_IN := experiments/elman-starts/runs.tsv results/records/seed-N.tsv
-elman-starts_OUT := results/models/elman-starts/oscillator-ls-exact-u-seed-N-metrics.tsv results/macros/elman-starts.tex
+# The runs read RECORDS, one per seed; of the per-seed metrics files that
+# done.stamp stands for, the start Table 1 shows stands for all.
+elman-starts_IN += results/records/seed-N.tsv
+elman-starts_OUT := $(ES_DIR)/$(ES_TABLE_START)-u-seed-N-metrics.tsv $(elman-starts_OUT)

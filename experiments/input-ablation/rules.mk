@@ -1,5 +1,5 @@
 # Beyond the paper: NARX-R trained on an input that carries no information.
-$(ABL_DIR)/seed-%-metrics.tsv: $(B)/exp/input-ablation results/records/seed-%.tsv $(SEL_CHOSEN)
+$(call exp_out,input-ablation,$(ABL_DIR)/seed-%-metrics.tsv): $(B)/exp/input-ablation $(call exp_in,input-ablation,results/records/seed-%.tsv $(SEL_CHOSEN))
 	$(call msg,TRAIN,NARX-R independent-u seed $*)
 	$(Q)mkdir -p $(ABL_DIR)
 	$(Q)$(call timed,input-ablation) $(B)/exp/input-ablation $* results/records/seed-$*.tsv $(SEL_CHOSEN) $(ABL_DIR)/seed-$*
@@ -9,5 +9,3 @@ ablation: $(ABL_METRICS)
 # Experiment index (README.md, make list, the report's appendix); N = a seed.
 input-ablation_ITEM := beyond the paper (Table 1 extra row)
 input-ablation_TARGET := ablation
-input-ablation_IN := results/records/seed-N.tsv results/select-hyperparameters-chosen.txt
-input-ablation_OUT := results/models/narx-r-independent-u/seed-N-metrics.tsv

@@ -3,7 +3,7 @@
 # and the rate dependence of the paper's per-sample draw.
 IRS := irregularity-speed
 IRS_OUT := results/$(IRS).tsv results/$(IRS)-sample.tsv results/$(IRS)-spectrum.tsv
-$(IRS_OUT) results/macros/$(IRS).tex &: $(B)/exp/$(IRS) | results
+$(call exp_out,$(IRS),$(IRS_OUT) results/macros/$(IRS).tex) &: $(B)/exp/$(IRS) | results
 	$(call msg,RUN,$(IRS))
 	$(Q)mkdir -p results/macros
 	$(Q)$(call timed,$(IRS)) $(B)/exp/$(IRS) results/$(IRS) results/macros/$(IRS).tex
@@ -15,5 +15,5 @@ speed: figures/$(IRS).pdf figures/$(IRS)-standalone.pdf results/macros/$(IRS).te
 # Experiment index (README.md, make list, the report's appendix).
 irregularity-speed_ITEM := beyond the paper (an irregularity along the track)
 irregularity-speed_TARGET := speed
-irregularity-speed_IN := src/sim/pc_track.c src/sim/pc_lti.c
-irregularity-speed_OUT := $(IRS_OUT) results/macros/$(IRS).tex figures/$(IRS).pdf figures/$(IRS)-standalone.pdf
+# The program's only input is the library: the modules it rests on.
+irregularity-speed_IN += src/sim/pc_track.c src/sim/pc_lti.c

@@ -1,7 +1,7 @@
 # Beyond the paper: the noise floor and the information ceiling of a model of
 # the irregularity alone, per seed (oracles built from the simulator).
 CEIL := noise-ceiling
-results/$(CEIL).tsv results/macros/$(CEIL).tex &: $(B)/exp/$(CEIL) $(RECORDS)
+$(call exp_out,$(CEIL),results/$(CEIL).tsv results/macros/$(CEIL).tex) &: $(B)/exp/$(CEIL) $(RECORDS)
 	$(call msg,RUN,$(CEIL))
 	$(Q)mkdir -p results/macros
 	$(Q)$(call timed,noise-ceiling) $(B)/exp/$(CEIL) results/$(CEIL).tsv results/macros/$(CEIL).tex $(RECORDS)
@@ -12,5 +12,5 @@ ceiling: results/$(CEIL).tsv
 # Experiment index (README.md, make list, the report's appendix); N = a seed.
 noise-ceiling_ITEM := beyond the paper (noise floor, information ceilings)
 noise-ceiling_TARGET := ceiling
-noise-ceiling_IN := results/records/seed-N.tsv
-noise-ceiling_OUT := results/noise-ceiling.tsv results/macros/noise-ceiling.tex
+# RECORDS, one per seed.
+noise-ceiling_IN += results/records/seed-N.tsv

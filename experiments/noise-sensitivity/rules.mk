@@ -12,7 +12,7 @@ $(NS_DIR)/level-%.tsv: $(PCSIM) experiments/$(NS)/rules.mk
 	$(call msg,RUN,pcsim $*)
 	$(Q)mkdir -p $(@D)
 	$(Q)$(call timed,noise-sensitivity) $(PCSIM) --noise $(word 1,$(subst -seed-, ,$*)) --seed $(word 2,$(subst -seed-, ,$*)) -o $@
-$(NS_DIR)/narx-%-curve.tsv $(NS_DIR)/narx-%-outputs.tsv $(NS_DIR)/narx-%-metrics.tsv $(NS_DIR)/narx-%-freerun-metrics.tsv $(NS_DIR)/narx-%-macros.tex: $(B)/exp/fig07-narx-training $(NS_DIR)/level-%.tsv $(SEL_CHOSEN)
+$(NS_DIR)/narx-%-curve.tsv $(NS_DIR)/narx-%-outputs.tsv $(NS_DIR)/narx-%-metrics.tsv $(NS_DIR)/narx-%-freerun-metrics.tsv $(NS_DIR)/narx-%-macros.tex: $(B)/exp/fig07-narx-training $(NS_DIR)/level-%.tsv $(call exp_in,$(NS),$(SEL_CHOSEN))
 	$(call msg,TRAIN,NARX-R noise $*)
 	$(Q)$(call timed,noise-sensitivity) $(B)/exp/fig07-narx-training $(word 2,$(subst -seed-, ,$*)) $(NS_DIR)/level-$*.tsv $(SEL_CHOSEN) $(NS_DIR)/narx-$*
 define ns_level
@@ -22,7 +22,9 @@ $(NS_DIR)/ceiling-$(1).tsv $(NS_DIR)/ceiling-$(1).tex &: $(B)/exp/noise-ceiling 
 endef
 $(foreach l,$(NS_LEVELS),$(eval $(call ns_level,$(l))))
 NS_INPUTS := $(foreach l,$(NS_LEVELS),$(NS_DIR)/ceiling-$(l).tsv $(NS_SEEDS:%=$(NS_DIR)/narx-$(l)-seed-%-metrics.tsv))
-results/$(NS).tsv results/macros/$(NS).tex &: $(B)/exp/$(NS) $(TAB1_PAPER) $(NS_INPUTS)
+# Of the per-level records and fits, the adopted level's stand for all.
+noise-sensitivity_OUT += $(NS_DIR)/level-0.05-seed-N.tsv $(NS_DIR)/narx-0.05-seed-N-metrics.tsv
+$(call exp_out,$(NS),results/$(NS).tsv results/macros/$(NS).tex) &: $(B)/exp/$(NS) $(call exp_in,$(NS),$(TAB1_PAPER)) $(NS_INPUTS)
 	$(call msg,RUN,$(NS))
 	$(Q)mkdir -p results/macros
 	$(Q)$(call timed,noise-sensitivity) $(B)/exp/$(NS) $(TAB1_PAPER) results/$(NS).tsv results/macros/$(NS).tex $(subst $(space),$(comma),$(strip $(NS_SEEDS))) \
@@ -35,5 +37,3 @@ noise: figures/$(NS).pdf figures/$(NS)-standalone.pdf
 # Experiment index (README.md, make list, the report's appendix); N = a seed.
 noise-sensitivity_ITEM := beyond the paper (the noise level)
 noise-sensitivity_TARGET := noise
-noise-sensitivity_IN := results/select-hyperparameters-chosen.txt experiments/table1-model-comparison/paper-table1.tsv
-noise-sensitivity_OUT := results/noise-levels/level-0.05-seed-N.tsv results/noise-levels/narx-0.05-seed-N-metrics.tsv results/noise-sensitivity.tsv results/macros/noise-sensitivity.tex figures/noise-sensitivity.pdf figures/noise-sensitivity-standalone.pdf

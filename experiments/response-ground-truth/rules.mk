@@ -3,7 +3,7 @@
 # one-sided contact).  One program, no input but the library.
 RGT := response-ground-truth
 RGT_OUT := $(foreach s,impulse frequency span modes speeds linearity contact,results/$(RGT)-$(s).tsv)
-$(RGT_OUT) results/macros/$(RGT).tex &: $(B)/exp/$(RGT) | results
+$(call exp_out,$(RGT),$(RGT_OUT) results/macros/$(RGT).tex) &: $(B)/exp/$(RGT) | results
 	$(call msg,RUN,$(RGT))
 	$(Q)mkdir -p results/macros
 	$(Q)$(call timed,$(RGT)) $(B)/exp/$(RGT) results/$(RGT) results/macros/$(RGT).tex
@@ -15,5 +15,5 @@ truth: figures/$(RGT).pdf figures/$(RGT)-standalone.pdf results/macros/$(RGT).te
 # Experiment index (README.md, make list, the report's appendix).
 response-ground-truth_ITEM := beyond the paper (the true response to the irregularity)
 response-ground-truth_TARGET := truth
-response-ground-truth_IN := src/sim/pc_kernel.c src/sim/pc_lti.c
-response-ground-truth_OUT := $(RGT_OUT) results/macros/$(RGT).tex figures/$(RGT).pdf figures/$(RGT)-standalone.pdf
+# The program's only input is the library: the modules it rests on.
+response-ground-truth_IN += src/sim/pc_kernel.c src/sim/pc_lti.c

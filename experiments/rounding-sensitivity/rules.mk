@@ -68,7 +68,7 @@ rounding:
 .PHONY: rounding
 
 # make paper: the comparison, from the committed runs.
-results/$(RS).tsv results/$(RS)-changes.tsv results/macros/$(RS).tex results/macros/$(RS)-rows.tex &: $(B)/exp/$(RS) $(TAB1_PAPER) $(RS_RUNS) $(RS_TOL)
+$(call exp_out,$(RS),results/$(RS).tsv results/$(RS)-changes.tsv results/macros/$(RS).tex results/macros/$(RS)-rows.tex) &: $(B)/exp/$(RS) $(call exp_in,$(RS),$(RS_RUNS) $(RS_TOL) $(TAB1_PAPER))
 	$(call msg,RUN,$(RS) report)
 	$(Q)mkdir -p results/macros
 	$(Q)$(call timed,rounding-sensitivity) $(B)/exp/$(RS) report $(TAB1_PAPER) $(RS_RUNS) $(RS_TOL) results/$(RS).tsv results/$(RS)-changes.tsv results/macros/$(RS).tex results/macros/$(RS)-rows.tex
@@ -79,5 +79,3 @@ CHECK_DEPS += results/$(RS).tsv
 # Experiment index (README.md, make list, the report's appendix); N = a seed.
 rounding-sensitivity_ITEM := beyond the paper (what the BLAS kernels change; the reproducibility contract)
 rounding-sensitivity_TARGET := rounding (the runs); paper (their comparison)
-rounding-sensitivity_IN := experiments/rounding-sensitivity/runs.tsv experiments/rounding-sensitivity/tolerance.tsv experiments/table1-model-comparison/paper-table1.tsv
-rounding-sensitivity_OUT := results/rounding-sensitivity.tsv results/rounding-sensitivity-changes.tsv results/macros/rounding-sensitivity.tex results/macros/rounding-sensitivity-rows.tex

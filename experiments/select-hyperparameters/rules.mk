@@ -1,6 +1,6 @@
 # Hyper-parameter selection on the training block of the canonical record.
 SEL := select-hyperparameters
-results/$(SEL).tsv $(SEL_CHOSEN) results/macros/$(SEL).tex &: $(B)/exp/$(SEL) $(FIG04_REC)
+$(call exp_out,$(SEL),results/$(SEL).tsv $(SEL_CHOSEN) results/macros/$(SEL).tex) &: $(B)/exp/$(SEL) $(call exp_in,$(SEL),$(FIG04_REC))
 	$(call msg,RUN,$(SEL))
 	$(Q)mkdir -p results/macros
 	$(Q)$(call timed,select-hyperparameters) $(B)/exp/$(SEL) $(FIG04_REC) results/$(SEL).tsv $(SEL_CHOSEN) results/macros/$(SEL).tex
@@ -11,5 +11,3 @@ select: $(SEL_CHOSEN)
 # Experiment index (README.md, make list, the report's appendix); N = a seed.
 select-hyperparameters_ITEM := the choices the paper leaves open (Section 3.1)
 select-hyperparameters_TARGET := select
-select-hyperparameters_IN := results/fig04-simulated-data.tsv
-select-hyperparameters_OUT := results/select-hyperparameters.tsv results/select-hyperparameters-chosen.txt results/macros/select-hyperparameters.tex

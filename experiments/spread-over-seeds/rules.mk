@@ -7,7 +7,7 @@ SPREAD_MODELS := BP=$(BP_DIR)/seed-@-metrics.tsv Elman-LM=$(ELMAN_DIR)/static-se
   NARX-indep.-u=$(ABL_DIR)/seed-@-metrics.tsv harmonic-time=$(HARM_DIR)/seed-@-metrics.tsv \
   Elman-osc.=$(ES_DIR)/$(ES_TABLE_START)-u-seed-@-metrics.tsv \
   Elman-osc.-zero-u=$(ES_DIR)/$(ES_TABLE_START)-zero-seed-@-metrics.tsv
-results/$(SPREAD).tsv results/$(SPREAD).gp results/macros/$(SPREAD).tex &: $(B)/exp/$(SPREAD) results/noise-ceiling.tsv $(BP_METRICS) $(ELMAN_METRICS) $(NARX_METRICS) $(ARX_METRICS) $(ABL_METRICS) $(HARM_METRICS) $(ES_DIR)/done.stamp
+$(call exp_out,$(SPREAD),results/$(SPREAD).tsv results/$(SPREAD).gp results/macros/$(SPREAD).tex) &: $(B)/exp/$(SPREAD) results/noise-ceiling.tsv $(BP_METRICS) $(ELMAN_METRICS) $(NARX_METRICS) $(ARX_METRICS) $(ABL_METRICS) $(HARM_METRICS) $(ES_DIR)/done.stamp
 	$(call msg,RUN,$(SPREAD))
 	$(Q)mkdir -p results/macros
 	$(Q)$(call timed,spread-over-seeds) $(B)/exp/$(SPREAD) results/noise-ceiling.tsv results/$(SPREAD).tsv results/macros/$(SPREAD).tex \
@@ -20,5 +20,5 @@ spread: figures/$(SPREAD).pdf figures/$(SPREAD)-standalone.pdf
 # Experiment index (README.md, make list, the report's appendix); N = a seed.
 spread-over-seeds_ITEM := beyond the paper (the spread over seeds)
 spread-over-seeds_TARGET := spread
-spread-over-seeds_IN := results/noise-ceiling.tsv results/models/narx-r/seed-N-metrics.tsv
-spread-over-seeds_OUT := results/spread-over-seeds.tsv results/spread-over-seeds.gp results/macros/spread-over-seeds.tex figures/spread-over-seeds.pdf figures/spread-over-seeds-standalone.pdf
+# Of the per-seed metrics files, NARX-R's stands for all.
+spread-over-seeds_IN += results/noise-ceiling.tsv results/models/narx-r/seed-N-metrics.tsv

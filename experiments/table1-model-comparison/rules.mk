@@ -1,6 +1,6 @@
 # Table 1: every model's metrics over all seeds against the paper's values.
 TAB1 := table1-model-comparison
-results/$(TAB1).tsv results/macros/$(TAB1).tex results/macros/$(TAB1)-rows.tex &: $(B)/exp/$(TAB1) $(TAB1_PAPER) $(BP_METRICS) $(ELMAN_METRICS) $(NARX_METRICS) $(ARX_METRICS) $(ABL_METRICS) $(HARM_METRICS) $(ES_DIR)/done.stamp $(CAL_METRICS) $(RECORDS) $(SEEDS:%=$(CAL_RUN)/records/seed-%.tsv)
+$(call exp_out,$(TAB1),results/$(TAB1).tsv results/macros/$(TAB1).tex results/macros/$(TAB1)-rows.tex) &: $(B)/exp/$(TAB1) $(TAB1_PAPER) $(BP_METRICS) $(ELMAN_METRICS) $(NARX_METRICS) $(ARX_METRICS) $(ABL_METRICS) $(HARM_METRICS) $(ES_DIR)/done.stamp $(CAL_METRICS) $(RECORDS) $(SEEDS:%=$(CAL_RUN)/records/seed-%.tsv)
 	$(call msg,RUN,$(TAB1))
 	$(Q)mkdir -p results/macros
 	$(Q)$(call timed,table1-model-comparison) $(B)/exp/$(TAB1) $(TAB1_PAPER) results/$(TAB1).tsv results/macros/$(TAB1).tex results/macros/$(TAB1)-rows.tex \
@@ -26,5 +26,5 @@ table1: results/$(TAB1).tsv
 # Experiment index (README.md, make list, the report's appendix); N = a seed.
 table1-model-comparison_ITEM := Table 1
 table1-model-comparison_TARGET := table1
-table1-model-comparison_IN := experiments/table1-model-comparison/paper-table1.tsv results/models/narx-r/seed-N-metrics.tsv results/calibrated/NARX-R/seed-N-metrics.tsv
-table1-model-comparison_OUT := results/table1-model-comparison.tsv results/macros/table1-model-comparison.tex results/macros/table1-model-comparison-rows.tex
+# Of the per-seed metrics files, NARX-R's principled and calibrated ones stand for all.
+table1-model-comparison_IN += experiments/table1-model-comparison/paper-table1.tsv results/models/narx-r/seed-N-metrics.tsv results/calibrated/NARX-R/seed-N-metrics.tsv
