@@ -337,6 +337,23 @@ CAL_METRICS := $(foreach m,BP Elman-LM NARX-R,$(SEEDS:%=$(CAL_RUN)/$(m)/seed-%-m
 exp_out = $(eval $(1)_OUT += $(subst %,N,$(2)))$(2)
 exp_in = $(eval $(1)_IN += $(subst %,N,$(2)))$(2)
 
+# $(call canonical_figure,NAME,SHORT,DATA,RUN): Figures 8-11, each drawn from
+# a training experiment's outputs file of the canonical seed, without
+# retraining: NAME's program reads RUNseed-$(CANONICAL_SEED)-outputs.tsv and
+# writes DATA (what NAME.gp draws) and NAME's macros; `make SHORT` makes the
+# figure.
+define canonical_figure
+$(call exp_out,$(1),$(3) results/macros/$(1).tex) &: $(B)/exp/$(1) $(4)seed-$(CANONICAL_SEED)-outputs.tsv
+	$$(call msg,RUN,$(1))
+	$$(Q)mkdir -p results/macros
+	$$(Q)$$(call timed,$(1)) $(B)/exp/$(1) $(4)seed-$(CANONICAL_SEED)-outputs.tsv $(3) results/macros/$(1).tex
+$(1)_DATA := $(3) $(4)seed-$(CANONICAL_SEED)-outputs.tsv
+$(1)_IN += $(4)seed-N-outputs.tsv
+MACROS += results/macros/$(1).tex
+$(2): figures/$(1).pdf figures/$(1)-standalone.pdf
+.PHONY: $(2)
+endef
+
 # RULES_ORDER=reverse reads the rules.mk files in reverse name order (for
 # tests/test_make.sh, which checks that the order changes no rule, no
 # prerequisite and no command).
