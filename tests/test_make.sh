@@ -19,7 +19,10 @@ trap 'rm -rf "$T"' EXIT
 pass() { echo "PASS $*"; }
 fail() { echo "FAIL $*"; }
 MAKEFLAGS=$(printf '%s\n' "${MAKEFLAGS:-}" | sed 's/--jobserver-[a-z]*=[^ ]*//g')
-export MAKEFLAGS
+# A sub-make, even when this test is run by hand: a top-level make with SAN=1
+# would empty the sanitizer reports directory of the run this test is part of.
+MAKELEVEL=${MAKELEVEL:-1}
+export MAKEFLAGS MAKELEVEL
 MAKE=${MAKE:-make}
 m() { "$MAKE" --no-print-directory "$@"; }
 
