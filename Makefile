@@ -15,6 +15,13 @@
 #   make clean      remove everything generated
 # Quiet by default; V=1 shows the commands.
 
+# Grouped targets (`A B &: ...`, one recipe making several files) need GNU
+# make 4.3; an older make would read them as independent targets and run a
+# recipe once per file, side by side under -j.
+ifeq ($(filter grouped-target,$(.FEATURES)),)
+$(error GNU make 4.3 or newer is needed (grouped targets); this is make $(MAKE_VERSION))
+endif
+
 .DELETE_ON_ERROR:
 .SUFFIXES:
 .SECONDARY:
@@ -26,7 +33,10 @@ CFLAGS  ?= -O2 -Wall -Wextra
 # no fast-math), appended after any CFLAGS from the environment or the command
 # line so that none can drop them.
 override CFLAGS += -std=c11 -ffp-contract=off -fno-fast-math
-CPPFLAGS = -Isrc -Isrc/cli -MMD -MP
+# The library's areas, one folder each under src/ (one header per module,
+# included by its bare name: every area is on the include path).
+LIB_DIRS := base sim nn train sysid eval io
+CPPFLAGS = $(LIB_DIRS:%=-Isrc/%) -Isrc/cli -MMD -MP
 LDLIBS   = -lopenblas -lm
 
 # SAN=1: the sanitizer build (AddressSanitizer with leak checking, and
@@ -63,12 +73,13 @@ export OPENBLAS_NUM_THREADS := 1
 # tree (tools/commit.sh: git's, or an archive's COMMIT file).
 PC_VERSION := $(shell cat VERSION 2>/dev/null || echo unknown)
 export PC_COMMIT := $(shell sh tools/commit.sh | tr -cd 'A-Za-z0-9._+-')
-# The build stamp (src/pc_build.h): every link compiles src/pc_build.c with
-# the version and the commit and links it ahead of libpc.a.  It is made inside
+# The build stamp (src/base/pc_build.h): every link compiles
+# src/base/pc_build.c with the version and the commit and links it ahead of
+# libpc.a.  It is made inside
 # the link recipe, never a prerequisite: a program is relinked only when its
 # code changes, so a commit alone recomputes no result, and each program says
 # the commit of the tree it was linked from.
-stamp = $(CC) -Isrc $(CFLAGS) -DPC_BUILD_VERSION='"$(PC_VERSION)"' -DPC_BUILD_COMMIT='"$(PC_COMMIT)"' -c src/pc_build.c -o $@.build.o
+stamp = $(CC) -Isrc/base $(CFLAGS) -DPC_BUILD_VERSION='"$(PC_VERSION)"' -DPC_BUILD_COMMIT='"$(PC_COMMIT)"' -c src/base/pc_build.c -o $@.build.o
 
 ifeq ($(V),1)
 Q :=
@@ -80,6 +91,18 @@ endif
 
 B := $(if $(filter 1,$(SAN)),build-san,build)
 export B
+
+# $(B)/flags.txt: the compiler and flags the objects of $(B) are built with.
+# It is rewritten only when they change, and every object depends on it: `make
+# CFLAGS=...` (or CC, CPPFLAGS, LDFLAGS, LDLIBS) rebuilds the library and so
+# relinks every program, the same flags again rebuild nothing (SAN=1 builds in
+# its own tree).  Compared when the Makefile is read and written by the rule,
+# so that make -n shows the rebuild without writing the file.
+FLAGS_TEXT := CC=$(CC) CPPFLAGS=$(CPPFLAGS) CFLAGS=$(CFLAGS) LDFLAGS=$(LDFLAGS) LDLIBS=$(LDLIBS)
+FLAGS_STAMP := $(B)/flags.txt
+flags_echo = printf '%s\n' '$(subst ','\'',$(FLAGS_TEXT))'
+$(FLAGS_STAMP): $(shell $(flags_echo) | cmp -s - $(FLAGS_STAMP) || echo FORCE)
+	$(Q)mkdir -p $(@D) && $(flags_echo) > $@
 
 # $(call timed,EXPERIMENT) prefixes a command: its wall time goes to
 # $(B)/timing/EXPERIMENT/TARGET.s; `make readmes` sums them into each
@@ -94,9 +117,10 @@ CANONICAL_SEED := 1
 SEEDS := $(shell seq 1 20)
 
 # ---- library and tools -------------------------------------------------------
-# libpc.a: the numerical library (never prints, never exits).  libpccli.a:
-# src/cli/, the command-line helpers the tools and experiments share.
-LIB_SRC  := $(wildcard src/*.c)
+# libpc.a: the numerical library (never prints, never exits), src/AREA/ for
+# each area of LIB_DIRS.  libpccli.a: src/cli/, the command-line helpers the
+# tools and experiments share.
+LIB_SRC  := $(foreach d,$(LIB_DIRS),$(wildcard src/$(d)/*.c))
 LIB_OBJ  := $(LIB_SRC:src/%.c=$(B)/obj/%.o)
 LIB      := $(B)/libpc.a
 CLI_SRC  := $(wildcard src/cli/*.c)
@@ -114,22 +138,22 @@ $(B)/deps-build.ok: tools/deps.sh
 	$(Q)sh tools/deps.sh check build
 	$(Q)mkdir -p $(@D) && touch $@
 
-$(LIB_OBJ): $(B)/obj/%.o: src/%.c | $(B)/deps-build.ok
+$(LIB_OBJ): $(B)/obj/%.o: src/%.c $(FLAGS_STAMP) | $(B)/deps-build.ok
 	$(call msg,CC,$<)
 	$(Q)mkdir -p $(@D)
 	$(Q)$(CC) $(CPPFLAGS) $(CFLAGS) -c $< -o $@
 
-$(CLI_OBJ): $(B)/obj/cli/%.o: src/cli/%.c | $(B)/deps-build.ok
+$(CLI_OBJ): $(B)/obj/cli/%.o: src/cli/%.c $(FLAGS_STAMP) | $(B)/deps-build.ok
 	$(call msg,CC,$<)
 	$(Q)mkdir -p $(@D)
 	$(Q)$(CC) $(CPPFLAGS) $(CFLAGS) -c $< -o $@
 
 # The eqs. (9)-(12) loop is the package's hot spot; -O3 lets gcc vectorise it
 # (IEEE semantics unchanged: no fast-math, no FMA contraction), see pc_sgdreg.c.
-$(B)/obj/pc_sgdreg.o: override CFLAGS += -O3
-# The lagged-product pass of the FIR statistics (pc_fir.c) likewise: 1.5x
-# faster vectorised across the lags.
-$(B)/obj/pc_fir.o: override CFLAGS += -O3
+$(B)/obj/train/pc_sgdreg.o: override CFLAGS += -O3
+# The lagged-product pass of the FIR statistics (pc_fir.c) likewise, vectorised
+# across the lags.
+$(B)/obj/sysid/pc_fir.o: override CFLAGS += -O3
 
 # The OpenBLAS version and core type this environment runs with (OpenBLAS's
 # choice for the CPU, or the one OPENBLAS_CORETYPE names), rewritten only when
@@ -165,7 +189,7 @@ TEST_BINS := $(TEST_SRC:tests/%.c=$(B)/tests/%)
 # the library test, and the tools for tests/test_oom_tools.sh.
 OOM_WRAP := -Wl,--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=free,--wrap=strdup,--wrap=getline
 OOM_TOOLS := $(TOOL_SRC:src/tools/%.c=$(B)/oom/%)
-$(B)/oom/shim.o: tests/oom/shim.c tests/oom/shim.h | $(B)/deps-build.ok
+$(B)/oom/shim.o: tests/oom/shim.c tests/oom/shim.h $(FLAGS_STAMP) | $(B)/deps-build.ok
 	$(call msg,CC,$<)
 	$(Q)mkdir -p $(@D)
 	$(Q)$(CC) $(CPPFLAGS) $(CFLAGS) -c $< -o $@
@@ -180,9 +204,6 @@ TEST_BINS += $(B)/oom/test_oom
 # Fuzz harnesses (tests/fuzz/fuzz_NAME.c, corpus tests/fuzz/NAME/): in the
 # ordinary build each is linked with tests/fuzz/replay.c instead of libFuzzer,
 # and tests/test_fuzz_replay.sh feeds it every file of its corpus.
-#   >>> The saved-model reader (src/pc_model.c) gets its harness here: add
-#   >>> tests/fuzz/fuzz_model.c and a seed corpus in tests/fuzz/model/; the
-#   >>> wildcard picks both up for make check, make fuzz and .ci/run.
 FUZZ_SRC    := $(wildcard tests/fuzz/fuzz_*.c)
 FUZZ_NAMES  := $(FUZZ_SRC:tests/fuzz/fuzz_%.c=%)
 REPLAY_BINS := $(FUZZ_NAMES:%=$(B)/fuzz/replay-%)
@@ -268,27 +289,101 @@ FIGURES :=
 STANDALONE :=
 MACROS  :=
 TABLES  :=
-# Files that several experiments share, named here because rule prerequisites
-# are expanded when read and the rules.mk files are read in name order.
-FIG04_REC  := results/fig04-simulated-data.tsv
-RECORDS    := $(SEEDS:%=results/records/seed-%.tsv)
-TAB1_PAPER := experiments/table1-model-comparison/paper-table1.tsv
 comma := ,
 empty :=
 space := $(empty) $(empty)
+# The files experiments hand to each other: one experiment's rules.mk makes
+# them, others read them.  Every name that more than one rules.mk uses is
+# defined here, before any rules.mk is read, and nowhere else: make expands a
+# rule's targets and prerequisites when it reads them, so a name defined in
+# another rules.mk would depend on the order they are read in.
+FIG04_REC  := results/fig04-simulated-data.tsv
+RECORDS    := $(SEEDS:%=results/records/seed-%.tsv)
+TAB1_PAPER := experiments/table1-model-comparison/paper-table1.tsv
 SEL_CHOSEN := results/select-hyperparameters-chosen.txt
-include $(wildcard experiments/*/rules.mk)
-$(foreach e,$(EXPS),$(if $(wildcard experiments/$(e)/$(e).gp),$(eval $(call exp_fig,$(e),$(e)))$(eval FIGURES += figures/$(e).tex)$(eval STANDALONE += figures/$(e)-standalone.pdf)))
+# Per-seed model runs (fig05, fig06, fig07 and the Table 1 extra rows).
+BP_DIR     := results/models/bp
+BP_METRICS := $(SEEDS:%=$(BP_DIR)/seed-%-metrics.tsv)
+ELMAN_DIR  := results/models/elman
+ELMAN_METRICS := $(SEEDS:%=$(ELMAN_DIR)/static-seed-%-metrics.tsv)
+NARX_DIR   := results/models/narx-r
+NARX_METRICS := $(SEEDS:%=$(NARX_DIR)/seed-%-metrics.tsv) $(SEEDS:%=$(NARX_DIR)/seed-%-freerun-metrics.tsv)
+ARX_DIR    := results/models/linear-arx
+ARX_METRICS := $(SEEDS:%=$(ARX_DIR)/seed-%-metrics.tsv)
+ABL_DIR    := results/models/narx-r-independent-u
+ABL_METRICS := $(SEEDS:%=$(ABL_DIR)/seed-%-metrics.tsv)
+HARM_DIR   := results/models/harmonic-time
+HARM_METRICS := $(SEEDS:%=$(HARM_DIR)/seed-%-metrics.tsv)
+# Elman-LM from several starts (experiments/elman-starts): the runs of make
+# calibrate, their committed copy, and make paper's per-seed files.
+ES_W       := results/elman-starts
+ES_RUNS    := experiments/elman-starts/runs.tsv
+ES_DIR     := results/models/elman-starts
+# The start whose runs are Table 1's and the spread figure's Elman oscillator rows.
+ES_TABLE_START := oscillator-ls-exact
+# The calibrated column (experiments/calibrate-to-paper): the committed
+# choice, the seeds its search looked at, make paper's confirmation runs.
+CAL_CHOSEN := experiments/calibrate-to-paper/chosen.tsv
+CAL_SEEDS  := 1 2 3 4 5
+CAL_RUN    := results/calibrated
+CAL_METRICS := $(foreach m,BP Elman-LM NARX-R,$(SEEDS:%=$(CAL_RUN)/$(m)/seed-%-metrics.tsv))
+
+# The experiment index's lists of inputs and outputs (NAME_IN, NAME_OUT) come
+# from the rules: in a rule, $(call exp_out,NAME,FILES) and $(call
+# exp_in,NAME,FILES) stand for FILES and add them to NAME's list (a pattern's
+# % shown as N, a seed); an experiment with NAME.gp gets its figure and
+# standalone page added after every rules.mk is read.  A rules.mk adds by hand
+# (NAME_IN += ...) only what no rule of it names: the library sources a
+# program rests on, or one file of a family its rules make or read.
+exp_out = $(eval $(1)_OUT += $(subst %,N,$(2)))$(2)
+exp_in = $(eval $(1)_IN += $(subst %,N,$(2)))$(2)
+
+# $(call canonical_figure,NAME,SHORT,EXT,RUN,CALMODEL): Figures 8-11, each
+# drawn from a training experiment's outputs file of the canonical seed,
+# without retraining: NAME's program reads RUNseed-$(CANONICAL_SEED)-outputs.tsv
+# and writes results/NAME.EXT (what NAME.gp draws) and NAME's macros; its
+# companion in the CALIBRATED reading reads the canonical seed's calibrated run
+# of CALMODEL (experiments/calibrate-to-paper; Table 1's calibrated column) and
+# writes results/NAME-calibrated.EXT (what NAME-calibrated.gp draws) and its
+# macros.  `make SHORT` makes both figures, `make SHORT-calibrated` the second.
+define canonical_figure
+$(call exp_out,$(1),results/$(1).$(3) results/macros/$(1).tex) &: $(B)/exp/$(1) $(4)seed-$(CANONICAL_SEED)-outputs.tsv
+	$$(call msg,RUN,$(1))
+	$$(Q)mkdir -p results/macros
+	$$(Q)$$(call timed,$(1)) $(B)/exp/$(1) $(4)seed-$(CANONICAL_SEED)-outputs.tsv results/$(1).$(3) results/macros/$(1).tex
+$(1)_DATA := results/$(1).$(3) $(4)seed-$(CANONICAL_SEED)-outputs.tsv
+$(1)_IN += $(subst %,N,$(4)seed-%-outputs.tsv) $(CAL_RUN)/$(5)/seed-N-outputs.tsv
+MACROS += results/macros/$(1).tex
+$(call exp_out,$(1),results/$(1)-calibrated.$(3) results/macros/$(1)-calibrated.tex) &: $(B)/exp/$(1) $(CAL_RUN)/$(5)/seed-$(CANONICAL_SEED)-outputs.tsv
+	$$(call msg,RUN,$(1) calibrated)
+	$$(Q)mkdir -p results/macros
+	$$(Q)$$(call timed,$(1)) $(B)/exp/$(1) --calibrated $(CAL_RUN)/$(5)/seed-$(CANONICAL_SEED)-outputs.tsv results/$(1)-calibrated.$(3) results/macros/$(1)-calibrated.tex
+$(1)-calibrated_DATA := results/$(1)-calibrated.$(3) $(CAL_RUN)/$(5)/seed-$(CANONICAL_SEED)-outputs.tsv
+MACROS += results/macros/$(1)-calibrated.tex
+$(2): figures/$(1).pdf figures/$(1)-standalone.pdf $(2)-calibrated
+$(2)-calibrated: figures/$(1)-calibrated.pdf figures/$(1)-calibrated-standalone.pdf
+.PHONY: $(2) $(2)-calibrated
+endef
+
+# RULES_ORDER=reverse reads the rules.mk files in reverse name order (for
+# tests/test_make.sh, which checks that the order changes no rule, no
+# prerequisite and no command).
+RULES_MK := $(sort $(wildcard experiments/*/rules.mk))
+ifeq ($(RULES_ORDER),reverse)
+RULES_MK := $(shell printf '%s\n' $(RULES_MK) | sort -r)
+endif
+include $(RULES_MK)
+$(foreach e,$(EXPS),$(if $(wildcard experiments/$(e)/$(e).gp),$(eval $(call exp_fig,$(e),$(e)))$(eval FIGURES += figures/$(e).tex)$(eval STANDALONE += figures/$(e)-standalone.pdf)$(eval $(e)_OUT += $(filter-out $($(e)_OUT),figures/$(e).pdf figures/$(e)-standalone.pdf))))
 # A figure's companion in the calibrated reading (experiments/NAME/NAME-calibrated.gp):
 # figures/NAME-calibrated.{tex,pdf} and its standalone page, drawn the same way.
-$(foreach e,$(EXPS),$(if $(wildcard experiments/$(e)/$(e)-calibrated.gp),$(eval $(call exp_fig,$(e),$(e)-calibrated))$(eval FIGURES += figures/$(e)-calibrated.tex)$(eval STANDALONE += figures/$(e)-calibrated-standalone.pdf)))
+$(foreach e,$(EXPS),$(if $(wildcard experiments/$(e)/$(e)-calibrated.gp),$(eval $(call exp_fig,$(e),$(e)-calibrated))$(eval FIGURES += figures/$(e)-calibrated.tex)$(eval STANDALONE += figures/$(e)-calibrated-standalone.pdf)$(eval $(e)_OUT += $(filter-out $($(e)_OUT),figures/$(e)-calibrated.pdf figures/$(e)-calibrated-standalone.pdf))))
 
 results:
 	$(Q)mkdir -p results
 
 # ---- experiment index ------------------------------------------------------------
-# One row per experiment from its rules.mk (NAME_ITEM, NAME_TARGET, NAME_IN,
-# NAME_OUT), rewritten only when it changes; tools/expindex.sh turns it into
+# One row per experiment from its rules.mk (NAME_ITEM, NAME_TARGET, and
+# NAME_IN, NAME_OUT from its rules, exp_in and exp_out above), rewritten only when it changes; tools/expindex.sh turns it into
 # `make list`, the generated part of every README.md (`make readmes`, with the
 # times of the last build) and the report's appendix.
 EXP_INDEX := results/experiments.tsv

@@ -5,10 +5,8 @@
 # fresh checkout never reruns the search).
 CAL := calibrate-to-paper
 CAL_EXP := experiments/$(CAL)
-CAL_CHOSEN := $(CAL_EXP)/chosen.tsv
 CAL_SEARCH := $(CAL_EXP)/search.tsv
 CAL_W := results/calibrate
-CAL_SEEDS := 1 2 3 4 5
 CAL_SEEDLIST := $(subst $(space),$(comma),$(strip $(CAL_SEEDS)))
 CAL_LEVELS := 0.03 0.035 0.04 0.045 0.05
 CAL_FORMS := relative mean
@@ -67,10 +65,9 @@ calibrate:
 # ---- make paper: the calibrated column, confirmed on all the seeds ----------
 # For each seed, pcsim makes the record with the chosen data reading (shared by
 # the three models) and pcfit fits each model with its chosen options.
-CAL_RUN := results/calibrated
 cal_opts = $(shell awk -F'\t' -v m='$(1)' '$$1 == m { print $$$(2) }' $(CAL_CHOSEN) 2>/dev/null)
 CAL_SIM_OPTS := $(call cal_opts,NARX-R,2)
-$(CAL_RUN)/records/seed-%.tsv: $(PCSIM) $(CAL_CHOSEN)
+$(call exp_out,$(CAL),$(CAL_RUN)/records/seed-%.tsv): $(PCSIM) $(CAL_CHOSEN)
 	$(call msg,RUN,pcsim calibrated seed $*)
 	$(Q)mkdir -p $(@D)
 	$(Q)$(call timed,calibrate-to-paper) $(PCSIM) $(CAL_SIM_OPTS) --seed $* -o $@
@@ -80,7 +77,7 @@ $(CAL_RUN)/records/seed-%.tsv: $(PCSIM) $(CAL_CHOSEN)
 # file of the principled figures: sample, block, target, output), so that the
 # figures and the calibrated column of Table 1 are the same runs.
 define cal_model
-$(CAL_RUN)/$(1)/seed-%-metrics.tsv $(CAL_RUN)/$(1)/seed-%-outputs.tsv $(CAL_RUN)/$(1)/seed-%-curve.tsv: $(PCFIT) $(B)/exp/$(CAL) $(CAL_CHOSEN) $(CAL_RUN)/records/seed-%.tsv
+$(call exp_out,$(CAL),$(CAL_RUN)/$(1)/seed-%-metrics.tsv $(CAL_RUN)/$(1)/seed-%-outputs.tsv $(CAL_RUN)/$(1)/seed-%-curve.tsv): $(PCFIT) $(B)/exp/$(CAL) $(CAL_CHOSEN) $(CAL_RUN)/records/seed-%.tsv
 	$$(call msg,FIT,calibrated $(1) seed $$*)
 	$$(Q)mkdir -p $$(@D)
 	$$(Q)p=$(CAL_RUN)/$(1)/seed-$$*; sh tools/timed.sh $(B)/timing/calibrate-to-paper/$(1)-seed-$$*.s $(PCFIT) $(call cal_opts,$(1),3) --seed $$* \
@@ -88,10 +85,9 @@ $(CAL_RUN)/$(1)/seed-%-metrics.tsv $(CAL_RUN)/$(1)/seed-%-outputs.tsv $(CAL_RUN)
 	  $(B)/exp/$(CAL) figdata $$$$p-predictions.tmp $$$$p-outputs.tsv && rm -f $$$$p-predictions.tmp && \
 	  mv $$$$p-metrics.tsv.tmp $$$$p-metrics.tsv || { rm -f $$$$p-predictions.tmp $$$$p-metrics.tsv.tmp; exit 1; }
 endef
-$(foreach m,BP Elman-LM NARX-R,$(eval $(call cal_model,$(m))))
-CAL_METRICS := $(foreach m,BP Elman-LM NARX-R,$(SEEDS:%=$(CAL_RUN)/$(m)/seed-%-metrics.tsv))
+$(foreach m,NARX-R BP Elman-LM,$(eval $(call cal_model,$(m))))
 
-results/macros/$(CAL).tex: $(B)/exp/$(CAL) $(TAB1_PAPER) $(CAL_CHOSEN) $(CAL_SEARCH)
+$(call exp_out,$(CAL),results/macros/$(CAL).tex): $(B)/exp/$(CAL) $(call exp_in,$(CAL),$(CAL_CHOSEN) $(CAL_SEARCH) $(TAB1_PAPER))
 	$(call msg,RUN,$(CAL) report)
 	$(Q)mkdir -p $(@D)
 	$(Q)$(call timed,calibrate-to-paper) $(B)/exp/$(CAL) report $(TAB1_PAPER) $(CAL_CHOSEN) $(CAL_SEARCH) $@
@@ -100,5 +96,3 @@ MACROS += results/macros/$(CAL).tex
 # Experiment index (README.md, make list, the report's appendix); N = a seed.
 calibrate-to-paper_ITEM := Table 1, calibrated column (beyond the paper; looks at the testing block)
 calibrate-to-paper_TARGET := calibrate (the search); table1 (the confirmation)
-calibrate-to-paper_IN := experiments/calibrate-to-paper/chosen.tsv experiments/calibrate-to-paper/search.tsv experiments/table1-model-comparison/paper-table1.tsv
-calibrate-to-paper_OUT := results/calibrated/records/seed-N.tsv $(foreach m,NARX-R BP Elman-LM,results/calibrated/$(m)/seed-N-metrics.tsv results/calibrated/$(m)/seed-N-outputs.tsv results/calibrated/$(m)/seed-N-curve.tsv) results/macros/calibrate-to-paper.tex

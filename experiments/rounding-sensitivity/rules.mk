@@ -5,10 +5,10 @@
 # with the programs and options make paper uses, in $(B)/rounding/CORE/
 # (outside results/, which holds the results of one core type), and copies
 # every run's numbers into experiments/rounding-sensitivity/runs.tsv, which is
-# committed (too slow for make paper: about 50 min with -j2 on the shared
-# reference machine; the committed run's time is its last line); make paper only
-# reads it and writes the comparison, and make check compares make paper's
-# own runs with the committed runs of the same core type.
+# committed (too slow for make paper; the committed run's wall time is its
+# last line); make paper only reads it and writes the comparison, and make
+# check compares make paper's own runs with the committed runs of the same
+# core type.
 RS := rounding-sensitivity
 RS_EXP := experiments/$(RS)
 RS_RUNS := $(RS_EXP)/runs.tsv
@@ -68,7 +68,7 @@ rounding:
 .PHONY: rounding
 
 # make paper: the comparison, from the committed runs.
-results/$(RS).tsv results/$(RS)-changes.tsv results/macros/$(RS).tex results/macros/$(RS)-rows.tex &: $(B)/exp/$(RS) $(TAB1_PAPER) $(RS_RUNS) $(RS_TOL)
+$(call exp_out,$(RS),results/$(RS).tsv results/$(RS)-changes.tsv results/macros/$(RS).tex results/macros/$(RS)-rows.tex) &: $(B)/exp/$(RS) $(call exp_in,$(RS),$(RS_RUNS) $(RS_TOL) $(TAB1_PAPER))
 	$(call msg,RUN,$(RS) report)
 	$(Q)mkdir -p results/macros
 	$(Q)$(call timed,rounding-sensitivity) $(B)/exp/$(RS) report $(TAB1_PAPER) $(RS_RUNS) $(RS_TOL) results/$(RS).tsv results/$(RS)-changes.tsv results/macros/$(RS).tex results/macros/$(RS)-rows.tex
@@ -79,5 +79,3 @@ CHECK_DEPS += results/$(RS).tsv
 # Experiment index (README.md, make list, the report's appendix); N = a seed.
 rounding-sensitivity_ITEM := beyond the paper (what the BLAS kernels change; the reproducibility contract)
 rounding-sensitivity_TARGET := rounding (the runs); paper (their comparison)
-rounding-sensitivity_IN := experiments/rounding-sensitivity/runs.tsv experiments/rounding-sensitivity/tolerance.tsv experiments/table1-model-comparison/paper-table1.tsv
-rounding-sensitivity_OUT := results/rounding-sensitivity.tsv results/rounding-sensitivity-changes.tsv results/macros/rounding-sensitivity.tex results/macros/rounding-sensitivity-rows.tex
