@@ -152,6 +152,9 @@ if [ "$got" = "$(macro FigSixCalEpochsRun)" ]; then echo "PASS calibrated_fig06_
 else echo "FAIL calibrated_fig06_macro_from_the_curve got=$(macro FigSixCalEpochsRun) want=$got"; fi
 
 # ---- both readings drawn, in the report, in the READMEs --------------------------
+# the make targets as make reads them (rules.mk or a template of the Makefile)
+${MAKE:-make} --no-print-directory -pq > "$T/makedb" 2>/dev/null
+
 for d in experiments/fig0[5-9]-* experiments/fig1[01]-*; do
     e=$(basename "$d")
     miss=
@@ -171,10 +174,10 @@ for d in experiments/fig0[5-9]-* experiments/fig1[01]-*; do
     if sed -n '/^## The chain/,/^## /p' "$d/README.md" | grep -q "figures/$e-calibrated"; then echo "PASS calibrated_figure_in_readme_chain_$e"
     else echo "FAIL calibrated_figure_in_readme_chain_$e ($d/README.md's chain does not list it)"; fi
     short=$(echo "$e" | cut -d- -f1)
-    if grep -q "^$short: figures/$e.pdf figures/$e-standalone.pdf $short-calibrated\$" "$d/rules.mk" &&
-       grep -q "^$short-calibrated: figures/$e-calibrated.pdf figures/$e-calibrated-standalone.pdf\$" "$d/rules.mk"; then
+    if grep -q "^$short: figures/$e.pdf figures/$e-standalone.pdf $short-calibrated\$" "$T/makedb" &&
+       grep -q "^$short-calibrated: figures/$e-calibrated.pdf figures/$e-calibrated-standalone.pdf\$" "$T/makedb"; then
         echo "PASS calibrated_make_target_both_readings_$short (make $short: both standalone PDFs; make $short-calibrated: the calibrated one)"
-    else echo "FAIL calibrated_make_target_both_readings_$short ($d/rules.mk: make $short does not make both standalone PDFs)"; fi
+    else echo "FAIL calibrated_make_target_both_readings_$short (make's rules: make $short does not make both standalone PDFs)"; fi
 done
 
 # ---- pcfit --curve, --save-scaled; calibrate-to-paper figdata ------------------------

@@ -8,6 +8,7 @@
  * usage: fig06-elman-training SEED RECORD static|exact OUTPREFIX */
 #include "pc_elman.h"
 #include "pc_fit.h"
+#include "pc_gn.h"
 #include "pc_lm.h"
 #include "pc_paper.h"
 #include "pc_protocol.h"
@@ -121,6 +122,7 @@ int main(int argc, char **argv)
         pc_io_macrof(fp, "LmMuDec", "%g", lp.mu_dec);
         pc_io_macrof(fp, "LmMuInc", "%g", lp.mu_inc);
         pc_io_macrof(fp, "LmMuMaxExp", "%.0f", log10(lp.mu_max));
+        pc_io_macrof(fp, "LmCholTrials", "%d", PC_GN_CHOL_TRIALS);
         pc_io_macrof(fp, "LmMinGradExp", "%.0f", log10(lp.min_grad));
         pc_io_macrof(fp, "ProtoTrainSamples", "%zu", ntr);
     }
