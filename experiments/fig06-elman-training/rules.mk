@@ -41,7 +41,9 @@ results/macros/fig06-elman-training-calibrated.tex: $(CAL_RUN)/Elman-LM/seed-$(C
 	  awk -F'\t' '{ s = $$2; gsub(/_/, "\\_", s); printf "\\newcommand{\\FigSixCalEpochsRun}{%d}\n\\newcommand{\\FigSixCalStop}{%s}\n", $$1, s; n++ } END { exit n != 1 }' && \
 	  awk -F'\t' '!/^#/ { if (!n++) first = $$2; last = $$2 } END { if (!n) exit 1; printf "\\newcommand{\\FigSixCalInitMse}{%.3f}\n\\newcommand{\\FigSixCalFinalMse}{%.4f}\n", first, last }' $< && \
 	  for f in $(SEEDS:%=$(CAL_RUN)/Elman-LM/seed-%-curve.tsv); do sed -n 's/^# lm: ran \([0-9]*\), .*/\1/p' $$f; done | sort -n | \
-	  awk '{ e[NR] = $$1 } END { if (!NR) exit 1; printf "\\newcommand{\\FigSixCalNRuns}{%d}\n\\newcommand{\\FigSixCalMinEpochs}{%d}\n\\newcommand{\\FigSixCalMaxEpochs}{%d}\n", NR, e[1], e[NR] }'; } > $@.tmp && mv $@.tmp $@
+	  awk '{ e[NR] = $$1 } END { if (!NR) exit 1; printf "\\newcommand{\\FigSixCalNRuns}{%d}\n\\newcommand{\\FigSixCalMinEpochs}{%d}\n\\newcommand{\\FigSixCalMaxEpochs}{%d}\n", NR, e[1], e[NR]; \
+	    if (e[1] == e[NR]) printf "\\newcommand{\\FigSixCalEpochsOverSeeds}{%d epochs on each of the %d seeds}\n", e[1], NR; \
+	    else printf "\\newcommand{\\FigSixCalEpochsOverSeeds}{%d--%d epochs over the %d seeds}\n", e[1], e[NR], NR }'; } > $@.tmp && mv $@.tmp $@
 MACROS += results/macros/fig06-elman-training-calibrated.tex
 fig06: figures/fig06-elman-training.pdf figures/fig06-elman-training-standalone.pdf fig06-calibrated
 fig06-calibrated: figures/fig06-elman-training-calibrated.pdf figures/fig06-elman-training-calibrated-standalone.pdf

@@ -837,6 +837,32 @@ static int summary_main(int argc, char **argv)
         pc_io_macrof(mac, mn, "%.2f", G->tail_med);
     }
     pc_io_macrof(mac, "RELobeEndMs", "%d", SEG_LOBE * 1000 / (int)RATE);
+    pc_io_macrof(mac, "RELobeStartMs", "%d", 1000 / (int)RATE);
+    pc_io_macrof(mac, "RETcLags", "%d", (int)LAGS);
+    pc_io_macrof(mac, "RELsLags", "%d", (int)LS_LAGS);
+    pc_io_macrof(mac, "REScoreS", "%g", (double)LAGS / RATE);
+    /* The share intervals beyond the 5 %, 0.5 mm cells: the criterion's
+     * choice on every noisy cell of the paper's configuration, the cell of
+     * the lowest coverage and how many cells fall below 90 %. */
+    {
+        const group_t *W = NULL;
+        size_t cells = 0, below = 0;
+        for (size_t i = 0; i < ng; i++) {
+            const group_t *G = &g[i];
+            if (strcmp(G->config, "paper") || strcmp(G->est, "choice") || G->noise <= 0 || !G->n) continue;
+            cells++;
+            double cov = (double)G->n_cover / (double)G->n;
+            below += cov < 0.9;
+            if (!W || cov < (double)W->n_cover / (double)W->n) W = G;
+        }
+        if (W) {
+            pc_io_macrof(mac, "RECoverNoisyCells", "%zu", cells);
+            pc_io_macrof(mac, "RECoverBelowCells", "%zu", below);
+            pc_io_macrof(mac, "RECoverWorstCount", "%zu", W->n_cover);
+            pc_io_macrof(mac, "RECoverWorstSeeds", "%zu", W->n);
+            pc_io_macrof(mac, "RECoverWorstCell", "%g\\,s, %g\\,\\%%, %g\\,mm", W->len, 100 * W->noise, W->amp);
+        }
+    }
     /* The share intervals' scale against the spread of the points, 5 %, 0.5 mm */
     for (int k = 0; k < 3; k++) {
         const group_t *G = find_group(g, ng, "paper", SEQ_LEN[k], 0.05, 0.5, "choice");

@@ -23,6 +23,6 @@ do for [k = 0:2] {
     plot f index (4 * k + 0) using ($1 * shift(0)):2:3:4 with yerrorlines ls 4 pt 6 title 'least squares', \
          f index (4 * k + 1) using ($1 * shift(1)):2:3:4 with yerrorlines ls 1 pt 7 title 'TC', \
          f index (4 * k + 2) using ($1 * shift(2)):2:3:4 with yerrorlines ls 2 pt 5 title 'OE', \
-         f index (4 * k + 3) using ($1 * shift(3)):2:3:4 with yerrorlines ls 3 pt 9 title 'BIC choice'
+         f index (4 * k + 3) using ($1 * shift(3)):2:3:4 with yerrorlines ls 3 pt 9 title 'choice (GCV)'
 }
 unset multiplot
