@@ -13,7 +13,7 @@
 # tolerance), "beyond" (some number beyond it) or "text" (the files differ in
 # something other than numbers: a word, a line count; no tolerance applies);
 # WHERE: the first line beyond the tolerance or differing in text ("-" if none).
-function prov(l) { return l ~ /^# (version|commit|openblas_version|openblas_core|openblas_threads): / }
+function prov(l) { return l ~ /^#[ \t]+(version|commit|openblas_version|openblas_core|openblas_threads): / }
 # split line l into its numbers (num[1..n]) and the text between them (txt[0..n])
 function tokens(l, num, txt,    n, rest) {
     n = 0

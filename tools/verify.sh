@@ -52,7 +52,7 @@ echo "verify: rebuild:   $res, commit $here, OpenBLAS $nkern"
     echo "verify: note: this tree is $here, the archive's is $(hdr commit): a rebuild of other source need not match"
 run_tol=$(contract_tol run); drift_tol=$(contract_tol drift); mse=$(contract_tol mean_se)
 # The class of a result file: its "files" row in tolerance.tsv (the longest
-# prefix), rounding-robust when none names it.
+# prefix, or PREFIX*SUFFIX), rounding-robust when none names it.
 awk -F'\t' '$1 == "files" { print $2 "\t" $3 }' "$CONTRACT_TOL" > "$T/prefixes"
 awk -F'\t' '$1 == "class" { print $2 "\t" $3 }' "$CONTRACT_TOL" > "$T/classes"
 # The rebuild's checksums of the listed files (one process), joined with the
@@ -76,7 +76,13 @@ awk -F'\t' -v same="$same" -v rt="$run_tol" -v dt="$drift_tol" -v ref="$ref" -v 
     FILENAME == ARGV[1] { c[$1] = $2; next }
     FILENAME == ARGV[2] { pre[$1] = $2; next }
     { p = $0; best = 0; g = ""
-      for (q in pre) if (index(p, q) == 1 && length(q) > best) { best = length(q); g = pre[q] }
+      for (q in pre) {
+          # a prefix, or with one "*" a prefix and a suffix (seed-*-curve.tsv)
+          a = q; b = ""
+          if ((s = index(q, "*")) > 0) { a = substr(q, 1, s - 1); b = substr(q, s + 1) }
+          hit = index(p, a) == 1 && (b == "" || (length(p) >= length(a) + length(b) && substr(p, length(p) - length(b) + 1) == b))
+          if (hit && length(q) > best) { best = length(q); g = pre[q] }
+      }
       k = g == "" ? "rounding-robust" : (g in c) ? c[g] : g
       if (k == "build") { print "B\t" p; next }
       if (same == "yes") { print "S\t" p; next }
