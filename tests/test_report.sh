@@ -57,9 +57,13 @@ while read -r model metric p c; do
 done
 sh tools/readme-findings.sh check tools/readme-findings.md.in README.md
 # The package stands on its own: no reference to the working notes it was built
-# from ("SPEC", "SPEC 2.4") or to an issue tracker ("issue 9") anywhere in what
-# it ships; it points to the paper, the report's sections and tables, or its files.
-refs=$(grep -rnE '\bSPEC\b|\b[Ii]ssues? #?[0-9]+' paper README.md src tests bench experiments tools Makefile \
-    --exclude=test_report.sh 2>/dev/null | head -n 5)
-if [ -z "$refs" ]; then echo "PASS package_stands_alone no SPEC or issue references"
+# from (their name in capitals, alone or with a section number) or to an issue
+# tracker (the word for an issue with a number) anywhere in what it ships; it
+# points to the paper, the report's sections and tables, or its files.  The
+# pattern is assembled from pieces so that this file, which is checked too,
+# does not contain what it looks for.
+notes=S; notes="${notes}PEC"; tracker='[Ii]ssu''es? #?[0-9]+'
+refs=$(grep -rnE "\\b$notes\\b|\\b$tracker" paper README.md src tests bench experiments tools Makefile \
+    2>/dev/null | head -n 5)
+if [ -z "$refs" ]; then echo "PASS package_stands_alone no reference to outside notes or an issue tracker"
 else printf '%s\n' "$refs" | sed 's/^/FAIL package_stands_alone /'; fi
